@@ -196,17 +196,19 @@
         <Documentation>Quality of still renders; interaction always uses the interactive
           preset.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="MaxCellsPerBrick" command="SetMaxCellsPerBrick" default_values="0"
+      <IntVectorProperty name="MaxCellsPerBrick" command="SetMaxCellsPerBrick" default_values="65536"
         number_of_elements="1" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="65536"/>
         <Documentation>Split the grid into kD bricks of at most this many cells (0: one
-          brick). Bricks are needed for the texture budget's structured bricks.</Documentation>
+          brick, always cell by cell). Bricks are needed for the texture budget's structured
+          bricks.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="TextureBudget" command="SetTextureBudgetMiB"
-        default_values="512" number_of_elements="1" panel_visibility="advanced">
+        default_values="128" number_of_elements="1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="16384"/>
-        <Documentation>Texture memory (MiB) for cell-by-cell (unstructured) bricks; the less
-          interesting bricks beyond it are resampled (structured).</Documentation>
+        <Documentation>Texture memory (MiB) for all bricks. Every brick holds at least its
+          resampled 3D texture; the most interesting bricks are raycast cell by cell while
+          their cell data fits. 0: every brick resampled (structured).</Documentation>
       </DoubleVectorProperty>
     </RepresentationProxy>
 

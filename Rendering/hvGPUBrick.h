@@ -78,18 +78,19 @@ struct GPUBrick
     -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
   bool Clip = false; // rays are clipped to Box (a kD brick)
   hv::GPUMesh Mesh;
-  bool Uploaded = false;      // boundary geometry (Points, Triangles, TriangleCells, Boundary)
+  int Uploaded = 0; // geometry on the GPU: 0 none, 1 the walk mesh, 2 the boundary shell
   bool UploadedCells = false; // the walk's cell sets (unstructured bricks only)
   std::string FieldKey;
   // Classification (vtkHybridVolumeBrickClassifier): 0 empty, 1 unstructured (walk),
   // 2 structured (ray-march of Volume, the resampled brick).
   int Class = 1;
-  vtkSmartPointer<vtkTextureObject> Volume; // RGBA32F (scalar m, doi m, m, 0)
+  vtkSmartPointer<vtkTextureObject> Volume; // RGBA16 (scalar m, doi m, m, 0), normalized
   std::size_t VolumeBytes = 0;
   std::string VolumeKey;
   float VolumeOrigin[3] = { 0, 0, 0 }; // brick-local centre of voxel (0,0,0)
   float VolumeSpacing[3] = { 1, 1, 1 };
   float VolumeDims[3] = { 1, 1, 1 };
+  float VolumeRange[2] = { 0, 1 }; // scalar = lo + span * the texture's unorm value
   TextureBuffer Points, PointValues, Triangles, TriangleCells, Cells, CellValues, Interior,
     CellPoints, CellPointIds, CellEdges, Boundary;
 
@@ -112,7 +113,7 @@ struct GPUBrick
     this->Volume = nullptr;
     this->VolumeBytes = 0;
     this->VolumeKey.clear();
-    this->Uploaded = false;
+    this->Uploaded = 0;
     this->UploadedCells = false;
     this->FieldKey.clear();
   }

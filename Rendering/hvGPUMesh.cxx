@@ -129,4 +129,27 @@ std::size_t GPUMesh::Bytes() const
       this->Interior.size() + this->CellPointIds.size() + this->CellEdges.size() +
       this->Boundary.size());
 }
+
+void ExtractBoundaryShell(const GPUMesh& mesh, BoundaryShell& shell)
+{
+  shell = BoundaryShell();
+  std::vector<int> newId(mesh.Points.size() / 4, -1);
+  for (int t : mesh.Boundary)
+  {
+    const int* tr = &mesh.Triangles[4 * static_cast<std::size_t>(t)];
+    for (int k = 0; k < 3; ++k)
+    {
+      int& id = newId[tr[k]];
+      if (id < 0)
+      {
+        id = static_cast<int>(shell.Points.size() / 4);
+        shell.Points.insert(
+          shell.Points.end(), mesh.Points.begin() + 4 * tr[k], mesh.Points.begin() + 4 * tr[k] + 4);
+      }
+      shell.Triangles.push_back(id);
+    }
+    shell.Triangles.push_back(tr[3] < 0 ? tr[3] : -3); // shells have no neighbours
+    shell.Boundary.push_back(static_cast<int>(shell.Boundary.size()));
+  }
+}
 }

@@ -51,6 +51,17 @@ struct GPUMesh
   void Build(const RayMesh& mesh, std::size_t numberOfPoints, const glm::dvec3& origin, bool interior);
   std::size_t Bytes() const;
 };
+
+// What a brick drawn without its cells (structured, empty) keeps on the GPU: its
+// boundary triangles (neighbour field kept: -1 mesh boundary, -2 brick cut) over
+// just the points they use, with Boundary listing them all.
+struct BoundaryShell
+{
+  std::vector<float> Points;
+  std::vector<int> Triangles;
+  std::vector<int> Boundary;
+};
+void ExtractBoundaryShell(const GPUMesh& mesh, BoundaryShell& shell);
 }
 
 #endif

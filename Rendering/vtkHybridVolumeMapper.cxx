@@ -1,6 +1,7 @@
 #include "vtkHybridVolumeMapper.h"
 
 #include "hvGPUBrick.h"
+#include "hvBrickResample.h" // ResampleResolution: the structured bricks' texture sizes
 #include "hvGPUMesh.h"
 #include "hvOpenGL.h"
 #include "hvRayMesh.h"
@@ -90,6 +91,32 @@ vtkIdType UnstructuredBrickBytes(const hv::GPUMesh& m)
     BufferBytes(m.CellPoints, 4) + BufferBytes(m.CellPointIds, 1) + BufferBytes(m.CellEdges, 1) +
     static_cast<vtkIdType>(std::max<std::size_t>(2 * np, 2) * sizeof(float)) +
     static_cast<vtkIdType>(std::max<std::size_t>(4 * nc, 4) * sizeof(float));
+}
+
+// Bytes a structured brick holds: its boundary shell (hvGPUMesh.h BoundaryShell) and
+// its RGBA16 3D texture at the resampler's resolution for the brick's box.
+vtkIdType StructuredBrickBytes(const hv::GPUBrick& b, double resolutionScale)
+{
+  hv::BoundaryShell shell;
+  hv::ExtractBoundaryShell(b.Mesh, shell);
+  double box[6];
+  vtkDataArray* bb = b.Grid->GetFieldData()->GetArray("hvBrickBounds");
+  if (bb && bb->GetNumberOfValues() == 6)
+  {
+    for (int k = 0; k < 6; ++k)
+    {
+      box[k] = bb->GetComponent(k / bb->GetNumberOfComponents(), k % bb->GetNumberOfComponents());
+    }
+  }
+  else
+  {
+    b.Grid->GetBounds(box);
+  }
+  const double ext[3] = { box[1] - box[0], box[3] - box[2], box[5] - box[4] };
+  int dims[3];
+  hv::ResampleResolution(b.Grid->GetNumberOfCells(), ext, resolutionScale, dims);
+  return BufferBytes(shell.Points, 4) + BufferBytes(shell.Triangles, 4) +
+    BufferBytes(shell.Boundary, 1) + static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2] * 8;
 }
 }
 
@@ -508,7 +535,7 @@ bool vtkHybridVolumeMapper::PrepareBricks(vtkUnstructuredGrid* input, bool inter
 }
 
 bool vtkHybridVolumeMapper::ClassifyBricks(
-  vtkDataArray* scalars, vtkDataArray* pointDOI, bool classify, int scheme)
+  vtkDataArray* scalars, vtkDataArray* pointDOI, bool classify, int scheme, vtkIdType budget)
 {
   vtkInternals& in = *this->Internals;
   const int nb = static_cast<int>(in.Bricks.size());
@@ -545,7 +572,7 @@ bool vtkHybridVolumeMapper::ClassifyBricks(
     in.Classifier->SetInputData(parts);
     in.Classifier->SetScalarArrayName("hvScalar");
     in.Classifier->SetDOIArrayName("hvDOI");
-    in.Classifier->SetByteBudget(this->TextureBudget);
+    in.Classifier->SetByteBudget(budget);
     in.Classifier->Update();
     in.Resampler->SetInputConnection(in.Classifier->GetOutputPort());
     in.Resampler->SetMode(vtkHybridVolumeBrickResampler::EXACT);
@@ -561,30 +588,43 @@ bool vtkHybridVolumeMapper::ClassifyBricks(
     {
       in.Bricks[p]->Class = in.Classifier->GetBrickClass(p);
     }
-    // The classifier sizes the texture sets from topology counts, which may differ
-    // from the buffers this mapper uploads (on the demo mesh it estimates about half
-    // of them): the budget is applied again with the exact bytes of every brick's
-    // walk buffers, in the classifier's order (decreasing importance), so that the
-    // unstructured bricks never hold more than TextureBudget.
+    // The budget covers every texture the bricks hold. Each non-empty brick holds at
+    // least its structured form (boundary shell and 3D texture); the most important
+    // bricks, in the classifier's order, are then promoted to cell-by-cell while the
+    // difference fits. (The classifier's own choice sizes texture sets from topology
+    // counts, about half of what this mapper uploads, and leaves the structured
+    // bricks out: it decides which bricks are empty, this loop the rest.)
     std::vector<int> byImportance;
+    std::vector<vtkIdType> structuredBytes(nb, 0);
+    vtkIdType used = 0;
     for (int p = 0; p < nb; ++p)
     {
       if (in.Bricks[p]->Class != 0)
       {
         byImportance.push_back(p);
+        structuredBytes[p] = StructuredBrickBytes(*in.Bricks[p], this->ResampleResolutionScale);
+        used += structuredBytes[p];
       }
     }
     std::stable_sort(byImportance.begin(), byImportance.end(),
       [&](int x, int y)
       { return in.Classifier->GetBrickImportance(x) > in.Classifier->GetBrickImportance(y); });
-    vtkIdType used = 0;
+    this->TextureBudgetExceeded = used > budget && budget > 0;
+    if (this->TextureBudgetExceeded)
+    {
+      vtkWarningMacro("the texture budget (" << budget / 1048576.0
+                                             << " MiB) is below what the structured bricks need ("
+                                             << used / 1048576.0
+                                             << " MiB): every brick is structured; lower "
+                                                "ResampleResolutionScale to fit it");
+    }
     for (int p : byImportance)
     {
       Brick& b = *in.Bricks[p];
-      const vtkIdType bytes = UnstructuredBrickBytes(b.Mesh);
-      const bool fits = bytes <= this->TextureBudget - used;
+      const vtkIdType extra = UnstructuredBrickBytes(b.Mesh) - structuredBytes[p];
+      const bool fits = used <= budget && extra <= budget - used;
       b.Class = fits ? 1 : 2;
-      used += fits ? bytes : 0;
+      used += fits ? extra : 0;
     }
   }
   this->NumberOfEmptyBricks = this->NumberOfUnstructuredBricks = this->NumberOfStructuredBricks = 0;
@@ -621,37 +661,63 @@ bool vtkHybridVolumeMapper::ClassifyBricks(
     image->GetDimensions(dims);
     image->GetOrigin(origin);
     image->GetSpacing(spacing);
+    // RGBA16 (unsigned normalized): scalar over the brick's finite range, DOI clamped
+    // to [0,1] as the optical model clamps it, each premultiplied by the validity
+    // mask, which filters alongside: half of float RGBA, and the scalar to 1/65535 of
+    // the brick's range.
     const vtkIdType n = image->GetNumberOfPoints();
-    std::vector<float> voxels(4 * static_cast<std::size_t>(n), 0.0f);
+    double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
+    auto valid = [&](vtkIdType i, double v)
+    { return !(m && !(m->GetComponent(i, 0) > 0.5)) && !std::isnan(v) && !std::isinf(v); };
     for (vtkIdType i = 0; i < n; ++i)
     {
       const double v = s->GetComponent(i, 0);
-      if ((m && !(m->GetComponent(i, 0) > 0.5)) || std::isnan(v) || std::isinf(v))
+      if (valid(i, v))
+      {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+    }
+    if (!(hi >= lo))
+    {
+      lo = hi = 0.0;
+    }
+    const double span = hi > lo ? hi - lo : 1.0;
+    std::vector<unsigned short> voxels(4 * static_cast<std::size_t>(n), 0);
+    auto unorm = [](double x)
+    { return static_cast<unsigned short>(std::lround(std::min(1.0, std::max(0.0, x)) * 65535.0)); };
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const double v = s->GetComponent(i, 0);
+      if (!valid(i, v))
       {
         continue; // outside the mesh: no value, weight 0
       }
-      voxels[4 * i] = static_cast<float>(v);
-      voxels[4 * i + 1] = d ? static_cast<float>(d->GetComponent(i, 0)) : 1.0f;
-      voxels[4 * i + 2] = 1.0f;
+      const double doi = d ? d->GetComponent(i, 0) : 1.0;
+      voxels[4 * i] = unorm((v - lo) / span);
+      voxels[4 * i + 1] = unorm(std::isnan(doi) ? 0.0 : doi);
+      voxels[4 * i + 2] = 65535;
     }
     auto t = vtkSmartPointer<vtkTextureObject>::New();
     t->SetContext(in.Window);
-    t->SetInternalFormat(GL_RGBA32F);
+    t->SetInternalFormat(GL_RGBA16);
     t->SetFormat(GL_RGBA);
-    t->SetDataType(GL_FLOAT);
+    t->SetDataType(GL_UNSIGNED_SHORT);
     t->SetWrapS(vtkTextureObject::ClampToEdge);
     t->SetWrapT(vtkTextureObject::ClampToEdge);
     t->SetWrapR(vtkTextureObject::ClampToEdge);
     t->SetMinificationFilter(vtkTextureObject::Linear);
     t->SetMagnificationFilter(vtkTextureObject::Linear);
     if (!t->Create3DFromRaw(static_cast<unsigned int>(dims[0]), static_cast<unsigned int>(dims[1]),
-          static_cast<unsigned int>(dims[2]), 4, VTK_FLOAT, voxels.data()))
+          static_cast<unsigned int>(dims[2]), 4, VTK_UNSIGNED_SHORT, voxels.data()))
     {
       vtkErrorMacro("cannot upload the 3D texture of brick " << p);
       return false;
     }
+    b.VolumeRange[0] = static_cast<float>(lo);
+    b.VolumeRange[1] = static_cast<float>(span);
     b.Volume = t;
-    b.VolumeBytes = voxels.size() * sizeof(float);
+    b.VolumeBytes = voxels.size() * sizeof(unsigned short);
     for (int k = 0; k < 3; ++k)
     {
       b.VolumeOrigin[k] = static_cast<float>(origin[k] - b.Mesh.Origin[k]);
@@ -838,9 +904,12 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       << meshTime << ':'
       << input->GetMTime();
   // Classification needs point fields and bricks.
+  // PRESENTATION and REFERENCE resample nothing: every non-empty brick cell by cell.
   const bool classify = in.Parts && in.Bricks.size() > 1 && !scalarsOnCells && !doiOnCells;
+  const vtkIdType budget =
+    (preset == PRESENTATION || preset == REFERENCE) ? VTK_ID_MAX : this->TextureBudget;
   std::ostringstream classKey;
-  classKey << key.str() << ':' << classify << ':' << this->TextureBudget << ':'
+  classKey << key.str() << ':' << classify << ':' << budget << ':'
            << this->ResampleResolutionScale << ':' << (scheme == ISOPARAMETRIC);
   const bool reclassify = classKey.str() != in.ClassKey;
   auto fieldKey = [&](const Brick& b) { return key.str() + (b.Class == 1 ? ":u" : ":s"); };
@@ -875,7 +944,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       }
     }
   }
-  if (reclassify && !this->ClassifyBricks(scalars, pointDOI, classify, scheme))
+  if (reclassify && !this->ClassifyBricks(scalars, pointDOI, classify, scheme, budget))
   {
     return;
   }
@@ -883,19 +952,35 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   for (auto& brick : in.Bricks)
   {
     Brick& b = *brick;
-    if (!b.Uploaded)
+    // Geometry: unstructured bricks walk through every face triangle; structured and
+    // empty bricks only peel through their boundary, so they hold just the boundary
+    // triangles and their points (a 64K-cell brick: ~10x fewer triangles).
+    const int geometry = b.Class == 1 ? 1 : 2;
+    if (b.Uploaded != geometry)
     {
-      // Boundary geometry: every class peels through it.
-      bool ok = b.Points.Upload(window, b.Mesh.Points, 4, VTK_FLOAT, GL_RGBA32F);
-      ok = ok && b.Triangles.Upload(window, b.Mesh.Triangles, 4, VTK_INT, GL_RGBA32I);
-      ok = ok && b.TriangleCells.Upload(window, b.Mesh.TriangleCells, 2, VTK_INT, GL_RG32I);
-      ok = ok && b.Boundary.Upload(window, b.Mesh.Boundary, 1, VTK_INT, GL_R32I);
+      bool ok = true;
+      if (geometry == 1)
+      {
+        ok = b.Points.Upload(window, b.Mesh.Points, 4, VTK_FLOAT, GL_RGBA32F);
+        ok = ok && b.Triangles.Upload(window, b.Mesh.Triangles, 4, VTK_INT, GL_RGBA32I);
+        ok = ok && b.TriangleCells.Upload(window, b.Mesh.TriangleCells, 2, VTK_INT, GL_RG32I);
+        ok = ok && b.Boundary.Upload(window, b.Mesh.Boundary, 1, VTK_INT, GL_R32I);
+      }
+      else
+      {
+        hv::BoundaryShell shell;
+        hv::ExtractBoundaryShell(b.Mesh, shell);
+        ok = b.Points.Upload(window, shell.Points, 4, VTK_FLOAT, GL_RGBA32F);
+        ok = ok && b.Triangles.Upload(window, shell.Triangles, 4, VTK_INT, GL_RGBA32I);
+        ok = ok && b.Boundary.Upload(window, shell.Boundary, 1, VTK_INT, GL_R32I);
+        b.TriangleCells.Release(window);
+      }
       if (!ok)
       {
         vtkErrorMacro("cannot upload the mesh to texture buffers");
         return;
       }
-      b.Uploaded = true;
+      b.Uploaded = geometry;
     }
     if (b.Class == 1 && !b.UploadedCells)
     {
@@ -1406,6 +1491,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         walk->SetUniform3f("in_volumeOrigin", br.VolumeOrigin);
         walk->SetUniform3f("in_volumeSpacing", br.VolumeSpacing);
         walk->SetUniform3f("in_volumeDims", br.VolumeDims);
+        walk->SetUniform2f("in_volumeRange", br.VolumeRange);
       }
       walk->SetUniformi("in_colorMapSize", static_cast<int>(nodes.size() / 4));
       walk->SetUniformf("in_ll", static_cast<float>(ll * in.MaxCellDiameter));

@@ -302,6 +302,12 @@ public:
   vtkGetMacro(StructuredTextureBytes, vtkIdType);
   /** The first OpenGL error (glGetError) seen at the end of the last Render, 0 if none. */
   vtkGetMacro(LastOpenGLError, unsigned int);
+  /**
+   * Whether the last classification found the texture budget below what the
+   * structured bricks alone need (then every non-empty brick is structured and the
+   * textures exceed the budget; a warning says by how much).
+   */
+  vtkGetMacro(TextureBudgetExceeded, bool);
   ///@}
 
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
@@ -350,8 +356,9 @@ protected:
   int NumberOfMeshBuilds = 0;
   int LastNumberOfBricks = 0;
   int LastNumberOfRenderedBricks = 0;
-  vtkIdType MaxCellsPerBrick = 0;
-  vtkIdType TextureBudget = vtkIdType(512) << 20;
+  vtkIdType MaxCellsPerBrick = 65536;
+  vtkIdType TextureBudget = vtkIdType(128) << 20;
+  bool TextureBudgetExceeded = false;
   unsigned long DOIGeneration = 0; // bumped whenever ApplyScene sets new DOI brushes
   double ResampleResolutionScale = 1.0;
   int NumberOfEmptyBricks = 0;
@@ -372,7 +379,8 @@ private:
    * Classifies the bricks (or makes them all unstructured when !classify) and
    * uploads the 3D textures of the structured ones; false on error.
    */
-  bool ClassifyBricks(vtkDataArray* scalars, vtkDataArray* pointDOI, bool classify, int scheme);
+  bool ClassifyBricks(
+    vtkDataArray* scalars, vtkDataArray* pointDOI, bool classify, int scheme, vtkIdType budget);
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

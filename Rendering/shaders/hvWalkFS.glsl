@@ -885,7 +885,8 @@ void main()
 // the brick box; empty bricks draw only the boundary samples.
 uniform isampler2D in_exitTri; // this peel's exit triangle, -1 none
 #if HV_STRUCTURED == 1
-uniform sampler3D in_volume;   // (scalar m, doi m, m, 0): m the validity mask
+uniform sampler3D in_volume;   // unorm (scalar m, doi m, m, 0): m the validity mask
+uniform vec2 in_volumeRange;   // scalar = x + y * normalized scalar
 uniform vec3 in_volumeOrigin;  // brick-local centre of voxel (0,0,0)
 uniform vec3 in_volumeSpacing;
 uniform vec3 in_volumeDims;
@@ -901,7 +902,8 @@ vec2 VolumeValue(vec3 x)
   {
     return vec2(intBitsToFloat(0x7fc00000));
   }
-  return v.xy / v.z;
+  vec2 u = v.xy / v.z;
+  return vec2(in_volumeRange.x + in_volumeRange.y * u.x, u.y);
 }
 #endif
 

@@ -221,6 +221,36 @@ int main(int argc, char* argv[])
         names[p], first, frame, error, mapper->GetLastNumberOfBricks(), mapper->GetLastNumberOfPeels(),
         mapper->GetTextureBytes() / 1048576.0, LastCPUSeconds);
     }
+    // HV_BENCH_BUDGETS=MiB,MiB,...: the still preset again, bricked (64K cells per
+    // brick unless HV_BENCH_CELLS_PER_BRICK says otherwise) and classified under each
+    // texture budget (the rest of the bricks structured).
+    if (const char* budgets = std::getenv("HV_BENCH_BUDGETS"))
+    {
+      if (!std::getenv("HV_BENCH_CELLS_PER_BRICK"))
+      {
+        mapper->SetMaxCellsPerBrick(65536);
+      }
+      mapper->SetQualityPreset(vtkHybridVolumeMapper::STILL);
+      std::stringstream list(budgets);
+      std::string item;
+      while (std::getline(list, item, ','))
+      {
+        const double mib = std::atof(item.c_str());
+        mapper->SetTextureBudget(static_cast<vtkIdType>(mib * 1048576.0));
+        t0 = Now();
+        window->Render();
+        const double first = Now() - t0;
+        const double error = RMSE(Grab(window), expected);
+        const double frame = TimeFrames(window, renderer, frames);
+        char name[64];
+        std::snprintf(name, sizeof(name), "hybrid mapper, still, %g MiB", mib);
+        std::printf("%-34s %10.3f %10.3f %12.5f   (%d bricks: %d unstructured, %d structured; "
+                    "%.1f MB textures, cpu %.3f s)\n",
+          name, first, frame, error, mapper->GetLastNumberOfBricks(),
+          mapper->GetNumberOfUnstructuredBricks(), mapper->GetNumberOfStructuredBricks(),
+          mapper->GetTextureBytes() / 1048576.0, LastCPUSeconds);
+      }
+    }
     renderer->RemoveVolume(volume);
     mapper->ReleaseGraphicsResources(window);
   }

@@ -793,9 +793,10 @@ void TestStructured()
     hvtest::Check(covered > 100 && coveredRMSE <= StructuredBound && volume > 0.05 * covered,
       "structured: covered pixels within the bound of the unstructured image");
 
-    // A budget of half the unstructured bytes: a mix of both classes, the unstructured
-    // bytes within the budget.
-    const long long budget = unstructured.UnstructuredBytes / 2;
+    // A budget halfway between all structured and all unstructured: a mix of both
+    // classes, every brick texture within the budget.
+    const long long budget = structured.StructuredBytes +
+      (unstructured.UnstructuredBytes - structured.StructuredBytes) / 2;
     Configure = [budget](vtkHybridVolumeMapper* m) { m->SetTextureBudget(budget); };
     Images mixed;
     if (RenderBoth(reader->GetOutput(), "Temperature", tf, Camera(eye, focal, up),
@@ -806,8 +807,8 @@ void TestStructured()
         mixed.StructuredBytes);
       hvtest::Check(mixed.Unstructured > 0 && mixed.Structured > 0,
         "structured: half the budget mixes both classes");
-      hvtest::Check(mixed.UnstructuredBytes <= budget,
-        "structured: unstructured bricks within the budget");
+      hvtest::Check(mixed.UnstructuredBytes + mixed.StructuredBytes <= budget,
+        "structured: the bricks' textures within the budget");
       Compare("structured: mixed classes vs the reference", mixed, StructuredBound,
         2.0 * StructuredBound);
     }

@@ -247,10 +247,11 @@ def build_parser():
     r.add_argument("--backend", choices=["opengl", "reference"], default="reference")
     r.add_argument("--time", type=float, help="time value (nearest step at or before it)")
     r.add_argument("--frames", type=int, default=3, help="OpenGL backend: frames rendered (median of all but the first)")
-    r.add_argument("--bricks", type=int, default=0, metavar="CELLS",
-                   help="OpenGL backend: kD bricks of at most CELLS cells (0: one brick)")
+    r.add_argument("--bricks", type=int, metavar="CELLS",
+                   help="OpenGL backend: kD bricks of at most CELLS cells (default 65536; 0: one brick)")
     r.add_argument("--budget", type=float, metavar="MIB",
-                   help="OpenGL backend: texture budget in MiB; bricks beyond it are resampled")
+                   help="OpenGL backend: texture budget in MiB for all brick textures (default 128); "
+                        "the least important bricks are resampled to 3D textures, the rest raycast cell by cell")
     r.add_argument("-o", "--output", required=True, help="PNG file")
     r.add_argument("--exr", help="OpenEXR file (float RGBA, premultiplied)")
     r.add_argument("--stats", help="stats JSON file")

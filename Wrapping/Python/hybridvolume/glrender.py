@@ -12,7 +12,7 @@ QUALITY_PRESETS = {"interactive": 0, "still": 1, "presentation": 2, "reference":
 class GLRenderer:
     """An off-screen window with one vtkVolume drawn by vtkHybridVolumeMapper."""
 
-    def __init__(self, grid, array, scene, quality="still", scheme="mvc", cells_per_brick=0,
+    def __init__(self, grid, array, scene, quality="still", scheme="mvc", cells_per_brick=None,
                  budget_bytes=None):
         from vtkmodules.vtkRenderingCore import vtkRenderer, vtkVolume, vtkVolumeProperty
         import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
@@ -40,7 +40,8 @@ class GLRenderer:
         self.mapper.SetQualityPreset(QUALITY_PRESETS[quality])
         self.mapper.SetAutoInteractive(False)
         self.mapper.SetCaptureImage(True)
-        self.mapper.SetMaxCellsPerBrick(int(cells_per_brick))
+        if cells_per_brick is not None:
+            self.mapper.SetMaxCellsPerBrick(int(cells_per_brick))
         if budget_bytes is not None:
             self.mapper.SetTextureBudget(int(budget_bytes))
         self.property = vtkVolumeProperty()
