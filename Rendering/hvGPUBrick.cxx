@@ -2,25 +2,20 @@
 #include "hvVTKMesh.h"
 
 #include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
+#include <unordered_map>
 
 namespace hv
 {
-bool BuildBrickMesh(
-  GPUBrick& b, vtkUnstructuredGrid* input, bool interior, std::string& error, std::string& warning)
+std::string MeshWarning(const MeshReport& report)
 {
-  MeshArrays arrays;
-  ToMeshArrays(b.Grid, arrays);
-  RayMesh rayMesh;
-  MeshReport report;
-  if (!rayMesh.Build(arrays, report, error))
-  {
-    error = "cannot prepare the mesh: " + error;
-    return false;
-  }
   std::ostringstream w;
   if (report.SkippedCells > 0)
   {
@@ -31,7 +26,20 @@ bool BuildBrickMesh(
     w << report.NonManifoldTriangles
       << " face triangles are shared by more than two cells; treated as boundary.";
   }
-  warning = w.str();
+  return w.str();
+}
+
+bool BuildBrickMesh(
+  GPUBrick& b, vtkUnstructuredGrid* input, bool interior, std::string& error, MeshReport& report)
+{
+  MeshArrays arrays;
+  ToMeshArrays(b.Grid, arrays);
+  RayMesh rayMesh;
+  if (!rayMesh.Build(arrays, report, error))
+  {
+    error = "cannot prepare the mesh: " + error;
+    return false;
+  }
   double bounds[6];
   b.Grid->GetBounds(bounds);
   glm::dvec3 origin(
@@ -66,6 +74,158 @@ bool BuildBrickMesh(
       tr[3] = -2;
     }
   }
+  AddCaps(b);
   return true;
+}
+
+void AddCaps(GPUBrick& b)
+{
+  // Rays enter the brick where it meets the mesh: through mesh boundary triangles
+  // inside the box, and through the caps, the polygons where straddling cells meet
+  // the box faces (vtkHybridVolumeBrickPartition's hvCap* arrays). Entering only at
+  // the boundary of the brick's cells (outside the box, a jagged surface) costs a
+  // depth peel for every time a ray leaves and re-enters the straddling cells.
+  GPUMesh& m = b.Mesh;
+  vtkFieldData* fd = b.Grid->GetFieldData();
+  vtkDataArray* capCell = fd->GetArray("hvCapCell");
+  vtkDataArray* capOffsets = fd->GetArray("hvCapOffsets");
+  vtkDataArray* capPoints = fd->GetArray("hvCapPoints");
+  double box[6];
+  std::copy(b.Box, b.Box + 6, box);
+  const double scale = std::max({ std::fabs(m.Origin.x), std::fabs(m.Origin.y),
+    std::fabs(m.Origin.z), m.MaxCellDiameter, 1e-300 });
+  const double slack = 1e-6 * scale;
+  // Every boundary triangle of the brick's cells stays an entry (see hvEntryFS.glsl:
+  // those outside the box rank behind the caps and catch rays through cracks).
+  std::vector<int> boundary = m.Boundary;
+  // Faces on a box face between a cell inside and a cell beyond it (listed in the
+  // brick because it touches the face, with zero volume here): the inside cell's
+  // triangle is where rays enter and leave the brick (such cells have no caps).
+  const std::size_t originalTriangles = m.Triangles.size() / 4;
+  auto beyondPlane = [&](int cell, int axis, double plane, double sign)
+  {
+    // The largest distance of the cell's vertices beyond the plane (outward).
+    double d = -VTK_DOUBLE_MAX;
+    const int first = m.Cells[4 * static_cast<std::size_t>(cell)];
+    const int count = m.Cells[4 * static_cast<std::size_t>(cell) + 1];
+    for (int t = first; t < first + count; ++t)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const int p = m.Triangles[4 * static_cast<std::size_t>(t) + c];
+        d = std::max(d, sign * (m.Points[4 * static_cast<std::size_t>(p) + axis] + m.Origin[axis] - plane));
+      }
+    }
+    return d;
+  };
+  for (std::size_t t = 0; t < originalTriangles; ++t)
+  {
+    const int* tr = &m.Triangles[4 * t];
+    if (tr[3] < 0)
+    {
+      continue;
+    }
+    for (int face = 0; face < 6; ++face)
+    {
+      const int axis = face / 2;
+      const double plane = box[face], sign = face % 2 ? 1.0 : -1.0;
+      if (std::fabs(plane) >= VTK_DOUBLE_MAX)
+      {
+        continue; // unbounded: the grid's own bounds
+      }
+      bool onPlane = true;
+      for (int c = 0; c < 3 && onPlane; ++c)
+      {
+        onPlane =
+          std::fabs(m.Points[4 * static_cast<std::size_t>(tr[c]) + axis] + m.Origin[axis] - plane) <=
+          slack;
+      }
+      if (onPlane &&
+        beyondPlane(m.TriangleCells[2 * static_cast<std::size_t>(tr[3])], axis, plane, sign) > slack &&
+        beyondPlane(m.TriangleCells[2 * t], axis, plane, -sign) > slack)
+      {
+        boundary.push_back(static_cast<int>(t));
+        break;
+      }
+    }
+  }
+  m.Boundary.swap(boundary);
+  if (!capCell || !capOffsets || !capPoints || capOffsets->GetNumberOfTuples() < 1)
+  {
+    return;
+  }
+  std::vector<int> compact(static_cast<std::size_t>(b.Grid->GetNumberOfCells()), -1);
+  for (std::size_t c = 0; c < m.InputCells.size(); ++c)
+  {
+    compact[static_cast<std::size_t>(m.InputCells[c])] = static_cast<int>(c);
+  }
+  // Neighbouring caps share their edges, but the partition computes each cell's
+  // section on its own, so shared corners may differ in the last bits; rasterized
+  // as they are, the caps would leave cracks that rays slip through. Corners closer
+  // than weldDistance become one point (a hash grid of that spacing, 27 cells).
+  const double weldDistance = 1e-7 * scale;
+  std::unordered_map<long long, std::vector<int>> grid;
+  auto key = [&](const glm::dvec3& x, int dx, int dy, int dz)
+  {
+    const long long i = static_cast<long long>(std::floor(x.x / weldDistance)) + dx;
+    const long long j = static_cast<long long>(std::floor(x.y / weldDistance)) + dy;
+    const long long k = static_cast<long long>(std::floor(x.z / weldDistance)) + dz;
+    return (i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL);
+  };
+  std::vector<glm::dvec3> welded;
+  auto weld = [&](const glm::dvec3& x)
+  {
+    for (int d = 0; d < 27; ++d)
+    {
+      auto it = grid.find(key(x, d % 3 - 1, (d / 3) % 3 - 1, d / 9 - 1));
+      if (it == grid.end())
+      {
+        continue;
+      }
+      for (int id : it->second)
+      {
+        if (glm::length(welded[id - m.NumberOfPoints] - x) <= weldDistance)
+        {
+          return id;
+        }
+      }
+    }
+    const int id = static_cast<int>(m.Points.size() / 4);
+    welded.push_back(x);
+    grid[key(x, 0, 0, 0)].push_back(id);
+    for (int k = 0; k < 3; ++k)
+    {
+      m.Points.push_back(static_cast<float>(x[k] - m.Origin[k]));
+    }
+    m.Points.push_back(0.0f);
+    return id;
+  };
+  const vtkIdType polygons = capCell->GetNumberOfTuples();
+  for (vtkIdType q = 0; q < polygons && q + 1 < capOffsets->GetNumberOfTuples(); ++q)
+  {
+    const vtkIdType cell = static_cast<vtkIdType>(capCell->GetComponent(q, 0));
+    const vtkIdType p0 = static_cast<vtkIdType>(capOffsets->GetComponent(q, 0));
+    const vtkIdType p1 = static_cast<vtkIdType>(capOffsets->GetComponent(q + 1, 0));
+    if (cell < 0 || cell >= static_cast<vtkIdType>(compact.size()) || compact[cell] < 0 ||
+      p1 - p0 < 3 || p1 > capPoints->GetNumberOfTuples())
+    {
+      continue; // a skipped cell, or a degenerate polygon
+    }
+    std::vector<int> ids;
+    for (vtkIdType p = p0; p < p1; ++p)
+    {
+      ids.push_back(weld(glm::dvec3(
+        capPoints->GetComponent(p, 0), capPoints->GetComponent(p, 1), capPoints->GetComponent(p, 2))));
+    }
+    // A fan: the polygon is convex (a convex cell's section) and oriented along the
+    // box face's outward normal, as boundary triangles are.
+    for (std::size_t k = 1; k + 1 < ids.size(); ++k)
+    {
+      const int t = static_cast<int>(m.Triangles.size() / 4);
+      m.Triangles.insert(m.Triangles.end(), { ids[0], ids[k], ids[k + 1], -4 });
+      m.TriangleCells.insert(m.TriangleCells.end(), { compact[cell], 0 });
+      m.Boundary.push_back(t);
+    }
+  }
 }
 }

@@ -127,11 +127,21 @@ struct GPUBrick
  * GPU mesh about the centre of its cells' bounds. For a clipped brick, boundary
  * triangles whose cell has a neighbour across them in `input` become cut faces
  * (neighbour -2: rays enter straddling cells there, but they are no boundary of
- * the mesh). False with `error` set when the mesh cannot be prepared; `warning`
- * says what was skipped.
+ * the mesh). False with `error` set when the mesh cannot be prepared; `report`
+ * counts what was skipped.
  */
 bool BuildBrickMesh(GPUBrick& b, vtkUnstructuredGrid* input, bool interior, std::string& error,
-  std::string& warning);
+  MeshReport& report);
+/**
+ * A kD brick's entries (called by BuildBrickMesh): to its Boundary (the boundary
+ * triangles of its cells: mesh boundary and cut faces) it adds the caps of the
+ * partition (hvCap* field data; neighbour -4, corners welded, points appended after
+ * the grid's) and the faces on the box between a cell inside and one beyond it.
+ * The entry pass ranks the triangles inside the box first (hvEntryFS.glsl).
+ */
+void AddCaps(GPUBrick& b);
+/** The warning a report calls for (skipped cells, non-manifold triangles), or "". */
+std::string MeshWarning(const MeshReport& report);
 }
 
 #endif

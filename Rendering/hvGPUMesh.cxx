@@ -62,6 +62,7 @@ void GPUMesh::Build(const RayMesh& mesh, std::size_t numberOfPoints, const glm::
   this->Origin = origin;
   this->HasInterior = interior;
   this->Points.resize(4 * numberOfPoints);
+  this->NumberOfPoints = numberOfPoints;
   for (std::size_t p = 0; p < numberOfPoints; ++p)
   {
     const glm::dvec3 x = mesh.Point(static_cast<long long>(p)) - origin;

@@ -22,8 +22,11 @@ namespace hv
 struct GPUMesh
 {
   glm::dvec3 Origin{ 0.0 };        // brick origin (world, double)
-  std::vector<float> Points;        // 4 per point: brick-local xyz, 0
-  std::vector<int> Triangles;       // 4 per triangle: point ids p0 p1 p2, neighbour triangle (-1)
+  std::vector<float> Points;        // 4 per point: brick-local xyz, 0 (then cap points)
+  std::size_t NumberOfPoints = 0;   // the grid's points (values exist for these)
+  // 4 per triangle: point ids p0 p1 p2, neighbour triangle (-1 mesh boundary, -2 cut
+  // by the brick, -4 a cap on the brick's box: see AddCaps in hvGPUBrick.h)
+  std::vector<int> Triangles;
   std::vector<int> TriangleCells;   // 2 per triangle: cell, local corners (3 x 8 bits)
   // 4 per cell: first triangle, count, interior record (-1: none), type | npts << 8 | degenerate << 16
   std::vector<int> Cells;

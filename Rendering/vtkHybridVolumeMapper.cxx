@@ -34,6 +34,7 @@
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkSMPTools.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
@@ -85,7 +86,7 @@ vtkIdType BufferBytes(const std::vector<T>& v, std::size_t components)
 }
 vtkIdType UnstructuredBrickBytes(const hv::GPUMesh& m)
 {
-  const std::size_t np = m.Points.size() / 4, nc = m.CellSizes.size();
+  const std::size_t np = m.NumberOfPoints, nc = m.CellSizes.size();
   return BufferBytes(m.Points, 4) + BufferBytes(m.Triangles, 4) + BufferBytes(m.TriangleCells, 2) +
     BufferBytes(m.Boundary, 1) + BufferBytes(m.Cells, 4) + BufferBytes(m.Interior, 4) +
     BufferBytes(m.CellPoints, 4) + BufferBytes(m.CellPointIds, 1) + BufferBytes(m.CellEdges, 1) +
@@ -470,7 +471,7 @@ bool vtkHybridVolumeMapper::PrepareBricks(vtkUnstructuredGrid* input, bool inter
   {
     in.Partition->SetInputData(input);
     in.Partition->SetMaxCellsPerBrick(this->MaxCellsPerBrick);
-    in.Partition->SetComputeCaps(false); // rays are clipped to the box instead (see the shader)
+    in.Partition->SetComputeCaps(true); // the brick entries (hvGPUBrick.h AddCaps)
     in.Partition->Update();
     in.Parts = in.Partition->GetOutput();
     for (unsigned int p = 0; p < in.Parts->GetNumberOfPartitions(); ++p)
@@ -512,24 +513,40 @@ bool vtkHybridVolumeMapper::PrepareBricks(vtkUnstructuredGrid* input, bool inter
     in.Bricks.push_back(std::move(brick));
   }
 
-  for (auto& brick : in.Bricks)
+  // The bricks' GPU meshes are independent: built in parallel (vtkSMPTools; the
+  // input is only read, its links were built above). Messages are reported after.
+  const vtkIdType nb = static_cast<vtkIdType>(in.Bricks.size());
+  std::vector<std::string> errors(nb);
+  std::vector<hv::MeshReport> reports(nb);
+  vtkSMPTools::For(0, nb, 1,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType p = begin; p < end; ++p)
+      {
+        Brick& b = *in.Bricks[p];
+        if (b.Grid->GetNumberOfCells() > 0 &&
+          !hv::BuildBrickMesh(b, input, interior, errors[p], reports[p]) && errors[p].empty())
+        {
+          errors[p] = "cannot prepare brick " + std::to_string(p);
+        }
+      }
+    });
+  hv::MeshReport total;
+  for (vtkIdType p = 0; p < nb; ++p)
   {
-    Brick& b = *brick;
-    if (b.Grid->GetNumberOfCells() == 0)
+    if (!errors[p].empty())
     {
-      continue;
-    }
-    std::string error, warning;
-    if (!hv::BuildBrickMesh(b, input, interior, error, warning))
-    {
-      vtkErrorMacro(<< error);
+      vtkErrorMacro(<< errors[p]);
       return false;
     }
-    if (!warning.empty())
-    {
-      vtkWarningMacro(<< warning);
-    }
-    in.MaxCellDiameter = std::max(in.MaxCellDiameter, b.Mesh.MaxCellDiameter);
+    total.SkippedCells += reports[p].SkippedCells;
+    total.NonManifoldTriangles += reports[p].NonManifoldTriangles;
+    in.MaxCellDiameter = std::max(in.MaxCellDiameter, in.Bricks[p]->Mesh.MaxCellDiameter);
+  }
+  const std::string warning = hv::MeshWarning(total);
+  if (!warning.empty())
+  {
+    vtkWarningMacro(<< warning);
   }
   return true;
 }
@@ -1010,7 +1027,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       continue;
     }
-    const vtkIdType np = static_cast<vtkIdType>(b.Mesh.Points.size() / 4);
+    const vtkIdType np = static_cast<vtkIdType>(b.Mesh.NumberOfPoints);
     const int nc = static_cast<int>(b.Mesh.CellSizes.size());
     std::vector<float> pointValues(2 * static_cast<std::size_t>(np), 0.0f);
     std::vector<float> cellValues(4 * static_cast<std::size_t>(nc), 0.0f);
@@ -1140,7 +1157,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // Per brick: eye, clip box and clip matrix relative to the brick's own origin.
   struct BrickView
   {
-    float Eye[3], BoxMin[3], BoxMax[3], MCDC[16];
+    float Eye[3], BoxMin[3], BoxMax[3], MCDC[16], BoxSlack;
   };
   auto brickView = [&](const Brick& b)
   {
@@ -1154,6 +1171,8 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       v.BoxMin[k] = b.Clip ? static_cast<float>(b.Box[2 * k] - o[k]) : -3.0e38f;
       v.BoxMax[k] = b.Clip ? static_cast<float>(b.Box[2 * k + 1] - o[k]) : 3.0e38f;
     }
+    // Caps lie on the box (in float, brick-local): entries that far outside count.
+    v.BoxSlack = static_cast<float>(1e-5 * std::max(b.Grid->GetLength(), 1e-30));
     vtkNew<vtkMatrix4x4> mcdc;
     vtkMatrix4x4::Multiply4x4(wcdc, translate, mcdc);
     for (int r = 0; r < 4; ++r)
@@ -1351,6 +1370,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     program->SetUniform3f("in_eye", view.Eye);
     program->SetUniform3f("in_boxMin", view.BoxMin);
     program->SetUniform3f("in_boxMax", view.BoxMax);
+    program->SetUniformf("in_boxSlack", view.BoxSlack);
     program->SetUniform3f("in_forward", fwdF);
     program->SetUniform3f("in_right", rightF);
     program->SetUniform3f("in_up", upF);

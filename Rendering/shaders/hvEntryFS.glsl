@@ -14,6 +14,9 @@ uniform vec3 in_right;
 uniform vec3 in_up;
 uniform vec2 in_tan;        // tan of the half view angles (x, y)
 uniform vec2 in_size;       // viewport size in pixels
+uniform vec3 in_boxMin;     // brick box (brick-local; +-3e38 unbounded)
+uniform vec3 in_boxMax;
+uniform float in_boxSlack;  // how far outside the box an entry still counts (caps lie on it)
 
 layout(location = 0) out int fragOutput0;
 
@@ -32,6 +35,14 @@ void main()
     discard; // the ray leaves (or grazes) here: not an entry
   }
   float tEntry = dot(n, a - in_eye) / nd;
+  // Entries inside the brick's box (within slack: caps lie on it) come first; the
+  // other ones (mesh boundary and cut faces of straddling cells, outside the box)
+  // rank behind all of them, in the far half of the depth range: they only serve a
+  // ray that slips through a crack between two caps (caps of neighbouring cells on
+  // two box faces share no corners), and the walk from there is clipped to the box.
+  vec3 x = in_eye + tEntry * dir;
+  bool outside =
+    any(lessThan(x, in_boxMin - in_boxSlack)) || any(greaterThan(x, in_boxMax + in_boxSlack));
   ivec2 previous = texelFetch(in_exit, ivec2(gl_FragCoord.xy), 0).xy;
   float tExit = intBitsToFloat(previous.x);
   // At equal depth (two touching meshes) leave one mesh, then enter the next one.
@@ -40,4 +51,5 @@ void main()
     discard;
   }
   fragOutput0 = ip_triangle;
+  gl_FragDepth = outside ? 0.5 + 0.5 * gl_FragCoord.z : 0.5 * gl_FragCoord.z;
 }

@@ -161,6 +161,17 @@ void BoundarySample(vec3 n)
 }
 
 //----------------------------------------------------------------------------
+// The exit a peel reports: the next peel enters behind it (up to the entry pass's
+// tolerance, 1e-5 relative, for touching meshes). A peel that got less far than
+// twice that tolerance (entering and leaving triangles at about one depth, e.g. a
+// cell of zero volume on a brick face) reports that much, so that peels cannot
+// alternate between nearly coincident triangles.
+float PeelExit(float tEntry, float tExit)
+{
+  return max(tExit, tEntry + 2e-5 * abs(tEntry));
+}
+
+//----------------------------------------------------------------------------
 // Watertight ray / triangle test (hvRayMesh.cxx, in float). The permutation and
 // shear of Woop, Benthin and Wald are folded into one matrix per ray, so each
 // corner costs one matrix product and no dynamically indexed vector components.
@@ -722,6 +733,52 @@ int FindExit(int tri, int cell, ivec4 header, float tIn, out float tOut, out vec
   return exitTri;
 }
 
+// The entry of the ray into `cell`, which it crosses at tCap (a cap of the brick):
+// the farthest face triangle with an inward normal along the ray at or before tCap;
+// if float cracks hide it, the farthest such plane. Returns the triangle, -1 if none.
+int FindEntry(int cell, ivec4 header, float tCap, out float tOut, out vec3 bOut)
+{
+  float tolerance = 1e-5 * texelFetch(in_cellValues, cell).z;
+  int entryTri = -1, farTri = -1;
+  float bestT = -1e30, farT = -1e30;
+  vec3 bestB = vec3(0.0), farB = vec3(0.0);
+  for (int t = header.x; t < header.x + header.y; ++t)
+  {
+    ivec4 ti = texelFetch(in_triangles, t);
+    float T, det;
+    vec3 B;
+    bool hit = IntersectRS(RaySpace(texelFetch(in_points, ti.x).xyz),
+      RaySpace(texelFetch(in_points, ti.y).xyz), RaySpace(texelFetch(in_points, ti.z).xyz), T, B,
+      det);
+    if (!(det > 0.0) || !(T <= tCap + tolerance))
+    {
+      continue; // only faces the ray enters through, before the cap
+    }
+    if (hit && T > bestT)
+    {
+      bestT = T;
+      bestB = B;
+      entryTri = t;
+    }
+    if (!hit && T > farT)
+    {
+      farTri = t;
+      farT = T;
+      farB = B;
+    }
+  }
+  if (entryTri < 0 && farTri >= 0)
+  {
+    entryTri = farTri;
+    bestT = farT;
+    bestB = clamp(farB, 0.0, 1.0);
+    bestB /= bestB.x + bestB.y + bestB.z;
+  }
+  tOut = min(bestT, tCap);
+  bOut = bestB;
+  return entryTri;
+}
+
 // Whether every ray of this SIMD group / warp still walking waits for a scheme
 // sample. Scheme samples (mean value, isoparametric) cost several times a cell
 // step; evaluated where they fall, they run masked in every step in which any
@@ -776,6 +833,23 @@ void main()
     vec3 lo = min(ta, tb), hi = max(ta, tb);
     g_tb0 = max(lo.x, max(lo.y, lo.z));
     g_tb1 = min(hi.x, min(hi.y, hi.z));
+  }
+  float tEntry = tIn;
+  if (t4.w == -4)
+  {
+    // A cap: the ray enters the box inside `cell`. The walk starts where the ray
+    // enters that cell, so that its knots (and values) are those the neighbouring
+    // brick integrated up to the box; Segment clips the part before the box.
+    float tCell;
+    vec3 bCell;
+    tri = FindEntry(cell, texelFetch(in_cells, cell), tIn, tCell, bCell);
+    if (tri < 0)
+    {
+      discard; // lost (float cracks at a grazing ray): nothing to draw
+    }
+    tIn = tCell;
+    bIn = bCell;
+    t4 = texelFetch(in_triangles, tri);
   }
   vec2 vIn = FaceValues(tri, cell, bIn);
   // Faces cut by the brick (neighbour -2: the cell beyond is in another brick) are
@@ -836,6 +910,11 @@ void main()
         exitT = tOut;
         ++steps;
         int neighbour = texelFetch(in_triangles, exitTri).w;
+        if (tOut >= g_tb1)
+        {
+          beyond = true; // past the box (which the ray never re-enters): done here
+          break;
+        }
         if (neighbour < 0)
         {
           if (neighbour == -1 && !Opaque() && InBox(tOut))
@@ -871,7 +950,7 @@ void main()
 #endif
   }
   fragOutput0 = g_acc;
-  fragOutput1 = ivec2(floatBitsToInt(Opaque() || beyond ? 3.0e38 : exitT), entry);
+  fragOutput1 = ivec2(floatBitsToInt(Opaque() || beyond ? 3.0e38 : PeelExit(tEntry, exitT)), entry);
 }
 #endif
 
@@ -978,6 +1057,6 @@ void main()
     BoundarySample(TriangleNormal(exitTri));
   }
   fragOutput0 = g_acc;
-  fragOutput1 = ivec2(floatBitsToInt(Opaque() || tOut >= g_tb1 ? 3.0e38 : tOut), entry);
+  fragOutput1 = ivec2(floatBitsToInt(Opaque() || tOut >= g_tb1 ? 3.0e38 : PeelExit(tIn, tOut)), entry);
 }
 #endif

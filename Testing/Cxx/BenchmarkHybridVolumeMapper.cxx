@@ -245,10 +245,10 @@ int main(int argc, char* argv[])
         char name[64];
         std::snprintf(name, sizeof(name), "hybrid mapper, still, %g MiB", mib);
         std::printf("%-34s %10.3f %10.3f %12.5f   (%d bricks: %d unstructured, %d structured; "
-                    "%.1f MB textures, cpu %.3f s)\n",
+                    "%d peels, %.1f MB textures, cpu %.3f s)\n",
           name, first, frame, error, mapper->GetLastNumberOfBricks(),
           mapper->GetNumberOfUnstructuredBricks(), mapper->GetNumberOfStructuredBricks(),
-          mapper->GetTextureBytes() / 1048576.0, LastCPUSeconds);
+          mapper->GetLastNumberOfPeels(), mapper->GetTextureBytes() / 1048576.0, LastCPUSeconds);
       }
     }
     renderer->RemoveVolume(volume);
