@@ -43,6 +43,18 @@ void main()
   vec3 x = in_eye + tEntry * dir;
   bool outside =
     any(lessThan(x, in_boxMin - in_boxSlack)) || any(greaterThan(x, in_boxMax + in_boxSlack));
+  if (outside)
+  {
+    // A fallback entry only helps a ray that reaches the box after it.
+    vec3 inv = 1.0 / dir;
+    vec3 ta = (in_boxMin - in_eye) * inv, tb = (in_boxMax - in_eye) * inv;
+    vec3 lo = min(ta, tb), hi = max(ta, tb);
+    float tb1 = min(hi.x, min(hi.y, hi.z));
+    if (!(tb1 > max(lo.x, max(lo.y, lo.z))) || tEntry > tb1)
+    {
+      discard;
+    }
+  }
   ivec2 previous = texelFetch(in_exit, ivec2(gl_FragCoord.xy), 0).xy;
   float tExit = intBitsToFloat(previous.x);
   // At equal depth (two touching meshes) leave one mesh, then enter the next one.

@@ -14,6 +14,9 @@ uniform vec3 in_right;
 uniform vec3 in_up;
 uniform vec2 in_tan;
 uniform vec2 in_size;
+uniform vec3 in_boxMin; // brick box (brick-local; +-3e38 unbounded)
+uniform vec3 in_boxMax;
+uniform float in_boxSlack;
 
 layout(location = 0) out int fragOutput0;
 
@@ -44,9 +47,16 @@ void main()
     discard; // the ray enters (or grazes) here: not an exit
   }
   float tEntry = PlaneT(entry, dir, ndEntry);
-  if (!(tExit > tEntry))
+  // Behind the entry by more than the peels' tolerance (hvWalkFS.glsl PeelExit): a
+  // leaving triangle at the entry's depth (the twin of an entry face) is no exit.
+  if (!(tExit > tEntry + 2e-5 * abs(tEntry)))
   {
     discard;
   }
+  // As in the entry pass, exits outside the box rank behind those inside it.
+  vec3 x = in_eye + tExit * dir;
+  bool outside =
+    any(lessThan(x, in_boxMin - in_boxSlack)) || any(greaterThan(x, in_boxMax + in_boxSlack));
   fragOutput0 = ip_triangle;
+  gl_FragDepth = outside ? 0.5 + 0.5 * gl_FragCoord.z : 0.5 * gl_FragCoord.z;
 }

@@ -255,8 +255,8 @@ int main(int argc, char* argv[])
     mapper->ReleaseGraphicsResources(window);
   }
 
-  // vtkProjectedTetrahedraMapper after tetrahedralization.
-  if (!quick)
+  // vtkProjectedTetrahedraMapper after tetrahedralization (HV_BENCH_NO_VTK=1: skipped).
+  if (!quick && !std::getenv("HV_BENCH_NO_VTK"))
   {
     t0 = Now();
     vtkNew<vtkDataSetTriangleFilter> tetra;

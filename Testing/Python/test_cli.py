@@ -144,4 +144,12 @@ if c1 == 0 and c2 == 0:
             "quality", "camera", "renderer", "version"}
     check(keys <= set(st) and "llvmpipe" in st["renderer"].lower() or "mesa" in st["renderer"].lower(),
           "stats file has the keys of scene-files.md and the GL renderer (%s)" % st.get("renderer"))
+# Without OpenGL 3.3 (Mesa told to offer 3.1) the OpenGL backend says so and exits 2:
+# vtkHybridVolumeMapper::IsSupported is false with its message.
+env = dict(os.environ, MESA_GL_VERSION_OVERRIDE="3.1", MESA_GLSL_VERSION_OVERRIDE="140")
+p = subprocess.run([sys.executable, "-m", "hybridvolume", "render", mesh, "--array", "Temperature", "--backend", "opengl",
+                    "--size", "32", "32", "--quiet", "-o", os.path.join(tmp, "gl31.png")], capture_output=True, text=True, env=env)
+lines = [l for l in p.stderr.splitlines() if l.strip()]
+check(p.returncode == 2 and len(lines) == 1 and "needs OpenGL 3.3" in lines[0] and "--backend reference" in lines[0],
+      "no OpenGL 3.3: one clear line, exit 2 (%d, %r)" % (p.returncode, lines))
 finish()
