@@ -97,7 +97,8 @@ void AddCaps(GPUBrick& b)
   const double slack = 1e-6 * scale;
   // Every boundary triangle of the brick's cells stays an entry (see hvEntryFS.glsl:
   // those outside the box rank behind the caps and catch rays through cracks).
-  std::vector<int> boundary = m.Boundary;
+  std::vector<int>& boundary = m.Entries;
+  boundary = m.Boundary;
   // Faces on a box face between a cell inside and a cell beyond it (listed in the
   // brick because it touches the face, with zero volume here): the inside cell's
   // triangle is where rays enter and leave the brick (such cells have no caps).
@@ -149,7 +150,6 @@ void AddCaps(GPUBrick& b)
       }
     }
   }
-  m.Boundary.swap(boundary);
   if (!capCell || !capOffsets || !capPoints || capOffsets->GetNumberOfTuples() < 1)
   {
     return;
@@ -224,7 +224,7 @@ void AddCaps(GPUBrick& b)
       const int t = static_cast<int>(m.Triangles.size() / 4);
       m.Triangles.insert(m.Triangles.end(), { ids[0], ids[k], ids[k + 1], -4 });
       m.TriangleCells.insert(m.TriangleCells.end(), { compact[cell], 0 });
-      m.Boundary.push_back(t);
+      boundary.push_back(t);
     }
   }
 }

@@ -41,7 +41,10 @@ struct GPUMesh
   // triangle the edges opposite its corners (10 bits each: index | reversed << 9).
   std::vector<int> CellEdges;
   std::vector<float> CellSizes;     // 1 per cell: world diameter
-  std::vector<int> Boundary;        // boundary triangle indices
+  std::vector<int> Boundary;        // boundary triangle indices (mesh boundary, brick cuts)
+  // Where the walk of a kD brick's rays begins: Boundary plus the caps and the faces
+  // on the box (hvGPUBrick.h AddCaps); empty without a box (then Boundary).
+  std::vector<int> Entries;
   std::vector<long long> InputCells; // input cell id per (compacted) cell
   int MaxCellPoints = 4;
   int MaxCellEdges = 6;

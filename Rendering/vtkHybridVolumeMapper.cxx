@@ -981,7 +981,10 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         ok = b.Points.Upload(window, b.Mesh.Points, 4, VTK_FLOAT, GL_RGBA32F);
         ok = ok && b.Triangles.Upload(window, b.Mesh.Triangles, 4, VTK_INT, GL_RGBA32I);
         ok = ok && b.TriangleCells.Upload(window, b.Mesh.TriangleCells, 2, VTK_INT, GL_RG32I);
-        ok = ok && b.Boundary.Upload(window, b.Mesh.Boundary, 1, VTK_INT, GL_R32I);
+        ok = ok && b.Boundary.Upload(window, b.Mesh.Entries.empty() ? b.Mesh.Boundary : b.Mesh.Entries,
+                     1, VTK_INT, GL_R32I);
+        b.NumberOfEntries = static_cast<int>(
+          (b.Mesh.Entries.empty() ? b.Mesh.Boundary : b.Mesh.Entries).size());
       }
       else
       {
@@ -990,6 +993,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         ok = b.Points.Upload(window, shell.Points, 4, VTK_FLOAT, GL_RGBA32F);
         ok = ok && b.Triangles.Upload(window, shell.Triangles, 4, VTK_INT, GL_RGBA32I);
         ok = ok && b.Boundary.Upload(window, shell.Boundary, 1, VTK_INT, GL_R32I);
+        b.NumberOfEntries = static_cast<int>(shell.Boundary.size());
         b.TriangleCells.Release(window);
       }
       if (!ok)
@@ -1297,7 +1301,8 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
           << "#define HV_MAX_POINTS " << maxCellPoints << "\n"
           << "#define HV_MAX_EDGES " << maxCellEdges << "\n";
   const std::string entryVS = PrepareSource(hvEntryVS);
-  const std::string entryFS = PrepareSource(hvEntryFS);
+  const std::string entryPlainFS = PrepareSource(hvEntryFS, "#define HV_RANK_BY_BOX 0\n");
+  const std::string entryRankedFS = PrepareSource(hvEntryFS, "#define HV_RANK_BY_BOX 1\n");
   const std::string quadVS = PrepareSource(hvQuadVS);
   const std::string walkFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 0\n");
   const std::string marchFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 1\n");
@@ -1412,7 +1417,10 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       std::memcpy(&exitClear[0], &far, sizeof(float));
       glClearBufferiv(GL_COLOR, 1, exitClear);
     }
-    const GLsizei boundaryVertices = static_cast<GLsizei>(3 * br.Mesh.Boundary.size());
+    const GLsizei boundaryVertices = static_cast<GLsizei>(3 * br.NumberOfEntries);
+    // Unstructured kD bricks enter at their caps first (hvEntryFS.glsl HV_RANK_BY_BOX);
+    // structured and empty bricks peel through the boundary of their cells.
+    const std::string& entryFS = br.Class == 1 && br.Clip ? entryRankedFS : entryPlainFS;
     for (int peel = 0; peel < this->MaximumNumberOfPeels; ++peel)
     {
       // Entry: the nearest entering boundary triangle behind the previous exit.
@@ -1439,16 +1447,25 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       entry->SetUniformMatrix4x4("in_mcdc", const_cast<float*>(view.MCDC));
       in.ExitTexture->Activate();
       entry->SetUniformi("in_exit", in.ExitTexture->GetTextureUnit());
-      glBeginQuery(GL_ANY_SAMPLES_PASSED, in.Query);
+      // The interactive preset draws one peel per brick (the paper's): no query, no
+      // wait; the parts of a brick behind its first mesh exit are skipped.
+      const bool onePeel = preset == INTERACTIVE;
+      if (!onePeel)
+      {
+        glBeginQuery(GL_ANY_SAMPLES_PASSED, in.Query);
+      }
       glDrawArrays(GL_TRIANGLES, 0, boundaryVertices);
-      glEndQuery(GL_ANY_SAMPLES_PASSED);
       in.ExitTexture->Deactivate();
       unbindMesh(br);
-      GLuint any = 0;
-      glGetQueryObjectuiv(in.Query, GL_QUERY_RESULT, &any);
-      if (!any)
+      if (!onePeel)
       {
-        break;
+        glEndQuery(GL_ANY_SAMPLES_PASSED);
+        GLuint any = 0;
+        glGetQueryObjectuiv(in.Query, GL_QUERY_RESULT, &any);
+        if (!any)
+        {
+          break;
+        }
       }
 
       if (br.Class != 1)
@@ -1537,6 +1554,10 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       }
       unbindMesh(br);
       ++this->LastNumberOfPeels;
+      if (preset == INTERACTIVE)
+      {
+        break;
+      }
     }
     if (failed)
     {

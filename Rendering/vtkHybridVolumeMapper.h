@@ -195,10 +195,9 @@ public:
    * Bricking: grids with more cells than this are split by
    * vtkHybridVolumeBrickPartition into kD bricks of at most this many cells (cached
    * until points or cells change); each brick is rendered with its own local origin
-   * and buffers, clipped to its box, front to back. 0 (default for now) renders the
-   * grid as one brick, all unstructured: bricking with every brick unstructured only
-   * adds passes (1M cells in 29 bricks: still frame about the same, interactive 2x
-   * slower); structured bricks (TextureBudget) need bricking.
+   * and buffers, clipped to its box, front to back, entered at its caps (the exact
+   * sections of its straddling cells with the box). Default 65536, the paper's brick
+   * size; 0 renders the grid as one brick, always cell by cell (no texture budget).
    */
   vtkSetClampMacro(MaxCellsPerBrick, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(MaxCellsPerBrick, vtkIdType);
@@ -206,25 +205,25 @@ public:
 
   ///@{
   /**
-   * Texture budget in bytes for the unstructured (cell-by-cell) bricks (default 512
-   * MiB). With bricking (MaxCellsPerBrick) and point fields, the bricks are classified
-   * by vtkHybridVolumeBrickClassifier (scalar, DOI, ByteBudget = TextureBudget): a
-   * brick whose maximum DOI is 0 is EMPTY (boundary samples only), the most important
-   * bricks are UNSTRUCTURED while their cell/face/vertex sets fit the budget, the rest
-   * are STRUCTURED: ray-marched in an RGBA32F 3D texture (scalar, DOI, validity mask;
-   * trilinear, normalized by the mask) resampled by vtkHybridVolumeBrickResampler
-   * (EXACT, the scheme's interpolant), between the ray's entry into and exit from the
-   * brick's cells (each depth-peeled: exit = nearest leaving boundary triangle behind
-   * the entry) clipped to the brick box, samples at the midpoints of
-   * [k lc, (k+1) lc] (t from the eye, so no seams), the walk's optical model. The
-   * classifier estimates texture bytes from topology counts (about half of what this
-   * mapper uploads on the demo mesh), so the budget is applied again, in the
-   * classifier's importance order, with each brick's exact buffer bytes: the
-   * unstructured bricks never hold more than TextureBudget. Budget 0 makes every
-   * non-empty brick structured. Without bricking, or with cell-data scalars or DOI,
-   * every brick is unstructured. Demo mesh (74k cells, 14 bricks of 10,000), 512x512,
-   * llvmpipe: all unstructured 1.04 s per frame, 20.3 MB; all structured 0.14 s,
-   * 15.5 MB (3D textures and boundary triangles), RMSE 8.8e-4 between the two.
+   * Texture budget in bytes for every brick texture (default 128 MiB). With bricking
+   * (MaxCellsPerBrick) and point fields, the bricks are classified: a brick whose
+   * maximum DOI is 0 is EMPTY (boundary samples only; vtkHybridVolumeBrickClassifier);
+   * every other brick holds at least its STRUCTURED form, an RGBA16 3D texture
+   * (scalar over the brick's range, DOI, validity mask; trilinear, normalized by the
+   * mask) resampled by vtkHybridVolumeBrickResampler (EXACT, the scheme's
+   * interpolant) plus its boundary shell; the most important bricks (the classifier's
+   * order: mean DOI and the entropies of DOI and scalar) are then made UNSTRUCTURED
+   * (walked cell by cell) while their cell, face, vertex and value buffers fit, so
+   * that TextureBytes (less the screen targets and colour map) stays within the
+   * budget. A structured brick is ray-marched between the ray's entry into and exit
+   * from the brick's cells (each depth-peeled), clipped to the brick box, samples at
+   * the midpoints of [k lc, (k+1) lc] (t from the eye, so no seams), with the walk's
+   * optical model. When even the structured forms exceed the budget, every brick is
+   * structured, TextureBudgetExceeded is set and a warning says by how much (lower
+   * ResampleResolutionScale); budget 0 asks for exactly that, without the warning.
+   * PRESENTATION and REFERENCE resample nothing. Without bricking, or with cell-data
+   * scalars or DOI, every brick is unstructured. 1M mixed cells (29 bricks), 512x512,
+   * llvmpipe: all structured 80 MB, all unstructured 284 MB; see the README's table.
    */
   vtkSetClampMacro(TextureBudget, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(TextureBudget, vtkIdType);

@@ -1,4 +1,5 @@
 //VTK::System::Dec
+//HV::Defines
 // HybridVolume entry pass, fragment shader: keeps the boundary triangles the ray of
 // this pixel enters through (outward normal against the ray) that lie behind the
 // exit of the previous depth peel; the depth test then keeps the nearest one, whose
@@ -22,6 +23,13 @@ layout(location = 0) out int fragOutput0;
 
 void main()
 {
+  // Rays that are done (opaque, or past the brick box) skip everything else.
+  ivec2 previous = texelFetch(in_exit, ivec2(gl_FragCoord.xy), 0).xy;
+  float tExit = intBitsToFloat(previous.x);
+  if (tExit >= 3.0e38)
+  {
+    discard;
+  }
   vec2 ndc = gl_FragCoord.xy / in_size * 2.0 - 1.0;
   vec3 dir = normalize(in_forward + ndc.x * in_tan.x * in_right + ndc.y * in_tan.y * in_up);
   ivec4 t = texelFetch(in_triangles, ip_triangle);
@@ -35,6 +43,7 @@ void main()
     discard; // the ray leaves (or grazes) here: not an entry
   }
   float tEntry = dot(n, a - in_eye) / nd;
+#if HV_RANK_BY_BOX
   // Entries inside the brick's box (within slack: caps lie on it) come first; the
   // other ones (mesh boundary and cut faces of straddling cells, outside the box)
   // rank behind all of them, in the far half of the depth range: they only serve a
@@ -55,13 +64,14 @@ void main()
       discard;
     }
   }
-  ivec2 previous = texelFetch(in_exit, ivec2(gl_FragCoord.xy), 0).xy;
-  float tExit = intBitsToFloat(previous.x);
+#endif
   // At equal depth (two touching meshes) leave one mesh, then enter the next one.
   if (ip_triangle == previous.y || tEntry < tExit - 1e-5 * abs(tExit))
   {
     discard;
   }
   fragOutput0 = ip_triangle;
+#if HV_RANK_BY_BOX
   gl_FragDepth = outside ? 0.5 + 0.5 * gl_FragCoord.z : 0.5 * gl_FragCoord.z;
+#endif
 }

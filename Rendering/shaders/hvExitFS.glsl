@@ -14,9 +14,6 @@ uniform vec3 in_right;
 uniform vec3 in_up;
 uniform vec2 in_tan;
 uniform vec2 in_size;
-uniform vec3 in_boxMin; // brick box (brick-local; +-3e38 unbounded)
-uniform vec3 in_boxMax;
-uniform float in_boxSlack;
 
 layout(location = 0) out int fragOutput0;
 
@@ -53,10 +50,5 @@ void main()
   {
     discard;
   }
-  // As in the entry pass, exits outside the box rank behind those inside it.
-  vec3 x = in_eye + tExit * dir;
-  bool outside =
-    any(lessThan(x, in_boxMin - in_boxSlack)) || any(greaterThan(x, in_boxMax + in_boxSlack));
   fragOutput0 = ip_triangle;
-  gl_FragDepth = outside ? 0.5 + 0.5 * gl_FragCoord.z : 0.5 * gl_FragCoord.z;
 }

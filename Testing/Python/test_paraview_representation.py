@@ -99,6 +99,34 @@ interactive = mapper.GetLastQualityPreset()
 view.StillRender()
 still = mapper.GetLastQualityPreset()
 check(interactive == 0 and still == 1, "interactive render -> preset %d (0), still render -> preset %d (1)" % (interactive, still))
+# The panel's bricking and texture budget reach the mapper: the defaults are the
+# mapper's (64K-cell bricks, 128 MiB); 10,000-cell bricks under budget 0 make every
+# brick structured, with the image within the structured bound of the still one
+# (RMSE 10/255: resampled bricks, TestHybridVolumeMapper measures 2.6e-3).
+def scalar(p):
+    return p[0] if hasattr(p, "__getitem__") else p
+
+
+cells = scalar(display.MaxCellsPerBrick)
+check(cells == 65536, "MaxCellsPerBrick defaults to 65536 (%s)" % cells)
+budget = scalar(display.TextureBudget)
+check(abs(budget - 128) < 1e-9, "TextureBudget defaults to 128 MiB (%s)" % budget)
+check(mapper.GetTextureBudget() == 128 << 20 and mapper.GetMaxCellsPerBrick() == 65536,
+      "the mapper has the panel's defaults")
+display.MaxCellsPerBrick = 10000
+display.TextureBudget = 0
+shot3 = os.path.join(tmp, "structured.png")
+pvs.SaveScreenshot(shot3, view, ImageResolution=[W, H])
+check(mapper.GetMaxCellsPerBrick() == 10000 and mapper.GetTextureBudget() == 0,
+      "the panel's MaxCellsPerBrick and TextureBudget reach the mapper")
+check(mapper.GetNumberOfStructuredBricks() >= 7 and mapper.GetNumberOfUnstructuredBricks() == 0,
+      "budget 0: every brick structured (%d structured, %d unstructured)" % (
+          mapper.GetNumberOfStructuredBricks(), mapper.GetNumberOfUnstructuredBricks()))
+e = load(shot3)
+rmse3 = float(np.sqrt(((e - a) ** 2).mean())) if e.shape == a.shape else 1.0
+check(rmse3 <= 10 / 255, "structured bricks vs the still image: RMSE %.4f (bound %.4f)" % (rmse3, 10 / 255))
+display.MaxCellsPerBrick = 65536
+display.TextureBudget = 128
 # A multi-block input works too (the representation merges the blocks).
 group = pvs.GroupDatasets(Input=[reader])
 d2 = pvs.Show(group, view)
