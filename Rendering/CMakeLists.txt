@@ -26,6 +26,7 @@ set(shader_files
   shaders/hvEntryFS.glsl
   shaders/hvEntryVS.glsl
   shaders/hvExitFS.glsl
+  shaders/hvPendingFS.glsl
   shaders/hvQuadVS.glsl
   shaders/hvWalkFS.glsl)
 foreach (shader_file IN LISTS shader_files)

@@ -47,6 +47,7 @@
 #include "hvEntryFS.h"
 #include "hvEntryVS.h"
 #include "hvExitFS.h"
+#include "hvPendingFS.h"
 #include "hvQuadVS.h"
 #include "hvWalkFS.h"
 
@@ -1309,6 +1310,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const std::string emptyFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 2\n");
   const std::string exitFS = PrepareSource(hvExitFS);
   const std::string compositeFS = PrepareSource(hvCompositeFS);
+  const std::string pendingFS = PrepareSource(hvPendingFS);
   vtkOpenGLShaderCache* cache = window->GetShaderCache();
 
   if (!in.EnsureTargets(window, rw, rh))
@@ -1555,6 +1557,35 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       unbindMesh(br);
       ++this->LastNumberOfPeels;
       if (preset == INTERACTIVE)
+      {
+        break;
+      }
+      // Another peel only if some ray of this brick goes on (hvPendingFS.glsl).
+      vtkShaderProgram* pending = cache->ReadyShaderProgram(quadVS.c_str(), pendingFS.c_str(), "");
+      if (!pending)
+      {
+        vtkErrorMacro("the peel test shader did not compile");
+        failed = true;
+        break;
+      }
+      in.ExitFBO->Bind();
+      in.ExitFBO->ActivateDrawBuffers(1);
+      state->vtkglDisable(GL_DEPTH_TEST);
+      state->vtkglDisable(GL_BLEND);
+      state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      in.EntryTexture->Activate();
+      in.ExitTexture->Activate();
+      pending->SetUniformi("in_entry", in.EntryTexture->GetTextureUnit());
+      pending->SetUniformi("in_exit", in.ExitTexture->GetTextureUnit());
+      glBeginQuery(GL_ANY_SAMPLES_PASSED, in.Query);
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+      glEndQuery(GL_ANY_SAMPLES_PASSED);
+      in.EntryTexture->Deactivate();
+      in.ExitTexture->Deactivate();
+      state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      GLuint goesOn = 0;
+      glGetQueryObjectuiv(in.Query, GL_QUERY_RESULT, &goesOn);
+      if (!goesOn)
       {
         break;
       }

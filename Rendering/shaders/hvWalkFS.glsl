@@ -735,13 +735,14 @@ int FindExit(int tri, int cell, ivec4 header, float tIn, out float tOut, out vec
 
 // The entry of the ray into `cell`, which it crosses at tCap (a cap of the brick):
 // the farthest face triangle with an inward normal along the ray at or before tCap;
-// if float cracks hide it, the farthest such plane. Returns the triangle, -1 if none.
+// if float cracks hide it, the farthest such plane; if the ray only enters the cell
+// after tCap, that entry. Returns the triangle, -1 if none.
 int FindEntry(int cell, ivec4 header, float tCap, out float tOut, out vec3 bOut)
 {
   float tolerance = 1e-5 * texelFetch(in_cellValues, cell).z;
-  int entryTri = -1, farTri = -1;
-  float bestT = -1e30, farT = -1e30;
-  vec3 bestB = vec3(0.0), farB = vec3(0.0);
+  int entryTri = -1, farTri = -1, laterTri = -1;
+  float bestT = -1e30, farT = -1e30, laterT = 1e30;
+  vec3 bestB = vec3(0.0), farB = vec3(0.0), laterB = vec3(0.0);
   for (int t = header.x; t < header.x + header.y; ++t)
   {
     ivec4 ti = texelFetch(in_triangles, t);
@@ -750,9 +751,21 @@ int FindEntry(int cell, ivec4 header, float tCap, out float tOut, out vec3 bOut)
     bool hit = IntersectRS(RaySpace(texelFetch(in_points, ti.x).xyz),
       RaySpace(texelFetch(in_points, ti.y).xyz), RaySpace(texelFetch(in_points, ti.z).xyz), T, B,
       det);
-    if (!(det > 0.0) || !(T <= tCap + tolerance))
+    if (!(det > 0.0))
     {
-      continue; // only faces the ray enters through, before the cap
+      continue; // only faces the ray enters through
+    }
+    if (!(T <= tCap + tolerance))
+    {
+      if (hit && T < laterT)
+      {
+        // After the cap: its corners were welded, or it lies within float noise of a
+        // neighbour's; the ray enters this cell a little later.
+        laterTri = t;
+        laterT = T;
+        laterB = B;
+      }
+      continue;
     }
     if (hit && T > bestT)
     {
@@ -773,6 +786,12 @@ int FindEntry(int cell, ivec4 header, float tCap, out float tOut, out vec3 bOut)
     bestT = farT;
     bestB = clamp(farB, 0.0, 1.0);
     bestB /= bestB.x + bestB.y + bestB.z;
+  }
+  if (entryTri < 0 && laterTri >= 0)
+  {
+    tOut = laterT;
+    bOut = laterB;
+    return laterTri;
   }
   tOut = min(bestT, tCap);
   bOut = bestB;
@@ -845,7 +864,11 @@ void main()
     tri = FindEntry(cell, texelFetch(in_cells, cell), tIn, tCell, bCell);
     if (tri < 0)
     {
-      discard; // lost (float cracks at a grazing ray): nothing to draw
+      // Lost (a grazing ray): nothing to draw from this cap, but the exit must move
+      // on (a discard would leave it, and every later peel would find this cap again).
+      fragOutput0 = vec4(0.0);
+      fragOutput1 = ivec2(floatBitsToInt(PeelExit(tEntry, tEntry)), entry);
+      return;
     }
     tIn = tCell;
     bIn = bCell;
