@@ -556,6 +556,8 @@ bool vtkHybridVolumeMapper::ClassifyBricks(
   vtkDataArray* scalars, vtkDataArray* pointDOI, bool classify, int scheme, vtkIdType budget)
 {
   vtkInternals& in = *this->Internals;
+  const double classifyStart = vtkTimerLog::GetUniversalTime();
+  double resampleStart = classifyStart;
   const int nb = static_cast<int>(in.Bricks.size());
   for (auto& b : in.Bricks)
   {
@@ -592,6 +594,8 @@ bool vtkHybridVolumeMapper::ClassifyBricks(
     in.Classifier->SetDOIArrayName("hvDOI");
     in.Classifier->SetByteBudget(budget);
     in.Classifier->Update();
+    resampleStart = vtkTimerLog::GetUniversalTime();
+    this->LastClassifySeconds = resampleStart - classifyStart;
     in.Resampler->SetInputConnection(in.Classifier->GetOutputPort());
     in.Resampler->SetMode(vtkHybridVolumeBrickResampler::EXACT);
     in.Resampler->SetInterpolationScheme(scheme == ISOPARAMETRIC
@@ -743,6 +747,7 @@ bool vtkHybridVolumeMapper::ClassifyBricks(
       b.VolumeDims[k] = static_cast<float>(dims[k]);
     }
   }
+  this->LastResampleSeconds = vtkTimerLog::GetUniversalTime() - resampleStart;
   return true;
 }
 
@@ -752,6 +757,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   timer->StartTimer();
   vtkInternals& in = *this->Internals;
   this->LastNumberOfPeels = 0;
+  this->LastPartitionSeconds = this->LastClassifySeconds = this->LastResampleSeconds = 0.0;
   this->LastOpenGLError = 0;
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren ? ren->GetRenderWindow() : nullptr);
   if (!window || !vol)
@@ -890,7 +896,10 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     in.Bricks.clear();
     in.ClassKey.clear();
-    if (!this->PrepareBricks(input, wantInterior))
+    const double t0 = vtkTimerLog::GetUniversalTime();
+    const bool prepared = this->PrepareBricks(input, wantInterior);
+    this->LastPartitionSeconds = vtkTimerLog::GetUniversalTime() - t0;
+    if (!prepared)
     {
       return;
     }
@@ -967,6 +976,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   in.ClassKey = classKey.str();
+  const double uploadStart = vtkTimerLog::GetUniversalTime();
   for (auto& brick : in.Bricks)
   {
     Brick& b = *brick;
@@ -1083,6 +1093,8 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   in.ScalarOnCells = scalarsOnCells;
   in.DOIMode = doiOnCells ? 2 : ((doiArray || this->DOIFilter) ? 1 : 0);
+
+  this->LastUploadSeconds = vtkTimerLog::GetUniversalTime() - uploadStart;
 
   // Transfer function: the CTF's node range is the window.
   vtkVolumeProperty* property = vol->GetProperty();

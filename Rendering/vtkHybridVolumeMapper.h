@@ -274,6 +274,15 @@ public:
   /** Statistics of the last render. */
   vtkGetMacro(LastRenderSeconds, double);
   vtkGetMacro(LastPrepareSeconds, double);
+  /**
+   * Parts of LastPrepareSeconds (0 when cached): partition and brick meshes;
+   * classification; resampling of the structured bricks (with their 3D textures);
+   * buffer uploads (geometry and field values).
+   */
+  vtkGetMacro(LastPartitionSeconds, double);
+  vtkGetMacro(LastClassifySeconds, double);
+  vtkGetMacro(LastResampleSeconds, double);
+  vtkGetMacro(LastUploadSeconds, double);
   vtkGetMacro(LastNumberOfPeels, int);
   vtkGetMacro(MaximumCellDiameter, double);
   vtkGetMacro(TextureBytes, vtkIdType);
@@ -348,6 +357,10 @@ protected:
   std::string SupportMessage;
   double LastRenderSeconds = 0.0;
   double LastPrepareSeconds = 0.0;
+  double LastPartitionSeconds = 0.0;
+  double LastClassifySeconds = 0.0;
+  double LastResampleSeconds = 0.0;
+  double LastUploadSeconds = 0.0;
   int LastNumberOfPeels = 0;
   double MaximumCellDiameter = 0.0;
   vtkIdType TextureBytes = 0;

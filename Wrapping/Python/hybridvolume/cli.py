@@ -120,9 +120,8 @@ def _render_opengl(args, grid, scene, t_read):
     ok, message = gl.supported()
     if not ok:
         raise UserError("the OpenGL backend cannot run here: %s (use --backend reference)" % message)
-    times = [gl.render() for _ in range(max(1, args.frames))]
-    first = times[0]
-    timed = times[1:] or times
+    first = gl.first_seconds  # the frame that prepared the mesh
+    timed = [gl.render() for _ in range(max(1, args.frames))]
     if not args.quiet:
         gl.errors.print_warnings()
     image = gl.image()
@@ -138,12 +137,16 @@ def _render_opengl(args, grid, scene, t_read):
         "first_frame_ms": first * 1000.0,
         "frame_ms": sorted(timed)[len(timed) // 2] * 1000.0,
         "frames": len(timed),
-        "prep_ms": {"read": t_read * 1000.0, "prepare": m.GetLastPrepareSeconds() * 1000.0,
-                    "partition": 0.0, "classify": 0.0, "resample": 0.0, "upload": 0.0},
+        # The first frame's preparation (later frames reuse it).
+        "prep_ms": {"read": t_read * 1000.0, "prepare": gl.first_prepare[0] * 1000.0,
+                    "partition": gl.first_prepare[1] * 1000.0, "classify": gl.first_prepare[2] * 1000.0,
+                    "resample": gl.first_prepare[3] * 1000.0, "upload": gl.first_prepare[4] * 1000.0},
         "bricks": {"unstructured": m.GetNumberOfUnstructuredBricks(), "structured": m.GetNumberOfStructuredBricks(),
                    "empty": m.GetNumberOfEmptyBricks(),
                    "culled": m.GetLastNumberOfBricks() - m.GetLastNumberOfRenderedBricks()},
-        "texture_bytes": m.GetTextureBytes(),
+        # Brick textures (what the budget bounds); the screen targets and colour map apart.
+        "texture_bytes": m.GetUnstructuredTextureBytes() + m.GetStructuredTextureBytes(),
+        "screen_texture_bytes": m.GetTextureBytes() - m.GetUnstructuredTextureBytes() - m.GetStructuredTextureBytes(),
         "texture_budget_bytes": m.GetTextureBudget(),
         "quality": {"preset": args.quality, "scheme": args.scheme, "peels": m.GetLastNumberOfPeels()},
         "camera": {"position": list(cam.GetPosition()), "focal_point": list(cam.GetFocalPoint()),
@@ -246,7 +249,7 @@ def build_parser():
     r.add_argument("--scheme", choices=sorted(SCHEMES), default="mvc")
     r.add_argument("--backend", choices=["opengl", "reference"], default="reference")
     r.add_argument("--time", type=float, help="time value (nearest step at or before it)")
-    r.add_argument("--frames", type=int, default=3, help="OpenGL backend: frames rendered (median of all but the first)")
+    r.add_argument("--frames", type=int, default=3, help="OpenGL backend: timed frames after the first, which prepares the mesh (median)")
     r.add_argument("--bricks", type=int, metavar="CELLS",
                    help="OpenGL backend: kD bricks of at most CELLS cells (default 65536; 0: one brick)")
     r.add_argument("--budget", type=float, metavar="MIB",

@@ -32,6 +32,8 @@ class GLRenderer:
         self.renderer = vtkRenderer()
         self.window.AddRenderer(self.renderer)
         self.mapper = vtkHybridVolumeMapper()
+        self.first_prepare = None  # the first frame's (prepare, partition, classify, resample, upload) s
+        self.first_seconds = None
         self.errors = ErrorCollector()
         self.errors.watch(self.mapper)
         self.mapper.SetInputData(grid)
@@ -59,13 +61,24 @@ class GLRenderer:
         t = time.perf_counter()
         self.window.Render()
         dt = time.perf_counter() - t
+        self._record_prepare()
         if self.errors.errors:
             raise UserError(first_line(self.errors.errors[0]))
         return dt
 
     def supported(self):
+        """Renders the first frame (OpenGL is known only then); (supported, message)."""
+        t = time.perf_counter()
         self.window.Render()
+        self.first_seconds = time.perf_counter() - t
+        self._record_prepare()
         return self.mapper.IsSupported(self.window), self.mapper.GetSupportMessage()
+
+    def _record_prepare(self):
+        m = self.mapper
+        if self.first_prepare is None:
+            self.first_prepare = (m.GetLastPrepareSeconds(), m.GetLastPartitionSeconds(), m.GetLastClassifySeconds(),
+                                  m.GetLastResampleSeconds(), m.GetLastUploadSeconds())
 
     def image(self):
         """The last frame as a vtkImageData of premultiplied float RGBA."""
