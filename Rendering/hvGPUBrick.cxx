@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <unordered_map>
 
@@ -92,9 +93,12 @@ void AddCaps(GPUBrick& b)
   vtkDataArray* capPoints = fd->GetArray("hvCapPoints");
   double box[6];
   std::copy(b.Box, b.Box + 6, box);
-  const double scale = std::max({ std::fabs(m.Origin.x), std::fabs(m.Origin.y),
-    std::fabs(m.Origin.z), m.MaxCellDiameter, 1e-300 });
-  const double slack = 1e-6 * scale;
+  // Tolerances relative to the brick's size, but above the double rounding of its
+  // coordinates (a brick far from the origin).
+  const double size = std::max(b.Grid->GetLength(), m.MaxCellDiameter);
+  const double rounding = 64.0 * std::numeric_limits<double>::epsilon() *
+    std::max({ std::fabs(m.Origin.x), std::fabs(m.Origin.y), std::fabs(m.Origin.z), size });
+  const double slack = std::max(1e-6 * size, rounding);
   // Every boundary triangle of the brick's cells stays an entry (see hvEntryFS.glsl:
   // those outside the box rank behind the caps and catch rays through cracks).
   std::vector<int>& boundary = m.Entries;
@@ -163,7 +167,7 @@ void AddCaps(GPUBrick& b)
   // section on its own, so shared corners may differ in the last bits; rasterized
   // as they are, the caps would leave cracks that rays slip through. Corners closer
   // than weldDistance become one point (a hash grid of that spacing, 27 cells).
-  const double weldDistance = 1e-7 * scale;
+  const double weldDistance = std::max(1e-7 * size, rounding);
   std::unordered_map<long long, std::vector<int>> grid;
   auto key = [&](const glm::dvec3& x, int dx, int dy, int dz)
   {

@@ -449,6 +449,29 @@ void TestCellDataFarAway()
   }
 }
 
+// kD bricks far from the origin (offset 1e6): caps, welding and the box tests work
+// in brick-local floats and size-relative tolerances.
+void TestBricksFarAway()
+{
+  auto g = NewGrid();
+  const double lo[3] = { 1e6, 1e6, 1e6 }, hi[3] = { 1e6 + 2, 1e6 + 1.5, 1e6 + 1 };
+  const int n[3] = { 8, 6, 4 };
+  AddBox(g, lo, hi, n, [](int i, int j, int k) -> std::string {
+    const int c = (i + 2 * j + k) % 3;
+    return c == 0 ? "hex" : (c == 1 ? "tet" : "wedge");
+  });
+  AddFields(g, 2.0);
+  const double eye[3] = { 1e6 - 2.0, 1e6 - 2.6, 1e6 + 2.4 },
+               focal[3] = { 1e6 + 1.0, 1e6 + 0.75, 1e6 + 0.5 }, up[3] = { 0, 0, 1 };
+  Images im;
+  if (RenderBoth(g, "s", TF(", \"doi\": \"doi\", \"unit_distance\": 0.4"), Camera(eye, focal, up),
+        vtkHybridVolumeMapper::MEAN_VALUE, im, vtkHybridVolumeMapper::STILL, 40))
+  {
+    hvtest::Check(im.Bricks >= 16, "far bricks: many small bricks (" + std::to_string(im.Bricks) + ")");
+    Compare("bricks: 40 cells per brick, offset 1e6", im, 1.0 / 255.0, 2.0 / 255.0);
+  }
+}
+
 void TestErrors()
 {
   vtkNew<vtkHybridVolumeMapper> mapper;
@@ -911,6 +934,7 @@ int main()
   TestNonConvex();
   TestTouching();
   TestCellDataFarAway();
+  TestBricksFarAway();
   TestFieldOnlyUpdates();
   TestBricks();
   TestStructured();
