@@ -874,7 +874,12 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   const bool pointFields =
     !scalarsOnCells || (doiArray && !doiOnCells) || (!doiArray && this->DOIFilter);
-  const bool wantInterior = scheme != LINEAR && pointFields;
+  const bool wantInterior = scheme != LINEAR && pointFields; // scheme samples in the walk
+  // The mesh gets interior data also for an interactive frame whose still frames use
+  // a scheme: it is prepared once, and both presets classify the bricks alike (the
+  // interior records count against the budget).
+  const bool prepareInterior =
+    wantInterior || (preset == INTERACTIVE && this->InterpolationScheme != LINEAR && pointFields);
 
   // Mesh preparation, cached while points and cells stay the same.
   vtkMTimeType meshTime = input->GetCells() ? input->GetCells()->GetMTime() : 0;
@@ -884,7 +889,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   meshTime = std::max(meshTime, input->GetFaces() ? input->GetFaces()->GetMTime() : 0);
   if (!in.MeshValid || in.MeshTime != meshTime || in.MeshPoints != input->GetPoints() ||
     in.MeshCells != input->GetCells() || in.MeshCellsPerBrick != this->MaxCellsPerBrick ||
-    (wantInterior && !in.MeshInterior))
+    (prepareInterior && !in.MeshInterior))
   {
     in.MeshValid = false;
     if (in.Window)
@@ -897,7 +902,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.Bricks.clear();
     in.ClassKey.clear();
     const double t0 = vtkTimerLog::GetUniversalTime();
-    const bool prepared = this->PrepareBricks(input, wantInterior);
+    const bool prepared = this->PrepareBricks(input, prepareInterior);
     this->LastPartitionSeconds = vtkTimerLog::GetUniversalTime() - t0;
     if (!prepared)
     {
@@ -909,7 +914,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.MeshCells = input->GetCells();
     in.MeshCellsPerBrick = this->MaxCellsPerBrick;
     ++this->NumberOfMeshBuilds;
-    in.MeshInterior = wantInterior;
+    in.MeshInterior = prepareInterior;
   }
   this->MaximumCellDiameter = in.MaxCellDiameter;
   this->LastNumberOfBricks = static_cast<int>(in.Bricks.size());
