@@ -751,6 +751,137 @@ bool vtkHybridVolumeMapper::ClassifyBricks(
   return true;
 }
 
+// Uploads what each brick's class needs: geometry (walk mesh or boundary shell), the
+// walk's cell sets, and the field values (cached by the fields' key).
+bool vtkHybridVolumeMapper::UploadBricks(
+  vtkOpenGLRenderWindow* window, const FieldArrays& fields, const std::string& key)
+{
+  vtkInternals& in = *this->Internals;
+  vtkDataArray* scalars = fields.Scalars;
+  vtkDataArray* doiArray = fields.DOI;
+  vtkDataArray* pointDOI = fields.PointDOI;
+  const bool scalarsOnCells = fields.ScalarsOnCells, doiOnCells = fields.DOIOnCells;
+  auto fieldKey = [&](const Brick& b) { return key + (b.Class == 1 ? ":u" : ":s"); };
+  for (auto& brick : in.Bricks)
+  {
+    Brick& b = *brick;
+    // Geometry: unstructured bricks walk through every face triangle; structured and
+    // empty bricks only peel through their boundary, so they hold just the boundary
+    // triangles and their points (a 64K-cell brick: ~10x fewer triangles).
+    const int geometry = b.Class == 1 ? 1 : 2;
+    if (b.Uploaded != geometry)
+    {
+      bool ok = true;
+      if (geometry == 1)
+      {
+        ok = b.Points.Upload(window, b.Mesh.Points, 4, VTK_FLOAT, GL_RGBA32F);
+        ok = ok && b.Triangles.Upload(window, b.Mesh.Triangles, 4, VTK_INT, GL_RGBA32I);
+        ok = ok && b.TriangleCells.Upload(window, b.Mesh.TriangleCells, 2, VTK_INT, GL_RG32I);
+        ok = ok && b.Boundary.Upload(window, b.Mesh.Entries.empty() ? b.Mesh.Boundary : b.Mesh.Entries,
+                     1, VTK_INT, GL_R32I);
+        b.NumberOfEntries = static_cast<int>(
+          (b.Mesh.Entries.empty() ? b.Mesh.Boundary : b.Mesh.Entries).size());
+      }
+      else
+      {
+        hv::BoundaryShell shell;
+        hv::ExtractBoundaryShell(b.Mesh, shell);
+        ok = b.Points.Upload(window, shell.Points, 4, VTK_FLOAT, GL_RGBA32F);
+        ok = ok && b.Triangles.Upload(window, shell.Triangles, 4, VTK_INT, GL_RGBA32I);
+        ok = ok && b.Boundary.Upload(window, shell.Boundary, 1, VTK_INT, GL_R32I);
+        b.NumberOfEntries = static_cast<int>(shell.Boundary.size());
+        b.TriangleCells.Release(window);
+      }
+      if (!ok)
+      {
+        vtkErrorMacro("cannot upload the mesh to texture buffers");
+        return false;
+      }
+      b.Uploaded = geometry;
+    }
+    if (b.Class == 1 && !b.UploadedCells)
+    {
+      // The walk's cell sets: unstructured bricks only.
+      bool ok = b.Cells.Upload(window, b.Mesh.Cells, 4, VTK_INT, GL_RGBA32I);
+      ok = ok && b.Interior.Upload(window, b.Mesh.Interior, 4, VTK_INT, GL_RGBA32I);
+      ok = ok && b.CellPoints.Upload(window, b.Mesh.CellPoints, 4, VTK_FLOAT, GL_RGBA32F);
+      ok = ok && b.CellPointIds.Upload(window, b.Mesh.CellPointIds, 1, VTK_INT, GL_R32I);
+      ok = ok && b.CellEdges.Upload(window, b.Mesh.CellEdges, 1, VTK_INT, GL_R32I);
+      if (!ok)
+      {
+        vtkErrorMacro("cannot upload the mesh to texture buffers");
+        return false;
+      }
+      b.UploadedCells = true;
+    }
+    else if (b.Class != 1 && b.UploadedCells)
+    {
+      for (TextureBuffer* t : { &b.Cells, &b.Interior, &b.CellPoints, &b.CellPointIds, &b.CellEdges,
+             &b.PointValues, &b.CellValues })
+      {
+        t->Release(window);
+      }
+      b.UploadedCells = false;
+    }
+    if (b.FieldKey == fieldKey(b))
+    {
+      continue;
+    }
+    const vtkIdType np = static_cast<vtkIdType>(b.Mesh.NumberOfPoints);
+    const int nc = static_cast<int>(b.Mesh.CellSizes.size());
+    std::vector<float> pointValues(2 * static_cast<std::size_t>(np), 0.0f);
+    std::vector<float> cellValues(4 * static_cast<std::size_t>(nc), 0.0f);
+    double range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+    auto scalarValue = [&](vtkIdType i)
+    {
+      double v = hv::TupleValue(scalars, i, this->ScalarComponent);
+      if (std::isnan(v) || std::isinf(v))
+      {
+        return std::nanf("");
+      }
+      range[0] = std::min(range[0], v);
+      range[1] = std::max(range[1], v);
+      return static_cast<float>(v);
+    };
+    for (vtkIdType p = 0; p < np; ++p)
+    {
+      const vtkIdType ip = b.InputPoint(p);
+      pointValues[2 * p] = scalarsOnCells ? 0.0f : scalarValue(ip);
+      pointValues[2 * p + 1] = pointDOI ? static_cast<float>(pointDOI->GetComponent(ip, 0)) : 1.0f;
+    }
+    for (int c = 0; c < nc; ++c)
+    {
+      const vtkIdType ic = b.InputCell(b.Mesh.InputCells[c]);
+      cellValues[4 * c] = scalarsOnCells ? scalarValue(ic) : 0.0f;
+      cellValues[4 * c + 1] = doiOnCells ? static_cast<float>(doiArray->GetComponent(ic, 0)) : 1.0f;
+      cellValues[4 * c + 2] = b.Mesh.CellSizes[c];
+    }
+    if (b.Class == 1 &&
+      (!b.PointValues.Upload(window, pointValues, 2, VTK_FLOAT, GL_RG32F) ||
+        !b.CellValues.Upload(window, cellValues, 4, VTK_FLOAT, GL_RGBA32F)))
+    {
+      vtkErrorMacro("cannot upload the field values");
+      return false;
+    }
+    if (&b == in.Bricks.front().get())
+    {
+      in.ScalarRange[0] = VTK_DOUBLE_MAX;
+      in.ScalarRange[1] = -VTK_DOUBLE_MAX;
+    }
+    in.ScalarRange[0] = std::min(in.ScalarRange[0], range[0]);
+    in.ScalarRange[1] = std::max(in.ScalarRange[1], range[1]);
+    b.FieldKey = fieldKey(b);
+  }
+  if (!(in.ScalarRange[0] <= in.ScalarRange[1]))
+  {
+    in.ScalarRange[0] = in.ScalarRange[1] = 0.0;
+  }
+  in.ScalarOnCells = scalarsOnCells;
+  in.DOIMode = doiOnCells ? 2 : ((doiArray || this->DOIFilter) ? 1 : 0);
+
+  return true;
+}
+
 void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   vtkNew<vtkTimerLog> timer;
@@ -982,123 +1113,11 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   in.ClassKey = classKey.str();
   const double uploadStart = vtkTimerLog::GetUniversalTime();
-  for (auto& brick : in.Bricks)
+  const FieldArrays fields{ scalars, scalarsOnCells, doiArray, doiOnCells, pointDOI };
+  if (!this->UploadBricks(window, fields, key.str()))
   {
-    Brick& b = *brick;
-    // Geometry: unstructured bricks walk through every face triangle; structured and
-    // empty bricks only peel through their boundary, so they hold just the boundary
-    // triangles and their points (a 64K-cell brick: ~10x fewer triangles).
-    const int geometry = b.Class == 1 ? 1 : 2;
-    if (b.Uploaded != geometry)
-    {
-      bool ok = true;
-      if (geometry == 1)
-      {
-        ok = b.Points.Upload(window, b.Mesh.Points, 4, VTK_FLOAT, GL_RGBA32F);
-        ok = ok && b.Triangles.Upload(window, b.Mesh.Triangles, 4, VTK_INT, GL_RGBA32I);
-        ok = ok && b.TriangleCells.Upload(window, b.Mesh.TriangleCells, 2, VTK_INT, GL_RG32I);
-        ok = ok && b.Boundary.Upload(window, b.Mesh.Entries.empty() ? b.Mesh.Boundary : b.Mesh.Entries,
-                     1, VTK_INT, GL_R32I);
-        b.NumberOfEntries = static_cast<int>(
-          (b.Mesh.Entries.empty() ? b.Mesh.Boundary : b.Mesh.Entries).size());
-      }
-      else
-      {
-        hv::BoundaryShell shell;
-        hv::ExtractBoundaryShell(b.Mesh, shell);
-        ok = b.Points.Upload(window, shell.Points, 4, VTK_FLOAT, GL_RGBA32F);
-        ok = ok && b.Triangles.Upload(window, shell.Triangles, 4, VTK_INT, GL_RGBA32I);
-        ok = ok && b.Boundary.Upload(window, shell.Boundary, 1, VTK_INT, GL_R32I);
-        b.NumberOfEntries = static_cast<int>(shell.Boundary.size());
-        b.TriangleCells.Release(window);
-      }
-      if (!ok)
-      {
-        vtkErrorMacro("cannot upload the mesh to texture buffers");
-        return;
-      }
-      b.Uploaded = geometry;
-    }
-    if (b.Class == 1 && !b.UploadedCells)
-    {
-      // The walk's cell sets: unstructured bricks only.
-      bool ok = b.Cells.Upload(window, b.Mesh.Cells, 4, VTK_INT, GL_RGBA32I);
-      ok = ok && b.Interior.Upload(window, b.Mesh.Interior, 4, VTK_INT, GL_RGBA32I);
-      ok = ok && b.CellPoints.Upload(window, b.Mesh.CellPoints, 4, VTK_FLOAT, GL_RGBA32F);
-      ok = ok && b.CellPointIds.Upload(window, b.Mesh.CellPointIds, 1, VTK_INT, GL_R32I);
-      ok = ok && b.CellEdges.Upload(window, b.Mesh.CellEdges, 1, VTK_INT, GL_R32I);
-      if (!ok)
-      {
-        vtkErrorMacro("cannot upload the mesh to texture buffers");
-        return;
-      }
-      b.UploadedCells = true;
-    }
-    else if (b.Class != 1 && b.UploadedCells)
-    {
-      for (TextureBuffer* t : { &b.Cells, &b.Interior, &b.CellPoints, &b.CellPointIds, &b.CellEdges,
-             &b.PointValues, &b.CellValues })
-      {
-        t->Release(window);
-      }
-      b.UploadedCells = false;
-    }
-    if (b.FieldKey == fieldKey(b))
-    {
-      continue;
-    }
-    const vtkIdType np = static_cast<vtkIdType>(b.Mesh.NumberOfPoints);
-    const int nc = static_cast<int>(b.Mesh.CellSizes.size());
-    std::vector<float> pointValues(2 * static_cast<std::size_t>(np), 0.0f);
-    std::vector<float> cellValues(4 * static_cast<std::size_t>(nc), 0.0f);
-    double range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-    auto scalarValue = [&](vtkIdType i)
-    {
-      double v = hv::TupleValue(scalars, i, this->ScalarComponent);
-      if (std::isnan(v) || std::isinf(v))
-      {
-        return std::nanf("");
-      }
-      range[0] = std::min(range[0], v);
-      range[1] = std::max(range[1], v);
-      return static_cast<float>(v);
-    };
-    for (vtkIdType p = 0; p < np; ++p)
-    {
-      const vtkIdType ip = b.InputPoint(p);
-      pointValues[2 * p] = scalarsOnCells ? 0.0f : scalarValue(ip);
-      pointValues[2 * p + 1] = pointDOI ? static_cast<float>(pointDOI->GetComponent(ip, 0)) : 1.0f;
-    }
-    for (int c = 0; c < nc; ++c)
-    {
-      const vtkIdType ic = b.InputCell(b.Mesh.InputCells[c]);
-      cellValues[4 * c] = scalarsOnCells ? scalarValue(ic) : 0.0f;
-      cellValues[4 * c + 1] = doiOnCells ? static_cast<float>(doiArray->GetComponent(ic, 0)) : 1.0f;
-      cellValues[4 * c + 2] = b.Mesh.CellSizes[c];
-    }
-    if (b.Class == 1 &&
-      (!b.PointValues.Upload(window, pointValues, 2, VTK_FLOAT, GL_RG32F) ||
-        !b.CellValues.Upload(window, cellValues, 4, VTK_FLOAT, GL_RGBA32F)))
-    {
-      vtkErrorMacro("cannot upload the field values");
-      return;
-    }
-    if (&b == in.Bricks.front().get())
-    {
-      in.ScalarRange[0] = VTK_DOUBLE_MAX;
-      in.ScalarRange[1] = -VTK_DOUBLE_MAX;
-    }
-    in.ScalarRange[0] = std::min(in.ScalarRange[0], range[0]);
-    in.ScalarRange[1] = std::max(in.ScalarRange[1], range[1]);
-    b.FieldKey = fieldKey(b);
+    return;
   }
-  if (!(in.ScalarRange[0] <= in.ScalarRange[1]))
-  {
-    in.ScalarRange[0] = in.ScalarRange[1] = 0.0;
-  }
-  in.ScalarOnCells = scalarsOnCells;
-  in.DOIMode = doiOnCells ? 2 : ((doiArray || this->DOIFilter) ? 1 : 0);
-
   this->LastUploadSeconds = vtkTimerLog::GetUniversalTime() - uploadStart;
 
   // Transfer function: the CTF's node range is the window.

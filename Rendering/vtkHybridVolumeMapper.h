@@ -74,6 +74,7 @@ class vtkDataArray;
 class vtkHybridVolumeDOIFilter;
 class vtkHybridVolumeScene;
 class vtkImageData;
+class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
 class vtkRenderer;
 class vtkUnstructuredGrid;
@@ -393,6 +394,17 @@ private:
    */
   bool ClassifyBricks(
     vtkDataArray* scalars, vtkDataArray* pointDOI, bool classify, int scheme, vtkIdType budget);
+  /** The arrays a frame renders (DOI: nullptr for DOI 1; PointDOI: the point DOI). */
+  struct FieldArrays
+  {
+    vtkDataArray* Scalars;
+    bool ScalarsOnCells;
+    vtkDataArray* DOI;
+    bool DOIOnCells;
+    vtkDataArray* PointDOI;
+  };
+  /** Uploads each brick's buffers for its class and the field values; false on error. */
+  bool UploadBricks(vtkOpenGLRenderWindow* window, const FieldArrays& fields, const std::string& key);
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;
