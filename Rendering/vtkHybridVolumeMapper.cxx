@@ -150,6 +150,7 @@ struct vtkHybridVolumeMapper::vtkInternals
 
   vtkOpenGLRenderWindow* Window = nullptr; // the context the resources live in
   TextureBuffer ColorMap;
+  int ColorMapNodes = 0;
   vtkSmartPointer<vtkOpenGLFramebufferObject> EntryFBO, WalkFBO, ExitFBO;
   vtkSmartPointer<vtkTextureObject> EntryTexture, DepthTexture, AccumTexture, ExitTexture,
     ExitTriTexture;
@@ -882,6 +883,45 @@ bool vtkHybridVolumeMapper::UploadBricks(
   return true;
 }
 
+// The colour transfer function's nodes, normalized to its node range, which is the
+// window (the scalar range when it has no nodes).
+bool vtkHybridVolumeMapper::UploadColorMap(
+  vtkOpenGLRenderWindow* window, vtkVolumeProperty* property, double scalarWindow[2])
+{
+  vtkInternals& in = *this->Internals;
+  vtkColorTransferFunction* ctf = property ? property->GetRGBTransferFunction(0) : nullptr;
+  scalarWindow[0] = in.ScalarRange[0];
+  scalarWindow[1] = in.ScalarRange[1];
+  std::vector<float> nodes;
+  if (ctf && ctf->GetSize() > 0)
+  {
+    const double* r = ctf->GetRange();
+    scalarWindow[0] = r[0];
+    scalarWindow[1] = r[1];
+    const double span = r[1] > r[0] ? r[1] - r[0] : 1.0;
+    for (int i = 0; i < ctf->GetSize(); ++i)
+    {
+      double node[6];
+      ctf->GetNodeValue(i, node);
+      nodes.push_back(static_cast<float>((node[0] - r[0]) / span));
+      nodes.push_back(static_cast<float>(node[1]));
+      nodes.push_back(static_cast<float>(node[2]));
+      nodes.push_back(static_cast<float>(node[3]));
+    }
+  }
+  if (!(scalarWindow[1] > scalarWindow[0]))
+  {
+    scalarWindow[1] = scalarWindow[0] + 1.0;
+  }
+  in.ColorMapNodes = static_cast<int>(nodes.size() / 4);
+  if (!in.ColorMap.Upload(window, nodes, 4, VTK_FLOAT, GL_RGBA32F))
+  {
+    vtkErrorMacro("cannot upload the colour map");
+    return false;
+  }
+  return true;
+}
+
 void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   vtkNew<vtkTimerLog> timer;
@@ -1122,32 +1162,9 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   // Transfer function: the CTF's node range is the window.
   vtkVolumeProperty* property = vol->GetProperty();
-  vtkColorTransferFunction* ctf = property ? property->GetRGBTransferFunction(0) : nullptr;
-  double window2[2] = { in.ScalarRange[0], in.ScalarRange[1] };
-  std::vector<float> nodes;
-  if (ctf && ctf->GetSize() > 0)
+  double window2[2];
+  if (!this->UploadColorMap(window, property, window2))
   {
-    const double* r = ctf->GetRange();
-    window2[0] = r[0];
-    window2[1] = r[1];
-    const double span = r[1] > r[0] ? r[1] - r[0] : 1.0;
-    for (int i = 0; i < ctf->GetSize(); ++i)
-    {
-      double node[6];
-      ctf->GetNodeValue(i, node);
-      nodes.push_back(static_cast<float>((node[0] - r[0]) / span));
-      nodes.push_back(static_cast<float>(node[1]));
-      nodes.push_back(static_cast<float>(node[2]));
-      nodes.push_back(static_cast<float>(node[3]));
-    }
-  }
-  if (!(window2[1] > window2[0]))
-  {
-    window2[1] = window2[0] + 1.0;
-  }
-  if (!in.ColorMap.Upload(window, nodes, 4, VTK_FLOAT, GL_RGBA32F))
-  {
-    vtkErrorMacro("cannot upload the colour map");
     return;
   }
   const double unitDistance = property ? property->GetScalarOpacityUnitDistance(0) : 1.0;
@@ -1568,7 +1585,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         walk->SetUniform3f("in_volumeDims", br.VolumeDims);
         walk->SetUniform2f("in_volumeRange", br.VolumeRange);
       }
-      walk->SetUniformi("in_colorMapSize", static_cast<int>(nodes.size() / 4));
+      walk->SetUniformi("in_colorMapSize", in.ColorMapNodes);
       walk->SetUniformf("in_ll", static_cast<float>(ll * in.MaxCellDiameter));
       walk->SetUniformf("in_lc", static_cast<float>(lc * in.MaxCellDiameter));
       const float windowF[2] = { static_cast<float>(window2[0]), static_cast<float>(window2[1]) };

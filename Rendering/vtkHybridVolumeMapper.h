@@ -405,6 +405,9 @@ private:
   };
   /** Uploads each brick's buffers for its class and the field values; false on error. */
   bool UploadBricks(vtkOpenGLRenderWindow* window, const FieldArrays& fields, const std::string& key);
+  /** The colour map for the shaders; `scalarWindow` gets the window. False on error. */
+  bool UploadColorMap(
+    vtkOpenGLRenderWindow* window, vtkVolumeProperty* property, double scalarWindow[2]);
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;
