@@ -678,6 +678,21 @@ vec3 TriangleNormal(int tri)
   return normalize(cross(b - a, c - a));
 }
 
+// The ray against face triangle t of the mesh (IntersectRS).
+bool IntersectTriangle(int t, out float T, out vec3 B, out float det)
+{
+  ivec4 ti = texelFetch(in_triangles, t);
+  return IntersectRS(RaySpace(texelFetch(in_points, ti.x).xyz),
+    RaySpace(texelFetch(in_points, ti.y).xyz), RaySpace(texelFetch(in_points, ti.z).xyz), T, B, det);
+}
+
+// Barycentrics of a plane hit outside its triangle, moved onto the triangle.
+vec3 ClampBarycentric(vec3 b)
+{
+  b = clamp(b, 0.0, 1.0);
+  return b / (b.x + b.y + b.z);
+}
+
 // The exit of the ray from `cell`, entered through triangle `tri` at tIn: the nearest
 // face triangle with an outward normal along the ray (hvRayCaster.cxx). Returns the
 // exit triangle, -1 if the walk is lost.
@@ -698,12 +713,9 @@ int FindExit(int tri, int cell, ivec4 header, float tIn, out float tOut, out vec
     {
       continue;
     }
-    ivec4 ti = texelFetch(in_triangles, t);
     float T, det;
     vec3 B;
-    bool hit = IntersectRS(RaySpace(texelFetch(in_points, ti.x).xyz),
-      RaySpace(texelFetch(in_points, ti.y).xyz), RaySpace(texelFetch(in_points, ti.z).xyz), T, B,
-      det);
+    bool hit = IntersectTriangle(t, T, B, det);
     if (!(det < 0.0) || !(T >= tIn - tolerance))
     {
       continue; // only faces the ray leaves through, ahead of the entry
@@ -725,8 +737,7 @@ int FindExit(int tri, int cell, ivec4 header, float tIn, out float tOut, out vec
   {
     exitTri = nearTri;
     bestT = nearT;
-    bestB = clamp(nearB, 0.0, 1.0);
-    bestB /= bestB.x + bestB.y + bestB.z;
+    bestB = ClampBarycentric(nearB);
   }
   tOut = max(bestT, tIn);
   bOut = bestB;
@@ -745,12 +756,9 @@ int FindEntry(int cell, ivec4 header, float tCap, out float tOut, out vec3 bOut)
   vec3 bestB = vec3(0.0), farB = vec3(0.0), laterB = vec3(0.0);
   for (int t = header.x; t < header.x + header.y; ++t)
   {
-    ivec4 ti = texelFetch(in_triangles, t);
     float T, det;
     vec3 B;
-    bool hit = IntersectRS(RaySpace(texelFetch(in_points, ti.x).xyz),
-      RaySpace(texelFetch(in_points, ti.y).xyz), RaySpace(texelFetch(in_points, ti.z).xyz), T, B,
-      det);
+    bool hit = IntersectTriangle(t, T, B, det);
     if (!(det > 0.0))
     {
       continue; // only faces the ray enters through
@@ -784,8 +792,7 @@ int FindEntry(int cell, ivec4 header, float tCap, out float tOut, out vec3 bOut)
   {
     entryTri = farTri;
     bestT = farT;
-    bestB = clamp(farB, 0.0, 1.0);
-    bestB /= bestB.x + bestB.y + bestB.z;
+    bestB = ClampBarycentric(farB);
   }
   if (entryTri < 0 && laterTri >= 0)
   {
