@@ -91,8 +91,7 @@ void AddCaps(GPUBrick& b)
   vtkDataArray* capCell = fd->GetArray("hvCapCell");
   vtkDataArray* capOffsets = fd->GetArray("hvCapOffsets");
   vtkDataArray* capPoints = fd->GetArray("hvCapPoints");
-  double box[6];
-  std::copy(b.Box, b.Box + 6, box);
+  const double* box = b.Box;
   // Tolerances relative to the brick's size, but above the double rounding of its
   // coordinates (a brick far from the origin).
   const double size = std::max(b.Grid->GetLength(), m.MaxCellDiameter);

@@ -80,6 +80,7 @@ struct GPUBrick
   hv::GPUMesh Mesh;
   int Uploaded = 0; // geometry on the GPU: 0 none, 1 the walk mesh, 2 the boundary shell
   int NumberOfEntries = 0; // triangles in the uploaded Boundary buffer (the peels raster them)
+  vtkIdType ShellBytes = -1; // texture bytes of its boundary shell, once computed
   bool UploadedCells = false; // the walk's cell sets (unstructured bricks only)
   std::string FieldKey;
   // Classification (vtkHybridVolumeBrickClassifier): 0 empty, 1 unstructured (walk),

@@ -149,7 +149,7 @@ void ExtractBoundaryShell(const GPUMesh& mesh, BoundaryShell& shell)
       }
       shell.Triangles.push_back(id);
     }
-    shell.Triangles.push_back(tr[3] < 0 ? tr[3] : -3); // shells have no neighbours
+    shell.Triangles.push_back(tr[3]); // -1 mesh boundary or -2 cut: boundary triangles
     shell.Boundary.push_back(static_cast<int>(shell.Boundary.size()));
   }
 }

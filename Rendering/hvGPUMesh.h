@@ -45,6 +45,7 @@ struct GPUMesh
   // Where the walk of a kD brick's rays begins: Boundary plus the caps and the faces
   // on the box (hvGPUBrick.h AddCaps); empty without a box (then Boundary).
   std::vector<int> Entries;
+  const std::vector<int>& EntryTriangles() const { return Entries.empty() ? Boundary : Entries; }
   std::vector<long long> InputCells; // input cell id per (compacted) cell
   int MaxCellPoints = 4;
   int MaxCellEdges = 6;

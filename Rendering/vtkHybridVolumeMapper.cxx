@@ -95,12 +95,24 @@ vtkIdType UnstructuredBrickBytes(const hv::GPUMesh& m)
     static_cast<vtkIdType>(std::max<std::size_t>(4 * nc, 4) * sizeof(float));
 }
 
+// The key of the field values a brick holds: the fields' key and whether it holds
+// them as buffers (unstructured) or not (structured, empty).
+std::string FieldKey(const std::string& fields, const hv::GPUBrick& b)
+{
+  return fields + (b.Class == 1 ? ":u" : ":s");
+}
+
 // Bytes a structured brick holds: its boundary shell (hvGPUMesh.h BoundaryShell) and
 // its RGBA16 3D texture at the resampler's resolution for the brick's box.
-vtkIdType StructuredBrickBytes(const hv::GPUBrick& b, double resolutionScale)
+vtkIdType StructuredBrickBytes(hv::GPUBrick& b, double resolutionScale)
 {
-  hv::BoundaryShell shell;
-  hv::ExtractBoundaryShell(b.Mesh, shell);
+  if (b.ShellBytes < 0)
+  {
+    hv::BoundaryShell shell;
+    hv::ExtractBoundaryShell(b.Mesh, shell);
+    b.ShellBytes = BufferBytes(shell.Points, 4) + BufferBytes(shell.Triangles, 4) +
+      BufferBytes(shell.Boundary, 1);
+  }
   double box[6];
   vtkDataArray* bb = b.Grid->GetFieldData()->GetArray("hvBrickBounds");
   if (bb && bb->GetNumberOfValues() == 6)
@@ -117,8 +129,7 @@ vtkIdType StructuredBrickBytes(const hv::GPUBrick& b, double resolutionScale)
   const double ext[3] = { box[1] - box[0], box[3] - box[2], box[5] - box[4] };
   int dims[3];
   hv::ResampleResolution(b.Grid->GetNumberOfCells(), ext, resolutionScale, dims);
-  return BufferBytes(shell.Points, 4) + BufferBytes(shell.Triangles, 4) +
-    BufferBytes(shell.Boundary, 1) + static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2] * 8;
+  return b.ShellBytes + static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2] * 8;
 }
 }
 
@@ -150,6 +161,7 @@ struct vtkHybridVolumeMapper::vtkInternals
 
   vtkOpenGLRenderWindow* Window = nullptr; // the context the resources live in
   TextureBuffer ColorMap;
+  std::vector<float> ColorMapValues; // what ColorMap holds
   int ColorMapNodes = 0;
   vtkSmartPointer<vtkOpenGLFramebufferObject> EntryFBO, WalkFBO, ExitFBO;
   vtkSmartPointer<vtkTextureObject> EntryTexture, DepthTexture, AccumTexture, ExitTexture,
@@ -762,7 +774,6 @@ bool vtkHybridVolumeMapper::UploadBricks(
   vtkDataArray* doiArray = fields.DOI;
   vtkDataArray* pointDOI = fields.PointDOI;
   const bool scalarsOnCells = fields.ScalarsOnCells, doiOnCells = fields.DOIOnCells;
-  auto fieldKey = [&](const Brick& b) { return key + (b.Class == 1 ? ":u" : ":s"); };
   for (auto& brick : in.Bricks)
   {
     Brick& b = *brick;
@@ -778,10 +789,8 @@ bool vtkHybridVolumeMapper::UploadBricks(
         ok = b.Points.Upload(window, b.Mesh.Points, 4, VTK_FLOAT, GL_RGBA32F);
         ok = ok && b.Triangles.Upload(window, b.Mesh.Triangles, 4, VTK_INT, GL_RGBA32I);
         ok = ok && b.TriangleCells.Upload(window, b.Mesh.TriangleCells, 2, VTK_INT, GL_RG32I);
-        ok = ok && b.Boundary.Upload(window, b.Mesh.Entries.empty() ? b.Mesh.Boundary : b.Mesh.Entries,
-                     1, VTK_INT, GL_R32I);
-        b.NumberOfEntries = static_cast<int>(
-          (b.Mesh.Entries.empty() ? b.Mesh.Boundary : b.Mesh.Entries).size());
+        ok = ok && b.Boundary.Upload(window, b.Mesh.EntryTriangles(), 1, VTK_INT, GL_R32I);
+        b.NumberOfEntries = static_cast<int>(b.Mesh.EntryTriangles().size());
       }
       else
       {
@@ -824,7 +833,7 @@ bool vtkHybridVolumeMapper::UploadBricks(
       }
       b.UploadedCells = false;
     }
-    if (b.FieldKey == fieldKey(b))
+    if (b.FieldKey == FieldKey(key, b))
     {
       continue;
     }
@@ -871,7 +880,7 @@ bool vtkHybridVolumeMapper::UploadBricks(
     }
     in.ScalarRange[0] = std::min(in.ScalarRange[0], range[0]);
     in.ScalarRange[1] = std::max(in.ScalarRange[1], range[1]);
-    b.FieldKey = fieldKey(b);
+    b.FieldKey = FieldKey(key, b);
   }
   if (!(in.ScalarRange[0] <= in.ScalarRange[1]))
   {
@@ -913,12 +922,18 @@ bool vtkHybridVolumeMapper::UploadColorMap(
   {
     scalarWindow[1] = scalarWindow[0] + 1.0;
   }
+  // Uploaded again only when the nodes change, not every frame.
+  if (in.ColorMap.Texture && nodes == in.ColorMapValues)
+  {
+    return true;
+  }
   in.ColorMapNodes = static_cast<int>(nodes.size() / 4);
   if (!in.ColorMap.Upload(window, nodes, 4, VTK_FLOAT, GL_RGBA32F))
   {
     vtkErrorMacro("cannot upload the colour map");
     return false;
   }
+  in.ColorMapValues.swap(nodes);
   return true;
 }
 
@@ -1115,7 +1130,6 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   classKey << key.str() << ':' << classify << ':' << budget << ':'
            << this->ResampleResolutionScale << ':' << (scheme == ISOPARAMETRIC);
   const bool reclassify = classKey.str() != in.ClassKey;
-  auto fieldKey = [&](const Brick& b) { return key.str() + (b.Class == 1 ? ":u" : ":s"); };
   vtkSmartPointer<vtkDataArray> pointDOI;
   if (doiArray && !doiOnCells)
   {
@@ -1126,7 +1140,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     bool stale = reclassify && classify;
     for (auto& b : in.Bricks)
     {
-      stale = stale || b->FieldKey != fieldKey(*b);
+      stale = stale || b->FieldKey != FieldKey(key.str(), *b);
     }
     if (stale)
     {
