@@ -91,68 +91,15 @@ void AddCaps(GPUBrick& b)
   vtkDataArray* capCell = fd->GetArray("hvCapCell");
   vtkDataArray* capOffsets = fd->GetArray("hvCapOffsets");
   vtkDataArray* capPoints = fd->GetArray("hvCapPoints");
-  const double* box = b.Box;
-  // Tolerances relative to the brick's size, but above the double rounding of its
-  // coordinates (a brick far from the origin).
+  // Welding tolerance relative to the brick's size, but above the double rounding
+  // of its coordinates (a brick far from the origin).
   const double size = std::max(b.Grid->GetLength(), m.MaxCellDiameter);
   const double rounding = 64.0 * std::numeric_limits<double>::epsilon() *
     std::max({ std::fabs(m.Origin.x), std::fabs(m.Origin.y), std::fabs(m.Origin.z), size });
-  const double slack = std::max(1e-6 * size, rounding);
   // Every boundary triangle of the brick's cells stays an entry (see hvEntryFS.glsl:
   // those outside the box rank behind the caps and catch rays through cracks).
   std::vector<int>& boundary = m.Entries;
   boundary = m.Boundary;
-  // Faces on a box face between a cell inside and a cell beyond it (listed in the
-  // brick because it touches the face, with zero volume here): the inside cell's
-  // triangle is where rays enter and leave the brick (such cells have no caps).
-  const std::size_t originalTriangles = m.Triangles.size() / 4;
-  auto beyondPlane = [&](int cell, int axis, double plane, double sign)
-  {
-    // The largest distance of the cell's vertices beyond the plane (outward).
-    double d = -VTK_DOUBLE_MAX;
-    const int first = m.Cells[4 * static_cast<std::size_t>(cell)];
-    const int count = m.Cells[4 * static_cast<std::size_t>(cell) + 1];
-    for (int t = first; t < first + count; ++t)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        const int p = m.Triangles[4 * static_cast<std::size_t>(t) + c];
-        d = std::max(d, sign * (m.Points[4 * static_cast<std::size_t>(p) + axis] + m.Origin[axis] - plane));
-      }
-    }
-    return d;
-  };
-  for (std::size_t t = 0; t < originalTriangles; ++t)
-  {
-    const int* tr = &m.Triangles[4 * t];
-    if (tr[3] < 0)
-    {
-      continue;
-    }
-    for (int face = 0; face < 6; ++face)
-    {
-      const int axis = face / 2;
-      const double plane = box[face], sign = face % 2 ? 1.0 : -1.0;
-      if (std::fabs(plane) >= VTK_DOUBLE_MAX)
-      {
-        continue; // unbounded: the grid's own bounds
-      }
-      bool onPlane = true;
-      for (int c = 0; c < 3 && onPlane; ++c)
-      {
-        onPlane =
-          std::fabs(m.Points[4 * static_cast<std::size_t>(tr[c]) + axis] + m.Origin[axis] - plane) <=
-          slack;
-      }
-      if (onPlane &&
-        beyondPlane(m.TriangleCells[2 * static_cast<std::size_t>(tr[3])], axis, plane, sign) > slack &&
-        beyondPlane(m.TriangleCells[2 * t], axis, plane, -sign) > slack)
-      {
-        boundary.push_back(static_cast<int>(t));
-        break;
-      }
-    }
-  }
   if (!capCell || !capOffsets || !capPoints || capOffsets->GetNumberOfTuples() < 1)
   {
     return;

@@ -138,8 +138,8 @@ bool BuildBrickMesh(GPUBrick& b, vtkUnstructuredGrid* input, bool interior, std:
  * A kD brick's entries (called by BuildBrickMesh): to its Boundary (the boundary
  * triangles of its cells: mesh boundary and cut faces) it adds the caps of the
  * partition (hvCap* field data; neighbour -4, corners welded, points appended after
- * the grid's) and the faces on the box between a cell inside and one beyond it.
- * The entry pass ranks the triangles inside the box first (hvEntryFS.glsl).
+ * the grid's). The entry pass ranks the triangles inside the box first
+ * (hvEntryFS.glsl); the others catch the rays that miss every cap.
  */
 void AddCaps(GPUBrick& b);
 /** The warning a report calls for (skipped cells, non-manifold triangles), or "". */

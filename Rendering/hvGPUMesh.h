@@ -42,8 +42,8 @@ struct GPUMesh
   std::vector<int> CellEdges;
   std::vector<float> CellSizes;     // 1 per cell: world diameter
   std::vector<int> Boundary;        // boundary triangle indices (mesh boundary, brick cuts)
-  // Where the walk of a kD brick's rays begins: Boundary plus the caps and the faces
-  // on the box (hvGPUBrick.h AddCaps); empty without a box (then Boundary).
+  // Where the walk of a kD brick's rays begins: Boundary plus the caps
+  // (hvGPUBrick.h AddCaps); empty without a box (then Boundary).
   std::vector<int> Entries;
   const std::vector<int>& EntryTriangles() const { return Entries.empty() ? Boundary : Entries; }
   std::vector<long long> InputCells; // input cell id per (compacted) cell
