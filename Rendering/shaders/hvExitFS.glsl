@@ -45,7 +45,7 @@ void main()
   }
   float tEntry = PlaneT(entry, dir, ndEntry);
   // Behind the entry by more than the peels' tolerance (hvWalkFS.glsl PeelExit): a
-  // leaving triangle at the entry's depth (the twin of an entry face) is no exit.
+  // leaving triangle at the entry's depth (a coincident face) is no exit.
   if (!(tExit > tEntry + 2e-5 * abs(tEntry)))
   {
     discard;
