@@ -77,6 +77,11 @@ struct GPUBrick
   double Box[6] = { -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
     -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
   bool Clip = false; // rays are clipped to Box (a kD brick)
+  // A kD brick's box cut to its cells' bounds (the kD root's faces lie at +-1e299),
+  // and how it meets the mesh boundary (hv::BoxMeetsBoundary): when Inside, rays
+  // cross the brick's part of the mesh from CellBox face to CellBox face.
+  double CellBox[6] = { 0, 0, 0, 0, 0, 0 };
+  hv::BoxContact Contact;
   hv::GPUMesh Mesh;
   int Uploaded = 0; // geometry on the GPU: 0 none, 1 the walk mesh, 2 the boundary shell
   int NumberOfEntries = 0; // triangles in the uploaded Boundary buffer (the peels raster them)

@@ -1,6 +1,7 @@
 #include "hvGPUMesh.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace hv
 {
@@ -152,5 +153,126 @@ void ExtractBoundaryShell(const GPUMesh& mesh, BoundaryShell& shell)
     shell.Triangles.push_back(tr[3]); // -1 mesh boundary or -2 cut: boundary triangles
     shell.Boundary.push_back(static_cast<int>(shell.Boundary.size()));
   }
+}
+
+namespace
+{
+// Area of the triangle (u, v) clipped to the rectangle [lo, hi] (Sutherland-Hodgman).
+double ClippedArea(std::vector<glm::dvec2> poly, const glm::dvec2& lo, const glm::dvec2& hi)
+{
+  for (int edge = 0; edge < 4 && !poly.empty(); ++edge)
+  {
+    const int k = edge / 2;
+    const double bound = edge % 2 ? hi[k] : lo[k];
+    const double sign = edge % 2 ? -1.0 : 1.0;
+    std::vector<glm::dvec2> out;
+    for (std::size_t i = 0; i < poly.size(); ++i)
+    {
+      const glm::dvec2& a = poly[i];
+      const glm::dvec2& b = poly[(i + 1) % poly.size()];
+      const double da = sign * (a[k] - bound), db = sign * (b[k] - bound);
+      if (da >= 0.0)
+      {
+        out.push_back(a);
+      }
+      if ((da >= 0.0) != (db >= 0.0))
+      {
+        out.push_back(a + (da / (da - db)) * (b - a));
+      }
+    }
+    poly.swap(out);
+  }
+  double area = 0.0;
+  for (std::size_t i = 0; i < poly.size(); ++i)
+  {
+    const glm::dvec2& a = poly[i];
+    const glm::dvec2& b = poly[(i + 1) % poly.size()];
+    area += a.x * b.y - a.y * b.x;
+  }
+  return 0.5 * std::fabs(area);
+}
+}
+
+BoxContact BoxMeetsBoundary(const GPUMesh& mesh, const double box[6])
+{
+  BoxContact contact;
+  glm::dvec3 lo, hi, slack;
+  for (int k = 0; k < 3; ++k)
+  {
+    lo[k] = box[2 * k] - mesh.Origin[k];
+    hi[k] = box[2 * k + 1] - mesh.Origin[k];
+    slack[k] = 1e-6 * (hi[k] - lo[k]) + 1e-6 * std::fabs(box[2 * k]);
+  }
+  // Triangles meeting the box shrunk by the slack are inside it.
+  const glm::dvec3 centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo) - slack;
+  if (glm::any(glm::lessThanEqual(half, glm::dvec3(0.0))))
+  {
+    return contact; // a flat box: nothing to march through
+  }
+  double wallArea[6] = { 0, 0, 0, 0, 0, 0 };
+  auto point = [&](int id)
+  {
+    const float* p = &mesh.Points[4 * static_cast<std::size_t>(id)];
+    return glm::dvec3(p[0], p[1], p[2]);
+  };
+  for (int t : mesh.Boundary)
+  {
+    const int* tr = &mesh.Triangles[4 * static_cast<std::size_t>(t)];
+    if (tr[3] != -1)
+    {
+      continue; // a cut face: the mesh goes on beyond it
+    }
+    const glm::dvec3 p[3] = { point(tr[0]), point(tr[1]), point(tr[2]) };
+    // On a box face: part of a wall.
+    bool onFace = false;
+    for (int face = 0; face < 6 && !onFace; ++face)
+    {
+      const int k = face / 2;
+      const double plane = face % 2 ? hi[k] : lo[k];
+      if (std::fabs(p[0][k] - plane) <= slack[k] && std::fabs(p[1][k] - plane) <= slack[k] &&
+        std::fabs(p[2][k] - plane) <= slack[k])
+      {
+        const int u = (k + 1) % 3, v = (k + 2) % 3;
+        wallArea[face] += ClippedArea({ { p[0][u], p[0][v] }, { p[1][u], p[1][v] },
+                                        { p[2][u], p[2][v] } },
+          { lo[u], lo[v] }, { hi[u], hi[v] });
+        onFace = true;
+      }
+    }
+    if (onFace)
+    {
+      continue;
+    }
+    // Meets the shrunk box? Two of the separating axis families: the box's axes and
+    // the triangle's normal (conservative without the edge axes).
+    const glm::dvec3 tlo = glm::min(p[0], glm::min(p[1], p[2]));
+    const glm::dvec3 thi = glm::max(p[0], glm::max(p[1], p[2]));
+    if (glm::any(glm::lessThan(thi, centre - half)) || glm::any(glm::greaterThan(tlo, centre + half)))
+    {
+      continue;
+    }
+    const glm::dvec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
+    if (std::fabs(glm::dot(n, centre - p[0])) > glm::dot(half, glm::abs(n)))
+    {
+      continue;
+    }
+    return contact;
+  }
+  for (int face = 0; face < 6; ++face)
+  {
+    const int k = face / 2, u = (k + 1) % 3, v = (k + 2) % 3;
+    const double area = (hi[u] - lo[u]) * (hi[v] - lo[v]);
+    const double covered = wallArea[face] / area;
+    if (std::fabs(covered - 1.0) <= 1e-4)
+    {
+      contact.WallFaces |= 1 << face;
+    }
+    else if (covered > 1e-4)
+    {
+      return contact; // partly boundary (or doubly: touching meshes): rays peel there
+    }
+  }
+  contact.Inside = true;
+  return contact;
 }
 }

@@ -69,6 +69,24 @@ struct BoundaryShell
   std::vector<int> Boundary;
 };
 void ExtractBoundaryShell(const GPUMesh& mesh, BoundaryShell& shell);
+
+// How a kD brick's box meets the mesh boundary (BoxContact).
+struct BoxContact
+{
+  // No mesh boundary triangle (neighbour -1) meets the open box, and each box face
+  // is either all mesh boundary (a wall) or none of it: a ray then meets the mesh's
+  // part in the box exactly where it crosses the box, with boundary samples only at
+  // walls.
+  bool Inside = false;
+  int WallFaces = 0; // bit 2k (2k + 1): the box's min (max) face along axis k is a wall
+};
+/**
+ * The contact of the box (world: xmin xmax ymin ymax zmin zmax) with the mesh's
+ * boundary, within a relative tolerance; conservative (a triangle near the box that
+ * does not meet it may count as meeting it). Inside needs at least one cell meeting
+ * the box interior, as a kD brick's cells do.
+ */
+BoxContact BoxMeetsBoundary(const GPUMesh& mesh, const double box[6]);
 }
 
 #endif

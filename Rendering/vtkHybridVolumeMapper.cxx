@@ -1229,7 +1229,9 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // Per brick: eye, clip box and clip matrix relative to the brick's own origin.
   struct BrickView
   {
-    float Eye[3], BoxMin[3], BoxMax[3], MCDC[16], BoxSlack;
+    // Box: the brick's (the kD root's faces lie at +-1e299: no clipping there);
+    // CellBox: the box cut to its cells' bounds, which the box march crosses.
+    float Eye[3], BoxMin[3], BoxMax[3], CellBoxMin[3], CellBoxMax[3], MCDC[16], BoxSlack;
   };
   auto brickView = [&](const Brick& b)
   {
@@ -1242,6 +1244,8 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       v.Eye[k] = static_cast<float>(E[k] - o[k]);
       v.BoxMin[k] = b.Clip ? static_cast<float>(b.Box[2 * k] - o[k]) : -3.0e38f;
       v.BoxMax[k] = b.Clip ? static_cast<float>(b.Box[2 * k + 1] - o[k]) : 3.0e38f;
+      v.CellBoxMin[k] = static_cast<float>(b.CellBox[2 * k] - o[k]);
+      v.CellBoxMax[k] = static_cast<float>(b.CellBox[2 * k + 1] - o[k]);
     }
     // Caps lie on the box (in float, brick-local): entries that far outside count.
     v.BoxSlack = static_cast<float>(1e-5 * std::max(b.Grid->GetLength(), 1e-30));
@@ -1375,6 +1379,10 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const std::string walkFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 0\n");
   const std::string marchFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 1\n");
   const std::string emptyFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 2\n");
+  const std::string boxMarchFS =
+    PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 1\n#define HV_BOX_MARCH 1\n");
+  const std::string emptyBoxFS =
+    PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 2\n#define HV_BOX_MARCH 1\n");
   const std::string exitFS = PrepareSource(hvExitFS);
   const std::string compositeFS = PrepareSource(hvCompositeFS);
   const std::string pendingFS = PrepareSource(hvPendingFS);
@@ -1423,6 +1431,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   in.VAO->Bind();
   this->LastNumberOfRenderedBricks = 0;
+  this->LastNumberOfBoxMarchedBricks = 0;
   const int maxSteps = static_cast<int>(std::min<long long>(8LL * numberOfCells + 16, 1LL << 30));
   auto bindMesh = [&](vtkShaderProgram* program, Brick& br, const BrickView& view)
   {
@@ -1463,6 +1472,84 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.ColorMap.Texture->Deactivate();
   };
 
+  // The ray pass of one brick: one full-screen triangle (scissored), the walk or the
+  // march from this peel's entries (or, for the box march, from the brick box).
+  auto drawRays = [&](const std::string& fs, Brick& br, const BrickView& view)
+  {
+    const bool fromEntries = &fs != &boxMarchFS && &fs != &emptyBoxFS;
+    in.WalkFBO->Bind();
+    in.WalkFBO->ActivateDrawBuffers(2);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglEnable(GL_BLEND);
+    state->vtkglBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+    vtkShaderProgram* walk = cache->ReadyShaderProgram(quadVS.c_str(), fs.c_str(), "");
+    if (!walk)
+    {
+      vtkErrorMacro("the walk shader did not compile");
+      return false;
+    }
+    bindMesh(walk, br, view);
+    if (!fromEntries)
+    {
+      // The box march crosses the box cut to its cells' bounds.
+      walk->SetUniform3f("in_boxMin", view.CellBoxMin);
+      walk->SetUniform3f("in_boxMax", view.CellBoxMax);
+      walk->SetUniformi("in_wallFaces", br.Contact.WallFaces);
+    }
+    if (fromEntries)
+    {
+      in.EntryTexture->Activate();
+      walk->SetUniformi("in_entry", in.EntryTexture->GetTextureUnit());
+    }
+    if (fromEntries && br.Class != 1)
+    {
+      in.ExitTriTexture->Activate();
+      walk->SetUniformi("in_exitTri", in.ExitTriTexture->GetTextureUnit());
+    }
+    if (br.Class == 2 && br.Volume)
+    {
+      br.Volume->Activate();
+      walk->SetUniformi("in_volume", br.Volume->GetTextureUnit());
+      walk->SetUniform3f("in_volumeOrigin", br.VolumeOrigin);
+      walk->SetUniform3f("in_volumeSpacing", br.VolumeSpacing);
+      walk->SetUniform3f("in_volumeDims", br.VolumeDims);
+      walk->SetUniform2f("in_volumeRange", br.VolumeRange);
+    }
+    walk->SetUniformi("in_colorMapSize", in.ColorMapNodes);
+    walk->SetUniformf("in_ll", static_cast<float>(ll * in.MaxCellDiameter));
+    walk->SetUniformf("in_lc", static_cast<float>(lc * in.MaxCellDiameter));
+    const float windowF[2] = { static_cast<float>(window2[0]), static_cast<float>(window2[1]) };
+    walk->SetUniform2f("in_window", windowF);
+    walk->SetUniformf("in_focusOpacity", static_cast<float>(this->FocusOpacity));
+    walk->SetUniformf("in_contextOpacity", static_cast<float>(this->ContextOpacity));
+    walk->SetUniformf("in_contextLuminance", static_cast<float>(this->ContextLuminance));
+    walk->SetUniform3f("in_boundaryColor", this->BoundaryColor);
+    walk->SetUniformf("in_unitDistance", static_cast<float>(unitDistance));
+    walk->SetUniformi("in_maxSteps", maxSteps);
+    walk->SetUniformi("in_one", 1);
+    walk->SetUniformi("in_insideMesh", br.Clip && br.Contact.Inside ? 1 : 0);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    if (fromEntries)
+    {
+      in.EntryTexture->Deactivate();
+    }
+    if (fromEntries && br.Class != 1)
+    {
+      in.ExitTriTexture->Deactivate();
+    }
+    if (br.Class == 2 && br.Volume)
+    {
+      br.Volume->Deactivate();
+    }
+    unbindMesh(br);
+    return true;
+  };
+  // The eye inside a box: the box march would sample behind it; such a brick peels.
+  auto eyeInBox = [&](const Brick& b)
+  {
+    return E.x >= b.CellBox[0] && E.x <= b.CellBox[1] && E.y >= b.CellBox[2] &&
+      E.y <= b.CellBox[3] && E.z >= b.CellBox[4] && E.z <= b.CellBox[5];
+  };
   bool failed = false;
   for (int brickIndex : order)
   {
@@ -1471,11 +1558,31 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       continue;
     }
+    // Structured and empty bricks inside the mesh draw in one box march (boundary
+    // samples only at walls on the box). Empty bricks draw only boundary samples.
+    const bool boxMarch = br.Class != 1 && br.Clip && br.Contact.Inside && !eyeInBox(br);
+    if (br.Class == 0 &&
+      (this->BoundaryMode == BOUNDARY_NONE || (boxMarch && br.Contact.WallFaces == 0)))
+    {
+      continue;
+    }
     ++this->LastNumberOfRenderedBricks;
     const BrickView view = brickView(br);
     int rect[4];
     scissor(br, rect);
     state->vtkglScissor(rect[0], rect[1], rect[2], rect[3]);
+    state->vtkglEnable(GL_SCISSOR_TEST);
+    if (boxMarch)
+    {
+      if (!drawRays(br.Class == 2 && br.Volume ? boxMarchFS : emptyBoxFS, br, view))
+      {
+        failed = true;
+        break;
+      }
+      ++this->LastNumberOfPeels;
+      ++this->LastNumberOfBoxMarchedBricks;
+      continue;
+    }
     // Each brick peels from its own front: reset the previous exits.
     in.WalkFBO->Bind();
     in.WalkFBO->ActivateDrawBuffers(2);
@@ -1568,60 +1675,13 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
       // Walk (or march): one ray per pixel from its entry triangle, blended under the
       // peels before.
-      in.WalkFBO->Bind();
-      in.WalkFBO->ActivateDrawBuffers(2);
-      state->vtkglDisable(GL_DEPTH_TEST);
-      state->vtkglEnable(GL_BLEND);
-      state->vtkglBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);
       const std::string& fs =
         br.Class == 1 ? walkFS : (br.Class == 2 && br.Volume ? marchFS : emptyFS);
-      vtkShaderProgram* walk = cache->ReadyShaderProgram(quadVS.c_str(), fs.c_str(), "");
-      if (!walk)
+      if (!drawRays(fs, br, view))
       {
-        vtkErrorMacro("the walk shader did not compile");
         failed = true;
         break;
       }
-      bindMesh(walk, br, view);
-      in.EntryTexture->Activate();
-      walk->SetUniformi("in_entry", in.EntryTexture->GetTextureUnit());
-      if (br.Class != 1)
-      {
-        in.ExitTriTexture->Activate();
-        walk->SetUniformi("in_exitTri", in.ExitTriTexture->GetTextureUnit());
-      }
-      if (br.Class == 2 && br.Volume)
-      {
-        br.Volume->Activate();
-        walk->SetUniformi("in_volume", br.Volume->GetTextureUnit());
-        walk->SetUniform3f("in_volumeOrigin", br.VolumeOrigin);
-        walk->SetUniform3f("in_volumeSpacing", br.VolumeSpacing);
-        walk->SetUniform3f("in_volumeDims", br.VolumeDims);
-        walk->SetUniform2f("in_volumeRange", br.VolumeRange);
-      }
-      walk->SetUniformi("in_colorMapSize", in.ColorMapNodes);
-      walk->SetUniformf("in_ll", static_cast<float>(ll * in.MaxCellDiameter));
-      walk->SetUniformf("in_lc", static_cast<float>(lc * in.MaxCellDiameter));
-      const float windowF[2] = { static_cast<float>(window2[0]), static_cast<float>(window2[1]) };
-      walk->SetUniform2f("in_window", windowF);
-      walk->SetUniformf("in_focusOpacity", static_cast<float>(this->FocusOpacity));
-      walk->SetUniformf("in_contextOpacity", static_cast<float>(this->ContextOpacity));
-      walk->SetUniformf("in_contextLuminance", static_cast<float>(this->ContextLuminance));
-      walk->SetUniform3f("in_boundaryColor", this->BoundaryColor);
-      walk->SetUniformf("in_unitDistance", static_cast<float>(unitDistance));
-      walk->SetUniformi("in_maxSteps", maxSteps);
-      walk->SetUniformi("in_one", 1);
-      glDrawArrays(GL_TRIANGLES, 0, 3);
-      in.EntryTexture->Deactivate();
-      if (br.Class != 1)
-      {
-        in.ExitTriTexture->Deactivate();
-      }
-      if (br.Class == 2 && br.Volume)
-      {
-        br.Volume->Deactivate();
-      }
-      unbindMesh(br);
       ++this->LastNumberOfPeels;
       if (preset == INTERACTIVE)
       {

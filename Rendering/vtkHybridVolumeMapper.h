@@ -297,6 +297,12 @@ public:
   /** Bricks of the prepared mesh, and those drawn in the last render (not culled). */
   vtkGetMacro(LastNumberOfBricks, int);
   vtkGetMacro(LastNumberOfRenderedBricks, int);
+  /**
+   * Of those, the structured and empty bricks drawn in one pass from box face to box
+   * face, without depth peels: their box lies inside the mesh (no boundary in it
+   * but on its faces) and the eye outside it.
+   */
+  vtkGetMacro(LastNumberOfBoxMarchedBricks, int);
   /** Bricks of the prepared mesh by class (empty, unstructured, structured). */
   vtkGetMacro(NumberOfEmptyBricks, int);
   vtkGetMacro(NumberOfUnstructuredBricks, int);
@@ -369,6 +375,7 @@ protected:
   int NumberOfMeshBuilds = 0;
   int LastNumberOfBricks = 0;
   int LastNumberOfRenderedBricks = 0;
+  int LastNumberOfBoxMarchedBricks = 0;
   vtkIdType MaxCellsPerBrick = 65536;
   vtkIdType TextureBudget = vtkIdType(128) << 20;
   bool TextureBudgetExceeded = false;

@@ -43,6 +43,16 @@ void main()
     discard; // the ray leaves (or grazes) here: not an entry
   }
   float tEntry = dot(n, a - in_eye) / nd;
+  // Only entries a ray meets before it leaves the brick box can draw anything (the
+  // walk and the march are clipped to the box).
+  vec3 inv = 1.0 / dir;
+  vec3 ta = (in_boxMin - in_eye) * inv, tb = (in_boxMax - in_eye) * inv;
+  vec3 lo = min(ta, tb), hi = max(ta, tb);
+  float tb0 = max(lo.x, max(lo.y, lo.z)), tb1 = min(hi.x, min(hi.y, hi.z));
+  if (!(tb1 > tb0) || tEntry > tb1 + in_boxSlack)
+  {
+    discard;
+  }
 #if HV_RANK_BY_BOX
   // Entries inside the brick's box (within slack: caps lie on it) come first; the
   // other ones (mesh boundary and cut faces of straddling cells, outside the box)
@@ -52,17 +62,10 @@ void main()
   vec3 x = in_eye + tEntry * dir;
   bool outside =
     any(lessThan(x, in_boxMin - in_boxSlack)) || any(greaterThan(x, in_boxMax + in_boxSlack));
-  if (outside)
+  // A fallback entry only helps a ray that reaches the box after it.
+  if (outside && tEntry > tb1)
   {
-    // A fallback entry only helps a ray that reaches the box after it.
-    vec3 inv = 1.0 / dir;
-    vec3 ta = (in_boxMin - in_eye) * inv, tb = (in_boxMax - in_eye) * inv;
-    vec3 lo = min(ta, tb), hi = max(ta, tb);
-    float tb1 = min(hi.x, min(hi.y, hi.z));
-    if (!(tb1 > max(lo.x, max(lo.y, lo.z))) || tEntry > tb1)
-    {
-      discard;
-    }
+    discard;
   }
 #endif
   // At equal depth (two touching meshes) leave one mesh, then enter the next one.

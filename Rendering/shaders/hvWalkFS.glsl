@@ -822,6 +822,8 @@ bool GroupReady(bool pending)
 }
 
 #if HV_STRUCTURED == 0
+uniform int in_insideMesh; // the brick lies inside the mesh (hv::BoxContact::Inside)
+
 void main()
 {
   int entry = texelFetch(in_entry, ivec2(gl_FragCoord.xy), 0).x;
@@ -945,12 +947,21 @@ void main()
           beyond = true; // past the box (which the ray never re-enters): done here
           break;
         }
+        if (neighbour == -2 && tOut >= g_tb0)
+        {
+          // A cut face lies outside the open box: a ray in the box that reaches one
+          // has left it (not only when float rounding puts tOut past g_tb1).
+          beyond = true;
+          break;
+        }
         if (neighbour < 0)
         {
           if (neighbour == -1 && !Opaque() && InBox(tOut))
           {
             BoundarySample(TriangleNormal(exitTri));
           }
+          // In a brick inside the mesh, mesh boundary lies only on walls of its box.
+          beyond = neighbour == -1 && in_insideMesh != 0;
           break;
         }
         if (tOut >= g_tb1)
@@ -993,6 +1004,12 @@ void main()
 // samples of neighbouring bricks continue each other and no seam shows), clipped to
 // the brick box; empty bricks draw only the boundary samples.
 uniform isampler2D in_exitTri; // this peel's exit triangle, -1 none
+#ifndef HV_BOX_MARCH
+#define HV_BOX_MARCH 0
+#endif
+#if HV_BOX_MARCH
+uniform int in_wallFaces; // bit 2k (2k + 1): the box's min (max) face on axis k is a wall
+#endif
 #if HV_STRUCTURED == 1
 uniform sampler3D in_volume;   // unorm (scalar m, doi m, m, 0): m the validity mask
 uniform vec2 in_volumeRange;   // scalar = x + y * normalized scalar
@@ -1029,11 +1046,13 @@ float PlaneT(int tri)
 void main()
 {
   ivec2 px = ivec2(gl_FragCoord.xy);
+#if !HV_BOX_MARCH
   int entry = texelFetch(in_entry, px, 0).x;
   if (entry < 0)
   {
     discard;
   }
+#endif
   vec2 ndc = gl_FragCoord.xy / in_size * 2.0 - 1.0;
   g_dir = normalize(in_forward + ndc.x * in_tan.x * in_right + ndc.y * in_tan.y * in_up);
   SetupRay(in_eye, g_dir);
@@ -1044,6 +1063,29 @@ void main()
     g_tb0 = max(lo.x, max(lo.y, lo.z));
     g_tb1 = min(hi.x, min(hi.y, hi.z));
   }
+#if HV_BOX_MARCH
+  // A brick inside the mesh, the eye outside its box (vtkHybridVolumeMapper): the ray
+  // meets its cells exactly from g_tb0 to g_tb1, with no boundary between, so one
+  // pass does what the entry, exit and peel passes do for other bricks.
+  if (!(g_tb1 > g_tb0))
+  {
+    discard;
+  }
+  float tIn = g_tb0, tOut = g_tb1;
+  // The faces the ray enters and leaves the box through: the slab bounds that give
+  // g_tb0 and g_tb1 (min face on axis k when the ray goes along +k).
+  vec3 inv = 1.0 / g_dir;
+  vec3 lo = min((in_boxMin - in_eye) * inv, (in_boxMax - in_eye) * inv);
+  vec3 hi = max((in_boxMin - in_eye) * inv, (in_boxMax - in_eye) * inv);
+  int kIn = lo.x >= lo.y && lo.x >= lo.z ? 0 : (lo.y >= lo.z ? 1 : 2);
+  int kOut = hi.x <= hi.y && hi.x <= hi.z ? 0 : (hi.y <= hi.z ? 1 : 2);
+  int faceIn = 2 * kIn + (g_dir[kIn] < 0.0 ? 1 : 0);
+  int faceOut = 2 * kOut + (g_dir[kOut] < 0.0 ? 0 : 1);
+  if ((in_wallFaces & (1 << faceIn)) != 0)
+  {
+    BoundarySample(vec3(kIn == 0, kIn == 1, kIn == 2));
+  }
+#else
   float tIn = PlaneT(entry);
   if (texelFetch(in_triangles, entry).w == -1 && InBox(tIn))
   {
@@ -1058,6 +1100,8 @@ void main()
     return;
   }
   float tOut = max(tIn, PlaneT(exitTri));
+  int exitNeighbour = texelFetch(in_triangles, exitTri).w;
+#endif
 #if HV_STRUCTURED == 1
   float a = max(tIn, g_tb0), b = min(tOut, g_tb1);
   if (b > a)
@@ -1082,11 +1126,23 @@ void main()
     }
   }
 #endif
-  if (texelFetch(in_triangles, exitTri).w == -1 && !Opaque() && InBox(tOut))
+#if HV_BOX_MARCH
+  if ((in_wallFaces & (1 << faceOut)) != 0 && !Opaque())
+  {
+    BoundarySample(vec3(kOut == 0, kOut == 1, kOut == 2));
+  }
+  fragOutput0 = g_acc;
+  fragOutput1 = ivec2(floatBitsToInt(3.0e38), -1);
+#else
+  if (exitNeighbour == -1 && !Opaque() && InBox(tOut))
   {
     BoundarySample(TriangleNormal(exitTri));
   }
   fragOutput0 = g_acc;
-  fragOutput1 = ivec2(floatBitsToInt(Opaque() || tOut >= g_tb1 ? 3.0e38 : PeelExit(tIn, tOut)), entry);
+  // Done when opaque or past the box; a cut face (-2) lies outside the open box, so
+  // leaving through one after reaching the box is leaving the box.
+  bool done = Opaque() || tOut >= g_tb1 || (exitNeighbour == -2 && tOut >= g_tb0);
+  fragOutput1 = ivec2(floatBitsToInt(done ? 3.0e38 : PeelExit(tIn, tOut)), entry);
+#endif
 }
 #endif

@@ -156,7 +156,7 @@ struct Images
   double Background[3];
   int Peels = 0;
   int Preset = -1;
-  int Bricks = 0, RenderedBricks = 0;
+  int Bricks = 0, RenderedBricks = 0, BoxMarched = 0;
   int Empty = 0, Unstructured = 0, Structured = 0;
   long long UnstructuredBytes = 0, StructuredBytes = 0;
   unsigned int GLError = 0;
@@ -206,6 +206,7 @@ bool RenderBoth(vtkDataSet* grid, const char* array, const std::string& tf, cons
   out.Preset = mapper->GetLastQualityPreset();
   out.Bricks = mapper->GetLastNumberOfBricks();
   out.RenderedBricks = mapper->GetLastNumberOfRenderedBricks();
+  out.BoxMarched = mapper->GetLastNumberOfBoxMarchedBricks();
   out.Empty = mapper->GetNumberOfEmptyBricks();
   out.Unstructured = mapper->GetNumberOfUnstructuredBricks();
   out.Structured = mapper->GetNumberOfStructuredBricks();
@@ -772,6 +773,12 @@ void TestStructured()
         structured.Structured > 0 && structured.Empty + structured.Structured == unstructured.Empty + unstructured.Unstructured,
       "structured: budget 0 makes every non-empty brick structured");
     hvtest::Check(structured.GLError == 0, "structured: no OpenGL error");
+    // The channel's bricks away from the obstacle lie inside the mesh, walls on
+    // their faces: one box march each (the silhouettes of the walls included).
+    std::printf("  budget 0: %d of %d drawn bricks box-marched, %d peels\n", structured.BoxMarched,
+      structured.RenderedBricks, structured.Peels);
+    hvtest::Check(structured.BoxMarched > 0 && structured.BoxMarched < structured.RenderedBricks,
+      "structured: bricks inside the mesh are box-marched, the others peel");
     // Measured (EXACT resampling, about one voxel per cell): 2.1e-3 against the
     // reference (the all-unstructured image has 1.9e-3, one silhouette pixel), 8.8e-4
     // against the unstructured image (max 0.017: no seam), 1.8e-3 over the covered
@@ -786,10 +793,13 @@ void TestStructured()
     for (std::size_t i = 0; i < structured.Mapper.size(); ++i)
     {
       maxError = std::max(
-        maxError, static_cast<double>(std::fabs(structured.Mapper[i] - unstructured.Mapper[i])));
+        maxError, static_cast<double>(std::fabs(structured.Mapper[i] - structured.Reference[i])));
     }
+    // Against the reference, not the unstructured image: that one has a silhouette
+    // pixel off by 0.24 (a ray grazing a wall), which the box march of the structured
+    // bricks draws from the wall's plane. Measured: max 0.017.
     hvtest::Check(maxError < 0.1,
-      "structured: no seam against the unstructured image (max difference " +
+      "structured: no seam against the reference image (max difference " +
         std::to_string(maxError) + ")");
     // The same over the pixels the volume covers (reference alpha > 0.01), so the
     // empty background does not dilute it; and the volume is really drawn (the

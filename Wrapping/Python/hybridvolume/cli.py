@@ -143,7 +143,8 @@ def _render_opengl(args, grid, scene, t_read):
                     "resample": gl.first_prepare[3] * 1000.0, "upload": gl.first_prepare[4] * 1000.0},
         "bricks": {"unstructured": m.GetNumberOfUnstructuredBricks(), "structured": m.GetNumberOfStructuredBricks(),
                    "empty": m.GetNumberOfEmptyBricks(),
-                   "culled": m.GetLastNumberOfBricks() - m.GetLastNumberOfRenderedBricks()},
+                   "culled": m.GetLastNumberOfBricks() - m.GetLastNumberOfRenderedBricks(),
+                   "box_marched": m.GetLastNumberOfBoxMarchedBricks()},
         # Brick textures (what the budget bounds); the screen targets and colour map apart.
         "texture_bytes": m.GetUnstructuredTextureBytes() + m.GetStructuredTextureBytes(),
         "screen_texture_bytes": m.GetTextureBytes() - m.GetUnstructuredTextureBytes() - m.GetStructuredTextureBytes(),
