@@ -68,13 +68,18 @@ else ()
   target_include_directories(HybridVolumeNumerics INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Numerics")
 endif ()
 
-set(hybridvolume_module_dirs "${CMAKE_CURRENT_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}/Rendering")
-set(hybridvolume_requested_modules HybridVolume::Filters HybridVolume::Rendering)
+set(hybridvolume_module_dirs "${CMAKE_CURRENT_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}/Rendering"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/OpenGL2")
+set(hybridvolume_requested_modules HybridVolume::Filters HybridVolume::Rendering
+  HybridVolume::RenderingOpenGL2)
 if (HYBRIDVOLUME_USE_PARAVIEW)
   # The ParaView representation needs ParaView::RemotingViews: a module of its own.
   list(APPEND hybridvolume_module_dirs "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/Representation")
   list(APPEND hybridvolume_requested_modules HybridVolume::Representation)
 endif ()
+# The header that defines VTK_MODULE_AUTOINIT, for the module headers of
+# HybridVolume::Rendering (IMPLEMENTABLE) and its OpenGL2 override (VTK sets the same).
+set_property(GLOBAL PROPERTY "_vtk_module_autoinit_include" "\"vtkAutoInit.h\"")
 vtk_module_find_modules(hybridvolume_module_files ${hybridvolume_module_dirs})
 vtk_module_scan(
   MODULE_FILES ${hybridvolume_module_files}

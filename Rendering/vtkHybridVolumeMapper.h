@@ -3,35 +3,17 @@
  * @brief OpenGL ray caster of mixed-cell unstructured grids, cell by cell, without
  * tetrahedralization (Muigg et al. 2007), matching the CPU reference renderer.
  *
+ * This class holds the settings, ApplyScene and the statistics; New() returns the
+ * OpenGL implementation, vtkOpenGLHybridVolumeMapper of HybridVolume::RenderingOpenGL2,
+ * through VTK's object factory (linked C++ code: vtk_module_autoinit; Python:
+ * importing hybridvolume), and without it a mapper that reports it cannot render.
+ *
  * Renders a vtkUnstructuredGrid of linear 3D cells (tetra, pyramid, wedge, hexahedron,
  * voxel, pentagonal/hexagonal prism, polyhedron) in a vtkVolume with the optical model
  * of shared/design/optical-model.md, the same image vtkHybridVolumeReferenceRenderer
  * computes in double on the CPU.
  *
- * How: the grid is one brick, or with MaxCellsPerBrick > 0 the kD bricks of
- * vtkHybridVolumeBrickPartition, classified under TextureBudget into empty,
- * unstructured and structured (resampled) bricks. Per unstructured brick, its
- * cells, face triangles (split by the interpolation core's global rule), neighbours
- * across shared triangles and points (float offsets from the brick's centre, rebased
- * in double) live in texture buffers. Bricks outside the view frustum are skipped;
- * the others are drawn in the kD-tree's front-to-back order, each scissored to its
- * projected bounds. Each depth peel rasterizes the brick's boundary triangles (mesh
- * boundary and faces cut by the brick), keeps per pixel the nearest one the ray
- * enters through behind the previous peel's exit; for an unstructured brick a
- * full-screen pass then walks each ray from that triangle from cell
- * to cell in the fragment shader: barycentric values where the ray crosses faces,
- * the chosen scheme (mean value or isoparametric) every ll inside non-tetrahedral
- * cells, linear midpoint sub-samples every lc, boundary samples at entry and exit,
- * composited front to back. Only the part of the ray inside the brick's box is
- * integrated (straddling cells belong to every brick they overlap: the box is their
- * clip region, so each cell segment counts once); scheme samples stay at t = k ll
- * from the eye, so bricks continue each other's field without seams. Peels repeat
- * (non-convex meshes, touching meshes) until an occlusion query finds no further
- * entry; peels and bricks are blended front to back (under) into one float buffer,
- * composited (premultiplied) onto the framebuffer. A structured brick's peel adds an
- * exit pass (the nearest leaving boundary triangle behind the entry) and ray-marches
- * its resampled 3D texture between the two; an empty brick's peel draws only the
- * boundary samples (see TextureBudget).
+ * How it renders: see vtkOpenGLHybridVolumeMapper.
  *
  * Transfer function: the colours and the window come from the vtkVolumeProperty's
  * colour transfer function: its node range [x_first, x_last] is the window
@@ -67,14 +49,12 @@
 #include "HybridVolumeRenderingModule.h" // for export macro
 #include "vtkUnstructuredGridVolumeMapper.h"
 
-#include <memory> // for std::unique_ptr
 #include <string> // for std::string
 
 class vtkDataArray;
 class vtkHybridVolumeDOIFilter;
 class vtkHybridVolumeScene;
 class vtkImageData;
-class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
 class vtkRenderer;
 class vtkUnstructuredGrid;
@@ -261,14 +241,14 @@ public:
   vtkSetMacro(CaptureImage, bool);
   vtkGetMacro(CaptureImage, bool);
   vtkBooleanMacro(CaptureImage, bool);
-  vtkImageData* GetLastImage();
+  virtual vtkImageData* GetLastImage();
   ///@}
 
   /**
    * Whether this mapper can render in the window (OpenGL 3.3 core or newer); when not,
    * GetSupportMessage says why.
    */
-  bool IsSupported(vtkRenderWindow* window);
+  virtual bool IsSupported(vtkRenderWindow* window);
   const char* GetSupportMessage() { return this->SupportMessage.c_str(); }
 
   ///@{
@@ -325,6 +305,7 @@ public:
   vtkGetMacro(TextureBudgetExceeded, bool);
   ///@}
 
+  /** Reports an error: rendering is the OpenGL implementation's (see New). */
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
 
   ///@{
@@ -336,7 +317,6 @@ public:
   double* GetBounds() VTK_SIZEHINT(6) override;
   void GetBounds(double bounds[6]) override { this->vtkAbstractMapper3D::GetBounds(bounds); }
   ///@}
-  void ReleaseGraphicsResources(vtkWindow* window) override;
 
 protected:
   vtkHybridVolumeMapper();
@@ -392,32 +372,6 @@ protected:
 private:
   vtkHybridVolumeMapper(const vtkHybridVolumeMapper&) = delete;
   void operator=(const vtkHybridVolumeMapper&) = delete;
-
-  /** Bricks (or the one brick) of the input, their GPU meshes built; false on error. */
-  bool PrepareBricks(vtkUnstructuredGrid* input, bool interior);
-  /**
-   * Classifies the bricks (or makes them all unstructured when !classify) and
-   * uploads the 3D textures of the structured ones; false on error.
-   */
-  bool ClassifyBricks(
-    vtkDataArray* scalars, vtkDataArray* pointDOI, bool classify, int scheme, vtkIdType budget);
-  /** The arrays a frame renders (DOI: nullptr for DOI 1; PointDOI: the point DOI). */
-  struct FieldArrays
-  {
-    vtkDataArray* Scalars;
-    bool ScalarsOnCells;
-    vtkDataArray* DOI;
-    bool DOIOnCells;
-    vtkDataArray* PointDOI;
-  };
-  /** Uploads each brick's buffers for its class and the field values; false on error. */
-  bool UploadBricks(vtkOpenGLRenderWindow* window, const FieldArrays& fields, const std::string& key);
-  /** The colour map for the shaders; `scalarWindow` gets the window. False on error. */
-  bool UploadColorMap(
-    vtkOpenGLRenderWindow* window, vtkVolumeProperty* property, double scalarWindow[2]);
-
-  struct vtkInternals;
-  std::unique_ptr<vtkInternals> Internals;
 };
 
 #endif

@@ -6,7 +6,11 @@ import hybridvolume
 names = hybridvolume.wrapped_classes()
 print("interpreter:", sys.executable, "| classes:", ", ".join(names))
 expected = {"vtkHybridVolumeDOIFilter", "vtkHybridVolumeBrickPartition",
-            "vtkHybridVolumeBrickClassifier", "vtkHybridVolumeBrickResampler", "vtkHybridVolumeScene", "vtkHybridVolumeEXRWriter"}
+            "vtkHybridVolumeBrickClassifier", "vtkHybridVolumeBrickResampler", "vtkHybridVolumeScene", "vtkHybridVolumeEXRWriter",
+            "vtkHybridVolumeMapper", "vtkOpenGLHybridVolumeMapper"}
+# The object factory: importing hybridvolume registers the OpenGL implementation as
+# the override of vtkHybridVolumeMapper.
+overrides = {"vtkHybridVolumeMapper": "vtkOpenGLHybridVolumeMapper"}
 missing = expected - set(names)
 if missing:
     sys.exit("FAIL: missing wrapped classes: %s" % sorted(missing))
@@ -15,7 +19,7 @@ for name in names:
     cls = getattr(hybridvolume, name)
     try:
         obj = cls()
-        assert obj.GetClassName() == name, obj.GetClassName()
+        assert obj.GetClassName() == overrides.get(name, name), obj.GetClassName()
         obj.Modified()
         print("OK  ", name)
     except Exception as exc:  # report every class, then fail

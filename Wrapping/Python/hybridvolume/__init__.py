@@ -6,16 +6,19 @@ package (``from hybridvolume import vtkHybridVolumeScene``), next to small helpe
 
 from .HybridVolumeFilters import *  # noqa: F401,F403
 from .HybridVolumeRendering import *  # noqa: F401,F403
+# The OpenGL implementation: importing it registers vtkOpenGLHybridVolumeMapper as
+# the object-factory override, so vtkHybridVolumeMapper() renders.
+from .HybridVolumeRenderingOpenGL2 import *  # noqa: F401,F403
 
 __version__ = "0.1.0"
 
 
 def wrapped_classes():
     """Names of every wrapped VTK class the package provides."""
-    from . import HybridVolumeFilters, HybridVolumeRendering
+    from . import HybridVolumeFilters, HybridVolumeRendering, HybridVolumeRenderingOpenGL2
 
     names = []
-    for module in (HybridVolumeFilters, HybridVolumeRendering):
+    for module in (HybridVolumeFilters, HybridVolumeRendering, HybridVolumeRenderingOpenGL2):
         names.extend(n for n in dir(module) if n.startswith("vtk"))
     return sorted(names)
 

@@ -1,0 +1,50 @@
+# The OpenGL implementation of vtkHybridVolumeMapper, registered as its
+# object-factory override (VTK's way, as RenderingVolumeOpenGL2 does for
+# vtkProjectedTetrahedraMapper).
+set(classes
+  vtkOpenGLHybridVolumeMapper)
+
+# Plain C++ (no GL): the brick meshes as the shaders read them.
+set(private_sources
+  hvGPUBrick.cxx
+  hvGPUMesh.cxx)
+set(private_headers
+  hvGPUBrick.h
+  hvGPUMesh.h
+  hvOpenGL.h)
+
+# The shaders, embedded as C strings (hvWalkFS.h declares hvWalkFS, ...).
+set(shader_files
+  shaders/hvCompositeFS.glsl
+  shaders/hvEntryFS.glsl
+  shaders/hvEntryVS.glsl
+  shaders/hvExitFS.glsl
+  shaders/hvPendingFS.glsl
+  shaders/hvQuadVS.glsl
+  shaders/hvWalkFS.glsl)
+foreach (shader_file IN LISTS shader_files)
+  vtk_encode_string(
+    INPUT         "${shader_file}"
+    EXPORT_HEADER "HybridVolumeRenderingOpenGL2Module.h"
+    EXPORT_SYMBOL "HYBRIDVOLUMERENDERINGOPENGL2_NO_EXPORT"
+    HEADER_OUTPUT header
+    SOURCE_OUTPUT source)
+  list(APPEND private_sources "${source}")
+  list(APPEND private_headers "${header}")
+endforeach ()
+
+vtk_object_factory_declare(
+  BASE vtkHybridVolumeMapper
+  OVERRIDE vtkOpenGLHybridVolumeMapper)
+vtk_object_factory_configure(
+  SOURCE_FILE factory_source
+  HEADER_FILE factory_header
+  EXPORT_MACRO "HYBRIDVOLUMERENDERINGOPENGL2_EXPORT")
+
+vtk_module_add_module(HybridVolume::RenderingOpenGL2
+  CLASSES ${classes}
+  SOURCES ${private_sources} ${factory_source}
+  PRIVATE_HEADERS ${private_headers} ${factory_header})
+vtk_module_link(HybridVolume::RenderingOpenGL2 PRIVATE
+  $<BUILD_INTERFACE:HybridVolumeNumerics>)
+vtk_module_compile_options(HybridVolume::RenderingOpenGL2 PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})

@@ -1,0 +1,1677 @@
+#include "vtkOpenGLHybridVolumeMapper.h"
+
+#include "hvGPUBrick.h"
+#include "hvBrickResample.h" // ResampleResolution: the structured bricks' texture sizes
+#include "hvGPUMesh.h"
+#include "hvOpenGL.h"
+#include "hvRayMesh.h"
+#include "hvVTKArrays.h"
+
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkHybridVolumeBrickClassifier.h"
+#include "vtkHybridVolumeBrickPartition.h"
+#include "vtkHybridVolumeBrickResampler.h"
+#include "vtkHybridVolumeDOIFilter.h"
+#include "vtkHybridVolumeScene.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkPartitionedDataSet.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSMPTools.h"
+#include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+#include "vtkTimerLog.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include "hvCompositeFS.h"
+#include "hvEntryFS.h"
+#include "hvEntryVS.h"
+#include "hvExitFS.h"
+#include "hvPendingFS.h"
+#include "hvQuadVS.h"
+#include "hvWalkFS.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <vector>
+
+vtkStandardNewMacro(vtkOpenGLHybridVolumeMapper);
+
+using Brick = hv::GPUBrick;
+using hv::TextureBuffer;
+
+namespace
+{
+// Our shaders are GLSL 3.30 (layout locations, floatBitsToInt): they name their own
+// version instead of the shader cache's 1.50.
+std::string PrepareSource(const char* source, const std::string& defines = std::string())
+{
+  std::string s = source;
+  vtkShaderProgram::Substitute(s, "//VTK::System::Dec", "#version 330 core\n");
+  vtkShaderProgram::Substitute(s, "//HV::Defines", defines);
+  // Group votes let the walk evaluate scheme samples for a whole SIMD group at once
+  // (hvWalkFS.glsl, GroupReady); without the extension each ray evaluates its own.
+  vtkShaderProgram::Substitute(s, "//HV::Extensions",
+    "#ifdef GL_ARB_shader_group_vote\n#extension GL_ARB_shader_group_vote : enable\n#endif\n");
+  return s;
+}
+
+// Bytes of the texture buffers an unstructured brick uploads (as TextureBuffer::Upload
+// does: an empty buffer holds one texel).
+template <typename T>
+vtkIdType BufferBytes(const std::vector<T>& v, std::size_t components)
+{
+  return static_cast<vtkIdType>(std::max(v.size(), components) * sizeof(T));
+}
+vtkIdType UnstructuredBrickBytes(const hv::GPUMesh& m)
+{
+  const std::size_t np = m.NumberOfPoints, nc = m.CellSizes.size();
+  return BufferBytes(m.Points, 4) + BufferBytes(m.Triangles, 4) + BufferBytes(m.TriangleCells, 2) +
+    BufferBytes(m.Boundary, 1) + BufferBytes(m.Cells, 4) + BufferBytes(m.Interior, 4) +
+    BufferBytes(m.CellPoints, 4) + BufferBytes(m.CellPointIds, 1) + BufferBytes(m.CellEdges, 1) +
+    static_cast<vtkIdType>(std::max<std::size_t>(2 * np, 2) * sizeof(float)) +
+    static_cast<vtkIdType>(std::max<std::size_t>(4 * nc, 4) * sizeof(float));
+}
+
+// The key of the field values a brick holds: the fields' key and whether it holds
+// them as buffers (unstructured) or not (structured, empty).
+std::string FieldKey(const std::string& fields, const hv::GPUBrick& b)
+{
+  return fields + (b.Class == 1 ? ":u" : ":s");
+}
+
+// Bytes a structured brick holds: its boundary shell (hvGPUMesh.h BoundaryShell) and
+// its RGBA16 3D texture at the resampler's resolution for the brick's box.
+vtkIdType StructuredBrickBytes(hv::GPUBrick& b, double resolutionScale)
+{
+  if (b.ShellBytes < 0)
+  {
+    hv::BoundaryShell shell;
+    hv::ExtractBoundaryShell(b.Mesh, shell);
+    b.ShellBytes = BufferBytes(shell.Points, 4) + BufferBytes(shell.Triangles, 4) +
+      BufferBytes(shell.Boundary, 1);
+  }
+  double box[6];
+  vtkDataArray* bb = b.Grid->GetFieldData()->GetArray("hvBrickBounds");
+  if (bb && bb->GetNumberOfValues() == 6)
+  {
+    for (int k = 0; k < 6; ++k)
+    {
+      box[k] = bb->GetComponent(k / bb->GetNumberOfComponents(), k % bb->GetNumberOfComponents());
+    }
+  }
+  else
+  {
+    b.Grid->GetBounds(box);
+  }
+  const double ext[3] = { box[1] - box[0], box[3] - box[2], box[5] - box[4] };
+  int dims[3];
+  hv::ResampleResolution(b.Grid->GetNumberOfCells(), ext, resolutionScale, dims);
+  return b.ShellBytes + static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2] * 8;
+}
+}
+
+struct vtkOpenGLHybridVolumeMapper::vtkInternals
+{
+  // Mesh preparation, cached while points and cells (and the need for interior data) stay.
+  std::vector<std::unique_ptr<Brick>> Bricks;
+  vtkNew<vtkHybridVolumeBrickPartition> Partition;
+  vtkSmartPointer<vtkPartitionedDataSet> Parts;
+  // Classification of the bricks and resampling of the structured ones, redone when
+  // the fields, the budget or the resolution change (ClassKey).
+  vtkNew<vtkHybridVolumeBrickClassifier> Classifier;
+  vtkNew<vtkHybridVolumeBrickResampler> Resampler;
+  std::string ClassKey;
+  double MaxCellDiameter = 0.0;
+  vtkIdType MeshCellsPerBrick = 0;
+  bool MeshValid = false;
+  // Identity of the geometry the preparation was built from: the points and cells
+  // objects (not the grid: a reader's new time step is a new grid that may share
+  // them) and their modification times (global and increasing, so a new object at a
+  // recycled address still differs).
+  vtkMTimeType MeshTime = 0;
+  const void* MeshPoints = nullptr;
+  const void* MeshCells = nullptr;
+  bool MeshInterior = false;
+  bool ScalarOnCells = false;
+  int DOIMode = 0; // 0 constant 1, 1 points, 2 cells
+  double ScalarRange[2] = { 0.0, 0.0 };
+
+  vtkOpenGLRenderWindow* Window = nullptr; // the context the resources live in
+  TextureBuffer ColorMap;
+  std::vector<float> ColorMapValues; // what ColorMap holds
+  int ColorMapNodes = 0;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> EntryFBO, WalkFBO, ExitFBO;
+  vtkSmartPointer<vtkTextureObject> EntryTexture, DepthTexture, AccumTexture, ExitTexture,
+    ExitTriTexture;
+  int Size[2] = { 0, 0 };
+  vtkSmartPointer<vtkOpenGLVertexArrayObject> VAO;
+  unsigned int Query = 0;
+  vtkNew<vtkImageData> LastImage;
+
+  void ReleaseGL(vtkWindow* window)
+  {
+    this->ClassKey.clear(); // the structured bricks' 3D textures go with the context
+    for (auto& b : this->Bricks)
+    {
+      b->Release(window);
+    }
+    this->ColorMap.Release(window);
+    this->ReleaseTargets(window);
+    if (this->VAO)
+    {
+      this->VAO->ReleaseGraphicsResources();
+    }
+    this->VAO = nullptr;
+    if (this->Query && window)
+    {
+      glDeleteQueries(1, &this->Query);
+    }
+    this->Query = 0;
+    this->Size[0] = this->Size[1] = 0;
+    this->Window = nullptr;
+  }
+
+  // The screen-sized render targets; recreated whenever the viewport size changes.
+  void ReleaseTargets(vtkWindow* window)
+  {
+    for (auto* t : { &this->EntryTexture, &this->DepthTexture, &this->AccumTexture,
+           &this->ExitTexture, &this->ExitTriTexture })
+    {
+      if (*t)
+      {
+        (*t)->ReleaseGraphicsResources(window);
+      }
+      *t = nullptr;
+    }
+    for (auto* f : { &this->EntryFBO, &this->WalkFBO, &this->ExitFBO })
+    {
+      if (*f)
+      {
+        (*f)->ReleaseGraphicsResources(window);
+      }
+      *f = nullptr;
+    }
+  }
+
+  vtkSmartPointer<vtkTextureObject> MakeTexture(vtkOpenGLRenderWindow* window, int w, int h,
+    unsigned int internalFormat, unsigned int format, unsigned int type, int components,
+    int vtkType)
+  {
+    auto t = vtkSmartPointer<vtkTextureObject>::New();
+    t->SetContext(window);
+    t->SetInternalFormat(internalFormat);
+    t->SetFormat(format);
+    t->SetDataType(type);
+    t->SetMinificationFilter(vtkTextureObject::Nearest);
+    t->SetMagnificationFilter(vtkTextureObject::Nearest);
+    t->SetWrapS(vtkTextureObject::ClampToEdge);
+    t->SetWrapT(vtkTextureObject::ClampToEdge);
+    t->Allocate2D(w, h, components, vtkType);
+    return t;
+  }
+
+  bool EnsureTargets(vtkOpenGLRenderWindow* window, int w, int h)
+  {
+    if (this->EntryFBO && this->Size[0] == w && this->Size[1] == h)
+    {
+      return true;
+    }
+    this->ReleaseTargets(window);
+    this->EntryTexture =
+      this->MakeTexture(window, w, h, GL_R32I, GL_RED_INTEGER, GL_INT, 1, VTK_INT);
+    this->ExitTriTexture =
+      this->MakeTexture(window, w, h, GL_R32I, GL_RED_INTEGER, GL_INT, 1, VTK_INT);
+    this->ExitTexture =
+      this->MakeTexture(window, w, h, GL_RG32I, GL_RG_INTEGER, GL_INT, 2, VTK_INT);
+    this->AccumTexture =
+      this->MakeTexture(window, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT);
+    this->DepthTexture = vtkSmartPointer<vtkTextureObject>::New();
+    this->DepthTexture->SetContext(window);
+    this->DepthTexture->AllocateDepth(w, h, vtkTextureObject::Float32);
+
+    vtkOpenGLState* state = window->GetState();
+    state->PushFramebufferBindings();
+    this->EntryFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    this->EntryFBO->SetContext(window);
+    this->EntryFBO->Bind();
+    this->EntryFBO->AddColorAttachment(0, this->EntryTexture);
+    this->EntryFBO->AddDepthAttachment(this->DepthTexture);
+    this->EntryFBO->ActivateDrawBuffers(1);
+    const bool entryOk = this->EntryFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+    this->WalkFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    this->WalkFBO->SetContext(window);
+    this->WalkFBO->Bind();
+    this->WalkFBO->AddColorAttachment(0, this->AccumTexture);
+    this->WalkFBO->AddColorAttachment(1, this->ExitTexture);
+    this->WalkFBO->ActivateDrawBuffers(2);
+    const bool walkOk = this->WalkFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+    this->ExitFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    this->ExitFBO->SetContext(window);
+    this->ExitFBO->Bind();
+    this->ExitFBO->AddColorAttachment(0, this->ExitTriTexture);
+    this->ExitFBO->AddDepthAttachment(this->DepthTexture);
+    this->ExitFBO->ActivateDrawBuffers(1);
+    const bool exitOk = this->ExitFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+    state->PopFramebufferBindings();
+    this->Size[0] = w;
+    this->Size[1] = h;
+    return entryOk && walkOk && exitOk;
+  }
+};
+
+vtkOpenGLHybridVolumeMapper::vtkOpenGLHybridVolumeMapper()
+  : Internals(new vtkInternals)
+{
+}
+
+vtkOpenGLHybridVolumeMapper::~vtkOpenGLHybridVolumeMapper() = default;
+
+void vtkOpenGLHybridVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Internals->Window)
+  {
+    this->Internals->ReleaseGL(window);
+  }
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+bool vtkOpenGLHybridVolumeMapper::IsSupported(vtkRenderWindow* window)
+{
+  auto* gl = vtkOpenGLRenderWindow::SafeDownCast(window);
+  if (!gl)
+  {
+    this->SupportMessage = window ? std::string("the render window is a ") +
+        window->GetClassName() + ", not an OpenGL render window"
+                                  : std::string("no render window");
+    return false;
+  }
+  int major = 0, minor = 0;
+  gl->GetOpenGLVersion(major, minor);
+  if (major * 10 + minor < 33)
+  {
+    this->SupportMessage = "vtkHybridVolumeMapper needs OpenGL 3.3 core or newer; the context "
+                           "reports " +
+      std::to_string(major) + "." + std::to_string(minor) +
+      " (or the window has not been rendered yet)";
+    return false;
+  }
+  this->SupportMessage =
+    "OpenGL " + std::to_string(major) + "." + std::to_string(minor) + ": supported";
+  return true;
+}
+
+vtkImageData* vtkOpenGLHybridVolumeMapper::GetLastImage()
+{
+  return this->Internals->LastImage;
+}
+
+
+bool vtkOpenGLHybridVolumeMapper::PrepareBricks(vtkUnstructuredGrid* input, bool interior)
+{
+  vtkInternals& in = *this->Internals;
+  in.Parts = nullptr;
+  in.MaxCellDiameter = 0.0;
+  double root[6];
+  input->GetBounds(root);
+  if (this->MaxCellsPerBrick > 0 && input->GetNumberOfCells() > this->MaxCellsPerBrick)
+  {
+    in.Partition->SetInputData(input);
+    in.Partition->SetMaxCellsPerBrick(this->MaxCellsPerBrick);
+    in.Partition->SetComputeCaps(true); // the brick entries (hvGPUBrick.h AddCaps)
+    in.Partition->Update();
+    in.Parts = in.Partition->GetOutput();
+    for (unsigned int p = 0; p < in.Parts->GetNumberOfPartitions(); ++p)
+    {
+      auto brick = std::make_unique<Brick>();
+      brick->Grid = vtkUnstructuredGrid::SafeDownCast(in.Parts->GetPartition(p));
+      if (!brick->Grid)
+      {
+        brick->Grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+      }
+      brick->PointIds =
+        vtkIdTypeArray::SafeDownCast(brick->Grid->GetPointData()->GetArray("vtkOriginalPointIds"));
+      brick->CellIds =
+        vtkIdTypeArray::SafeDownCast(brick->Grid->GetCellData()->GetArray("vtkOriginalCellIds"));
+      vtkDataArray* box = brick->Grid->GetFieldData()->GetArray("hvBrickBounds");
+      if (!box || box->GetNumberOfValues() < 6 ||
+        (brick->Grid->GetNumberOfCells() > 0 && (!brick->PointIds || !brick->CellIds)))
+      {
+        vtkErrorMacro("brick " << p << " of the partition lacks its bounds or original ids");
+        return false;
+      }
+      brick->Clip = true;
+      for (int k = 0; k < 6; ++k)
+      {
+        // Faces on the grid's bounds are not shared with another brick: unbounded, so
+        // boundary samples there are never clipped away.
+        const double v =
+          box->GetComponent(k / box->GetNumberOfComponents(), k % box->GetNumberOfComponents());
+        brick->Box[k] = v == root[k] ? (k % 2 ? VTK_DOUBLE_MAX : -VTK_DOUBLE_MAX) : v;
+      }
+      in.Bricks.push_back(std::move(brick));
+    }
+    input->BuildLinks(); // for the cut faces below
+  }
+  else
+  {
+    auto brick = std::make_unique<Brick>();
+    brick->Grid = input;
+    in.Bricks.push_back(std::move(brick));
+  }
+
+  // The bricks' GPU meshes are independent: built in parallel (vtkSMPTools; the
+  // input is only read, its links were built above). Messages are reported after.
+  const vtkIdType nb = static_cast<vtkIdType>(in.Bricks.size());
+  std::vector<std::string> errors(nb);
+  std::vector<hv::MeshReport> reports(nb);
+  vtkSMPTools::For(0, nb, 1,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType p = begin; p < end; ++p)
+      {
+        Brick& b = *in.Bricks[p];
+        if (b.Grid->GetNumberOfCells() > 0 &&
+          !hv::BuildBrickMesh(b, input, interior, errors[p], reports[p]) && errors[p].empty())
+        {
+          errors[p] = "cannot prepare brick " + std::to_string(p);
+        }
+      }
+    });
+  hv::MeshReport total;
+  for (vtkIdType p = 0; p < nb; ++p)
+  {
+    if (!errors[p].empty())
+    {
+      vtkErrorMacro(<< errors[p]);
+      return false;
+    }
+    total.SkippedCells += reports[p].SkippedCells;
+    total.NonManifoldTriangles += reports[p].NonManifoldTriangles;
+    in.MaxCellDiameter = std::max(in.MaxCellDiameter, in.Bricks[p]->Mesh.MaxCellDiameter);
+  }
+  const std::string warning = hv::MeshWarning(total);
+  if (!warning.empty())
+  {
+    vtkWarningMacro(<< warning);
+  }
+  return true;
+}
+
+bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
+  vtkDataArray* scalars, vtkDataArray* pointDOI, bool classify, int scheme, vtkIdType budget)
+{
+  vtkInternals& in = *this->Internals;
+  const double classifyStart = vtkTimerLog::GetUniversalTime();
+  double resampleStart = classifyStart;
+  const int nb = static_cast<int>(in.Bricks.size());
+  for (auto& b : in.Bricks)
+  {
+    b->Class = 1;
+  }
+  if (classify)
+  {
+    // The bricks with the two point fields the classifier and resampler read.
+    vtkNew<vtkPartitionedDataSet> parts;
+    parts->SetNumberOfPartitions(nb);
+    for (int p = 0; p < nb; ++p)
+    {
+      Brick& b = *in.Bricks[p];
+      auto g = vtkSmartPointer<vtkUnstructuredGrid>::New();
+      g->ShallowCopy(b.Grid);
+      const vtkIdType np = g->GetNumberOfPoints();
+      vtkNew<vtkFloatArray> s, d;
+      s->SetName("hvScalar");
+      d->SetName("hvDOI");
+      s->SetNumberOfTuples(np);
+      d->SetNumberOfTuples(np);
+      for (vtkIdType i = 0; i < np; ++i)
+      {
+        const vtkIdType ip = b.InputPoint(i);
+        s->SetValue(i, static_cast<float>(hv::TupleValue(scalars, ip, this->ScalarComponent)));
+        d->SetValue(i, pointDOI ? static_cast<float>(pointDOI->GetComponent(ip, 0)) : 1.0f);
+      }
+      g->GetPointData()->AddArray(s);
+      g->GetPointData()->AddArray(d);
+      parts->SetPartition(p, g);
+    }
+    in.Classifier->SetInputData(parts);
+    in.Classifier->SetScalarArrayName("hvScalar");
+    in.Classifier->SetDOIArrayName("hvDOI");
+    in.Classifier->SetByteBudget(budget);
+    in.Classifier->Update();
+    resampleStart = vtkTimerLog::GetUniversalTime();
+    this->LastClassifySeconds = resampleStart - classifyStart;
+    in.Resampler->SetInputConnection(in.Classifier->GetOutputPort());
+    in.Resampler->SetMode(vtkHybridVolumeBrickResampler::EXACT);
+    in.Resampler->SetInterpolationScheme(scheme == ISOPARAMETRIC
+        ? vtkHybridVolumeBrickResampler::ISOPARAMETRIC
+        : vtkHybridVolumeBrickResampler::MEAN_VALUE);
+    in.Resampler->SetScalarArrayName("hvScalar");
+    in.Resampler->SetDOIArrayName("hvDOI");
+    in.Resampler->SetResolutionScale(this->ResampleResolutionScale);
+    in.Resampler->OnDemandOn();
+    in.Resampler->Update();
+    for (int p = 0; p < nb && p < in.Classifier->GetNumberOfBricks(); ++p)
+    {
+      in.Bricks[p]->Class = in.Classifier->GetBrickClass(p);
+    }
+    // The budget covers every texture the bricks hold. Each non-empty brick holds at
+    // least its structured form (boundary shell and 3D texture); the most important
+    // bricks, in the classifier's order, are then promoted to cell-by-cell while the
+    // difference fits. (The classifier's own choice sizes texture sets from topology
+    // counts, about half of what this mapper uploads, and leaves the structured
+    // bricks out: it decides which bricks are empty, this loop the rest.)
+    std::vector<int> byImportance;
+    std::vector<vtkIdType> structuredBytes(nb, 0);
+    vtkIdType used = 0;
+    for (int p = 0; p < nb; ++p)
+    {
+      if (in.Bricks[p]->Class != 0)
+      {
+        byImportance.push_back(p);
+        structuredBytes[p] = StructuredBrickBytes(*in.Bricks[p], this->ResampleResolutionScale);
+        used += structuredBytes[p];
+      }
+    }
+    std::stable_sort(byImportance.begin(), byImportance.end(),
+      [&](int x, int y)
+      { return in.Classifier->GetBrickImportance(x) > in.Classifier->GetBrickImportance(y); });
+    this->TextureBudgetExceeded = used > budget && budget > 0;
+    if (this->TextureBudgetExceeded)
+    {
+      vtkWarningMacro("the texture budget (" << budget / 1048576.0
+                                             << " MiB) is below what the structured bricks need ("
+                                             << used / 1048576.0
+                                             << " MiB): every brick is structured; lower "
+                                                "ResampleResolutionScale to fit it");
+    }
+    for (int p : byImportance)
+    {
+      Brick& b = *in.Bricks[p];
+      const vtkIdType extra = UnstructuredBrickBytes(b.Mesh) - structuredBytes[p];
+      const bool fits = used <= budget && extra <= budget - used;
+      b.Class = fits ? 1 : 2;
+      used += fits ? extra : 0;
+    }
+  }
+  this->NumberOfEmptyBricks = this->NumberOfUnstructuredBricks = this->NumberOfStructuredBricks = 0;
+  for (int p = 0; p < nb; ++p)
+  {
+    Brick& b = *in.Bricks[p];
+    if (b.Volume)
+    {
+      b.Volume->ReleaseGraphicsResources(in.Window);
+      b.Volume = nullptr;
+      b.VolumeBytes = 0;
+    }
+    if (b.Grid->GetNumberOfCells() > 0)
+    {
+      ++(b.Class == 0
+          ? this->NumberOfEmptyBricks
+          : (b.Class == 1 ? this->NumberOfUnstructuredBricks : this->NumberOfStructuredBricks));
+    }
+    if (b.Class != 2 || b.Grid->GetNumberOfCells() == 0)
+    {
+      continue;
+    }
+    vtkImageData* image = in.Resampler->GetBrickImage(p);
+    vtkDataArray* s = image ? image->GetPointData()->GetArray("hvScalar") : nullptr;
+    vtkDataArray* d = image ? image->GetPointData()->GetArray("DOI") : nullptr;
+    vtkDataArray* m = image ? image->GetPointData()->GetArray("vtkValidPointMask") : nullptr;
+    if (!s)
+    {
+      vtkErrorMacro("brick " << p << " could not be resampled");
+      return false;
+    }
+    int dims[3];
+    double origin[3], spacing[3];
+    image->GetDimensions(dims);
+    image->GetOrigin(origin);
+    image->GetSpacing(spacing);
+    // RGBA16 (unsigned normalized): scalar over the brick's finite range, DOI clamped
+    // to [0,1] as the optical model clamps it, each premultiplied by the validity
+    // mask, which filters alongside: half of float RGBA, and the scalar to 1/65535 of
+    // the brick's range.
+    const vtkIdType n = image->GetNumberOfPoints();
+    double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
+    auto valid = [&](vtkIdType i, double v)
+    { return !(m && !(m->GetComponent(i, 0) > 0.5)) && !std::isnan(v) && !std::isinf(v); };
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const double v = s->GetComponent(i, 0);
+      if (valid(i, v))
+      {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+    }
+    if (!(hi >= lo))
+    {
+      lo = hi = 0.0;
+    }
+    const double span = hi > lo ? hi - lo : 1.0;
+    std::vector<unsigned short> voxels(4 * static_cast<std::size_t>(n), 0);
+    auto unorm = [](double x)
+    { return static_cast<unsigned short>(std::lround(std::min(1.0, std::max(0.0, x)) * 65535.0)); };
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const double v = s->GetComponent(i, 0);
+      if (!valid(i, v))
+      {
+        continue; // outside the mesh: no value, weight 0
+      }
+      const double doi = d ? d->GetComponent(i, 0) : 1.0;
+      voxels[4 * i] = unorm((v - lo) / span);
+      voxels[4 * i + 1] = unorm(std::isnan(doi) ? 0.0 : doi);
+      voxels[4 * i + 2] = 65535;
+    }
+    auto t = vtkSmartPointer<vtkTextureObject>::New();
+    t->SetContext(in.Window);
+    t->SetInternalFormat(GL_RGBA16);
+    t->SetFormat(GL_RGBA);
+    t->SetDataType(GL_UNSIGNED_SHORT);
+    t->SetWrapS(vtkTextureObject::ClampToEdge);
+    t->SetWrapT(vtkTextureObject::ClampToEdge);
+    t->SetWrapR(vtkTextureObject::ClampToEdge);
+    t->SetMinificationFilter(vtkTextureObject::Linear);
+    t->SetMagnificationFilter(vtkTextureObject::Linear);
+    if (!t->Create3DFromRaw(static_cast<unsigned int>(dims[0]), static_cast<unsigned int>(dims[1]),
+          static_cast<unsigned int>(dims[2]), 4, VTK_UNSIGNED_SHORT, voxels.data()))
+    {
+      vtkErrorMacro("cannot upload the 3D texture of brick " << p);
+      return false;
+    }
+    b.VolumeRange[0] = static_cast<float>(lo);
+    b.VolumeRange[1] = static_cast<float>(span);
+    b.Volume = t;
+    b.VolumeBytes = voxels.size() * sizeof(unsigned short);
+    for (int k = 0; k < 3; ++k)
+    {
+      b.VolumeOrigin[k] = static_cast<float>(origin[k] - b.Mesh.Origin[k]);
+      b.VolumeSpacing[k] = static_cast<float>(spacing[k]);
+      b.VolumeDims[k] = static_cast<float>(dims[k]);
+    }
+  }
+  this->LastResampleSeconds = vtkTimerLog::GetUniversalTime() - resampleStart;
+  return true;
+}
+
+// Uploads what each brick's class needs: geometry (walk mesh or boundary shell), the
+// walk's cell sets, and the field values (cached by the fields' key).
+bool vtkOpenGLHybridVolumeMapper::UploadBricks(
+  vtkOpenGLRenderWindow* window, const FieldArrays& fields, const std::string& key)
+{
+  vtkInternals& in = *this->Internals;
+  vtkDataArray* scalars = fields.Scalars;
+  vtkDataArray* doiArray = fields.DOI;
+  vtkDataArray* pointDOI = fields.PointDOI;
+  const bool scalarsOnCells = fields.ScalarsOnCells, doiOnCells = fields.DOIOnCells;
+  for (auto& brick : in.Bricks)
+  {
+    Brick& b = *brick;
+    // Geometry: unstructured bricks walk through every face triangle; structured and
+    // empty bricks only peel through their boundary, so they hold just the boundary
+    // triangles and their points (a 64K-cell brick: ~10x fewer triangles).
+    const int geometry = b.Class == 1 ? 1 : 2;
+    if (b.Uploaded != geometry)
+    {
+      bool ok = true;
+      if (geometry == 1)
+      {
+        ok = b.Points.Upload(window, b.Mesh.Points, 4, VTK_FLOAT, GL_RGBA32F);
+        ok = ok && b.Triangles.Upload(window, b.Mesh.Triangles, 4, VTK_INT, GL_RGBA32I);
+        ok = ok && b.TriangleCells.Upload(window, b.Mesh.TriangleCells, 2, VTK_INT, GL_RG32I);
+        ok = ok && b.Boundary.Upload(window, b.Mesh.EntryTriangles(), 1, VTK_INT, GL_R32I);
+        b.NumberOfEntries = static_cast<int>(b.Mesh.EntryTriangles().size());
+      }
+      else
+      {
+        hv::BoundaryShell shell;
+        hv::ExtractBoundaryShell(b.Mesh, shell);
+        ok = b.Points.Upload(window, shell.Points, 4, VTK_FLOAT, GL_RGBA32F);
+        ok = ok && b.Triangles.Upload(window, shell.Triangles, 4, VTK_INT, GL_RGBA32I);
+        ok = ok && b.Boundary.Upload(window, shell.Boundary, 1, VTK_INT, GL_R32I);
+        b.NumberOfEntries = static_cast<int>(shell.Boundary.size());
+        b.TriangleCells.Release(window);
+      }
+      if (!ok)
+      {
+        vtkErrorMacro("cannot upload the mesh to texture buffers");
+        return false;
+      }
+      b.Uploaded = geometry;
+    }
+    if (b.Class == 1 && !b.UploadedCells)
+    {
+      // The walk's cell sets: unstructured bricks only.
+      bool ok = b.Cells.Upload(window, b.Mesh.Cells, 4, VTK_INT, GL_RGBA32I);
+      ok = ok && b.Interior.Upload(window, b.Mesh.Interior, 4, VTK_INT, GL_RGBA32I);
+      ok = ok && b.CellPoints.Upload(window, b.Mesh.CellPoints, 4, VTK_FLOAT, GL_RGBA32F);
+      ok = ok && b.CellPointIds.Upload(window, b.Mesh.CellPointIds, 1, VTK_INT, GL_R32I);
+      ok = ok && b.CellEdges.Upload(window, b.Mesh.CellEdges, 1, VTK_INT, GL_R32I);
+      if (!ok)
+      {
+        vtkErrorMacro("cannot upload the mesh to texture buffers");
+        return false;
+      }
+      b.UploadedCells = true;
+    }
+    else if (b.Class != 1 && b.UploadedCells)
+    {
+      for (TextureBuffer* t : { &b.Cells, &b.Interior, &b.CellPoints, &b.CellPointIds, &b.CellEdges,
+             &b.PointValues, &b.CellValues })
+      {
+        t->Release(window);
+      }
+      b.UploadedCells = false;
+    }
+    if (b.FieldKey == FieldKey(key, b))
+    {
+      continue;
+    }
+    const vtkIdType np = static_cast<vtkIdType>(b.Mesh.NumberOfPoints);
+    const int nc = static_cast<int>(b.Mesh.CellSizes.size());
+    std::vector<float> pointValues(2 * static_cast<std::size_t>(np), 0.0f);
+    std::vector<float> cellValues(4 * static_cast<std::size_t>(nc), 0.0f);
+    double range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+    auto scalarValue = [&](vtkIdType i)
+    {
+      double v = hv::TupleValue(scalars, i, this->ScalarComponent);
+      if (std::isnan(v) || std::isinf(v))
+      {
+        return std::nanf("");
+      }
+      range[0] = std::min(range[0], v);
+      range[1] = std::max(range[1], v);
+      return static_cast<float>(v);
+    };
+    for (vtkIdType p = 0; p < np; ++p)
+    {
+      const vtkIdType ip = b.InputPoint(p);
+      pointValues[2 * p] = scalarsOnCells ? 0.0f : scalarValue(ip);
+      pointValues[2 * p + 1] = pointDOI ? static_cast<float>(pointDOI->GetComponent(ip, 0)) : 1.0f;
+    }
+    for (int c = 0; c < nc; ++c)
+    {
+      const vtkIdType ic = b.InputCell(b.Mesh.InputCells[c]);
+      cellValues[4 * c] = scalarsOnCells ? scalarValue(ic) : 0.0f;
+      cellValues[4 * c + 1] = doiOnCells ? static_cast<float>(doiArray->GetComponent(ic, 0)) : 1.0f;
+      cellValues[4 * c + 2] = b.Mesh.CellSizes[c];
+    }
+    if (b.Class == 1 &&
+      (!b.PointValues.Upload(window, pointValues, 2, VTK_FLOAT, GL_RG32F) ||
+        !b.CellValues.Upload(window, cellValues, 4, VTK_FLOAT, GL_RGBA32F)))
+    {
+      vtkErrorMacro("cannot upload the field values");
+      return false;
+    }
+    if (&b == in.Bricks.front().get())
+    {
+      in.ScalarRange[0] = VTK_DOUBLE_MAX;
+      in.ScalarRange[1] = -VTK_DOUBLE_MAX;
+    }
+    in.ScalarRange[0] = std::min(in.ScalarRange[0], range[0]);
+    in.ScalarRange[1] = std::max(in.ScalarRange[1], range[1]);
+    b.FieldKey = FieldKey(key, b);
+  }
+  if (!(in.ScalarRange[0] <= in.ScalarRange[1]))
+  {
+    in.ScalarRange[0] = in.ScalarRange[1] = 0.0;
+  }
+  in.ScalarOnCells = scalarsOnCells;
+  in.DOIMode = doiOnCells ? 2 : ((doiArray || this->DOIFilter) ? 1 : 0);
+
+  return true;
+}
+
+// The colour transfer function's nodes, normalized to its node range, which is the
+// window (the scalar range when it has no nodes).
+bool vtkOpenGLHybridVolumeMapper::UploadColorMap(
+  vtkOpenGLRenderWindow* window, vtkVolumeProperty* property, double scalarWindow[2])
+{
+  vtkInternals& in = *this->Internals;
+  vtkColorTransferFunction* ctf = property ? property->GetRGBTransferFunction(0) : nullptr;
+  scalarWindow[0] = in.ScalarRange[0];
+  scalarWindow[1] = in.ScalarRange[1];
+  std::vector<float> nodes;
+  if (ctf && ctf->GetSize() > 0)
+  {
+    const double* r = ctf->GetRange();
+    scalarWindow[0] = r[0];
+    scalarWindow[1] = r[1];
+    const double span = r[1] > r[0] ? r[1] - r[0] : 1.0;
+    for (int i = 0; i < ctf->GetSize(); ++i)
+    {
+      double node[6];
+      ctf->GetNodeValue(i, node);
+      nodes.push_back(static_cast<float>((node[0] - r[0]) / span));
+      nodes.push_back(static_cast<float>(node[1]));
+      nodes.push_back(static_cast<float>(node[2]));
+      nodes.push_back(static_cast<float>(node[3]));
+    }
+  }
+  if (!(scalarWindow[1] > scalarWindow[0]))
+  {
+    scalarWindow[1] = scalarWindow[0] + 1.0;
+  }
+  // Uploaded again only when the nodes change, not every frame.
+  if (in.ColorMap.Texture && nodes == in.ColorMapValues)
+  {
+    return true;
+  }
+  in.ColorMapNodes = static_cast<int>(nodes.size() / 4);
+  if (!in.ColorMap.Upload(window, nodes, 4, VTK_FLOAT, GL_RGBA32F))
+  {
+    vtkErrorMacro("cannot upload the colour map");
+    return false;
+  }
+  in.ColorMapValues.swap(nodes);
+  return true;
+}
+
+void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  vtkInternals& in = *this->Internals;
+  this->LastNumberOfPeels = 0;
+  this->LastPartitionSeconds = this->LastClassifySeconds = this->LastResampleSeconds = 0.0;
+  this->LastOpenGLError = 0;
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren ? ren->GetRenderWindow() : nullptr);
+  if (!window || !vol)
+  {
+    vtkErrorMacro("Render needs an OpenGL renderer and a volume");
+    return;
+  }
+  if (!this->IsSupported(window))
+  {
+    vtkErrorMacro(<< this->SupportMessage);
+    return;
+  }
+  if (in.Window && in.Window != window)
+  {
+    in.ReleaseGL(in.Window);
+  }
+  int w = 0, h = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  vtkImageData* last = in.LastImage;
+  if (this->CaptureImage)
+  {
+    last->SetExtent(0, w - 1, 0, h - 1, 0, 0);
+    vtkNew<vtkFloatArray> rgba;
+    rgba->SetName("RGBA");
+    rgba->SetNumberOfComponents(4);
+    rgba->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
+    rgba->Fill(0.0);
+    last->GetPointData()->SetScalars(rgba);
+  }
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::SafeDownCast(this->GetInput());
+  if (!input || !input->GetPoints() || input->GetNumberOfCells() == 0 || w <= 0 || h <= 0)
+  {
+    return; // nothing to draw
+  }
+
+  // Arrays.
+  const char* name = this->ScalarArrayName;
+  vtkDataArray* scalars = name ? input->GetPointData()->GetArray(name) : nullptr;
+  bool scalarsOnCells = false;
+  if (!scalars && name)
+  {
+    scalars = input->GetCellData()->GetArray(name);
+    scalarsOnCells = scalars != nullptr;
+  }
+  if (!scalars)
+  {
+    vtkErrorMacro("scalar array '" << (name ? name : "(none: call SetScalarArrayName)")
+                                   << "' not found (" << hv::ListArrays(input) << ")");
+    return;
+  }
+  if (this->ScalarComponent >= scalars->GetNumberOfComponents())
+  {
+    vtkErrorMacro("scalar array '" << name << "' has " << scalars->GetNumberOfComponents()
+                                   << " components; component " << this->ScalarComponent
+                                   << " does not exist");
+    return;
+  }
+  vtkDataArray* doiArray = nullptr;
+  bool doiOnCells = false;
+  if (this->DOIArrayName)
+  {
+    doiArray = input->GetPointData()->GetArray(this->DOIArrayName);
+    if (!doiArray)
+    {
+      doiArray = input->GetCellData()->GetArray(this->DOIArrayName);
+      doiOnCells = doiArray != nullptr;
+    }
+    if (!doiArray)
+    {
+      vtkErrorMacro(
+        "DOI array '" << this->DOIArrayName << "' not found (" << hv::ListArrays(input) << ")");
+      return;
+    }
+  }
+
+  // Quality.
+  int preset = this->QualityPreset;
+  // An interactive render: the window asks for more frames per second than
+  // InteractiveUpdateRate. (Not the interactor's StillUpdateRate: ParaView's views
+  // set DesiredUpdateRate for still renders above it.)
+  if (this->AutoInteractive && window->GetDesiredUpdateRate() > this->InteractiveUpdateRate)
+  {
+    preset = INTERACTIVE;
+  }
+  this->LastQualityPreset = preset;
+  // The interactive preset casts one ray per scale x scale pixels and the composite
+  // pass magnifies the image bilinearly: on a software rasterizer the frame rate
+  // scales with the rays cast.
+  const int scale = preset == INTERACTIVE ? this->InteractiveSubsampling : 1;
+  const int rw = std::max(1, (w + scale - 1) / scale), rh = std::max(1, (h + scale - 1) / scale);
+  int scheme = this->InterpolationScheme;
+  double ll = this->MeanValueSpacing, lc = this->LinearSpacing;
+  switch (preset)
+  {
+    case INTERACTIVE:
+      scheme = LINEAR;
+      ll = 0.25;
+      lc = 1.0 / 8.0;
+      break;
+    case STILL:
+      ll = 0.25;
+      lc = 1.0 / 16.0;
+      break;
+    case PRESENTATION:
+      ll = 1.0 / 8.0;
+      lc = 1.0 / 32.0;
+      break;
+    case REFERENCE:
+      ll = 1.0 / 16.0;
+      lc = 1.0 / 64.0;
+      break;
+    default:
+      break;
+  }
+  const bool pointFields =
+    !scalarsOnCells || (doiArray && !doiOnCells) || (!doiArray && this->DOIFilter);
+  const bool wantInterior = scheme != LINEAR && pointFields; // scheme samples in the walk
+  // The mesh gets interior data also for an interactive frame whose still frames use
+  // a scheme: it is prepared once, and both presets classify the bricks alike (the
+  // interior records count against the budget).
+  const bool prepareInterior =
+    wantInterior || (preset == INTERACTIVE && this->InterpolationScheme != LINEAR && pointFields);
+
+  // Mesh preparation, cached while points and cells stay the same.
+  vtkMTimeType meshTime = input->GetCells() ? input->GetCells()->GetMTime() : 0;
+  meshTime = std::max(meshTime, input->GetPoints()->GetMTime());
+  meshTime =
+    std::max(meshTime, input->GetCellTypesArray() ? input->GetCellTypesArray()->GetMTime() : 0);
+  meshTime = std::max(meshTime, input->GetFaces() ? input->GetFaces()->GetMTime() : 0);
+  if (!in.MeshValid || in.MeshTime != meshTime || in.MeshPoints != input->GetPoints() ||
+    in.MeshCells != input->GetCells() || in.MeshCellsPerBrick != this->MaxCellsPerBrick ||
+    (prepareInterior && !in.MeshInterior))
+  {
+    in.MeshValid = false;
+    if (in.Window)
+    {
+      for (auto& b : in.Bricks)
+      {
+        b->Release(in.Window);
+      }
+    }
+    in.Bricks.clear();
+    in.ClassKey.clear();
+    const double t0 = vtkTimerLog::GetUniversalTime();
+    const bool prepared = this->PrepareBricks(input, prepareInterior);
+    this->LastPartitionSeconds = vtkTimerLog::GetUniversalTime() - t0;
+    if (!prepared)
+    {
+      return;
+    }
+    in.MeshValid = true;
+    in.MeshTime = meshTime;
+    in.MeshPoints = input->GetPoints();
+    in.MeshCells = input->GetCells();
+    in.MeshCellsPerBrick = this->MaxCellsPerBrick;
+    ++this->NumberOfMeshBuilds;
+    in.MeshInterior = prepareInterior;
+  }
+  this->MaximumCellDiameter = in.MaxCellDiameter;
+  this->LastNumberOfBricks = static_cast<int>(in.Bricks.size());
+  int numberOfCells = 0;
+  for (auto& b : in.Bricks)
+  {
+    numberOfCells = std::max(numberOfCells, static_cast<int>(b->Mesh.CellSizes.size()));
+  }
+  if (numberOfCells == 0)
+  {
+    return;
+  }
+  in.Window = window;
+
+  // Field values, cached by names and array modification times.
+  std::ostringstream key;
+  key << scalars << ':' << scalars->GetMTime() << ':' << this->ScalarComponent << ':' << doiArray
+      << ':' << (doiArray ? doiArray->GetMTime() : 0) << ':' << this->DOIGeneration << ':'
+      << meshTime << ':'
+      << input->GetMTime();
+  // Classification needs point fields and bricks.
+  // PRESENTATION and REFERENCE resample nothing: every non-empty brick cell by cell.
+  const bool classify = in.Parts && in.Bricks.size() > 1 && !scalarsOnCells && !doiOnCells;
+  const vtkIdType budget =
+    (preset == PRESENTATION || preset == REFERENCE) ? VTK_ID_MAX : this->TextureBudget;
+  std::ostringstream classKey;
+  classKey << key.str() << ':' << classify << ':' << budget << ':'
+           << this->ResampleResolutionScale << ':' << (scheme == ISOPARAMETRIC);
+  const bool reclassify = classKey.str() != in.ClassKey;
+  vtkSmartPointer<vtkDataArray> pointDOI;
+  if (doiArray && !doiOnCells)
+  {
+    pointDOI = doiArray;
+  }
+  else if (!doiArray && this->DOIFilter)
+  {
+    bool stale = reclassify && classify;
+    for (auto& b : in.Bricks)
+    {
+      stale = stale || b->FieldKey != FieldKey(key.str(), *b);
+    }
+    if (stale)
+    {
+      vtkNew<vtkUnstructuredGrid> shallow;
+      shallow->ShallowCopy(input);
+      this->DOIFilter->SetInputData(shallow);
+      this->DOIFilter->Update();
+      pointDOI = this->DOIFilter->GetOutput()
+        ? this->DOIFilter->GetOutput()->GetPointData()->GetArray(
+            this->DOIFilter->GetOutputArrayName())
+        : nullptr;
+      this->DOIFilter->SetInputData(static_cast<vtkDataObject*>(nullptr));
+      if (!pointDOI)
+      {
+        vtkErrorMacro(
+          "the degree of interest could not be computed (" << hv::ListArrays(input) << ")");
+        return;
+      }
+    }
+  }
+  if (reclassify && !this->ClassifyBricks(scalars, pointDOI, classify, scheme, budget))
+  {
+    return;
+  }
+  in.ClassKey = classKey.str();
+  const double uploadStart = vtkTimerLog::GetUniversalTime();
+  const FieldArrays fields{ scalars, scalarsOnCells, doiArray, doiOnCells, pointDOI };
+  if (!this->UploadBricks(window, fields, key.str()))
+  {
+    return;
+  }
+  this->LastUploadSeconds = vtkTimerLog::GetUniversalTime() - uploadStart;
+
+  // Transfer function: the CTF's node range is the window.
+  vtkVolumeProperty* property = vol->GetProperty();
+  double window2[2];
+  if (!this->UploadColorMap(window, property, window2))
+  {
+    return;
+  }
+  const double unitDistance = property ? property->GetScalarOpacityUnitDistance(0) : 1.0;
+  this->TextureBytes = 0;
+  this->TextureBytes = static_cast<vtkIdType>(in.ColorMap.Bytes);
+  int maxCellPoints = 4, maxCellEdges = 6;
+  bool nonTetrahedra = false;
+  this->UnstructuredTextureBytes = 0;
+  this->StructuredTextureBytes = 0;
+  for (auto& b : in.Bricks)
+  {
+    vtkIdType bytes = static_cast<vtkIdType>(b->VolumeBytes);
+    for (TextureBuffer* t : b->Buffers())
+    {
+      bytes += static_cast<vtkIdType>(t->Bytes);
+    }
+    (b->Class == 1 ? this->UnstructuredTextureBytes : this->StructuredTextureBytes) += bytes;
+    this->TextureBytes += bytes;
+    maxCellPoints = std::max(maxCellPoints, b->Mesh.MaxCellPoints);
+    maxCellEdges = std::max(maxCellEdges, b->Mesh.MaxCellEdges);
+    nonTetrahedra = nonTetrahedra || b->Mesh.HasNonTetrahedra;
+  }
+  this->TextureBytes += static_cast<vtkIdType>(rw) * rh *
+    (4 + 4 + 8 + 16 + 4); // entry, exit triangle, exit, accumulation, depth
+
+  // Camera: the reference renderer's pinhole model, brick-local.
+  vtkCamera* camera = ren->GetActiveCamera();
+  if (camera->GetParallelProjection())
+  {
+    vtkWarningMacro("parallel projection is not supported; rendering as perspective");
+  }
+  const double* eye = camera->GetPosition();
+  const double* focal = camera->GetFocalPoint();
+  const double* up = camera->GetViewUp();
+  const glm::dvec3 E(eye[0], eye[1], eye[2]);
+  const glm::dvec3 F = glm::normalize(glm::dvec3(focal[0], focal[1], focal[2]) - E);
+  const glm::dvec3 R = glm::normalize(glm::cross(F, glm::dvec3(up[0], up[1], up[2])));
+  const glm::dvec3 U = glm::cross(R, F);
+  const double aspect = static_cast<double>(w) / h;
+  double tanY = std::tan(0.5 * camera->GetViewAngle() * 3.14159265358979323846 / 180.0);
+  double tanX = tanY * aspect;
+  if (camera->GetUseHorizontalViewAngle())
+  {
+    tanX = tanY;
+    tanY = tanX / aspect;
+  }
+  vtkMatrix4x4* wcdc = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
+  // Per brick: eye, clip box and clip matrix relative to the brick's own origin.
+  struct BrickView
+  {
+    // Box: the brick's (the kD root's faces lie at +-1e299: no clipping there);
+    // CellBox: the box cut to its cells' bounds, which the box march crosses.
+    float Eye[3], BoxMin[3], BoxMax[3], CellBoxMin[3], CellBoxMax[3], MCDC[16], BoxSlack;
+  };
+  auto brickView = [&](const Brick& b)
+  {
+    BrickView v;
+    const glm::dvec3 o = b.Mesh.Origin;
+    vtkNew<vtkMatrix4x4> translate;
+    for (int k = 0; k < 3; ++k)
+    {
+      translate->SetElement(k, 3, o[k]);
+      v.Eye[k] = static_cast<float>(E[k] - o[k]);
+      v.BoxMin[k] = b.Clip ? static_cast<float>(b.Box[2 * k] - o[k]) : -3.0e38f;
+      v.BoxMax[k] = b.Clip ? static_cast<float>(b.Box[2 * k + 1] - o[k]) : 3.0e38f;
+      v.CellBoxMin[k] = static_cast<float>(b.CellBox[2 * k] - o[k]);
+      v.CellBoxMax[k] = static_cast<float>(b.CellBox[2 * k + 1] - o[k]);
+    }
+    // Caps lie on the box (in float, brick-local): entries that far outside count.
+    v.BoxSlack = static_cast<float>(1e-5 * std::max(b.Grid->GetLength(), 1e-30));
+    vtkNew<vtkMatrix4x4> mcdc;
+    vtkMatrix4x4::Multiply4x4(wcdc, translate, mcdc);
+    for (int r = 0; r < 4; ++r)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        v.MCDC[c * 4 + r] = static_cast<float>(mcdc->GetElement(r, c)); // column-major
+      }
+    }
+    return v;
+  };
+  // View-frustum culling: a brick whose box lies beyond one clip plane is skipped.
+  auto culled = [&](const Brick& b)
+  {
+    if (!b.Clip)
+    {
+      return false;
+    }
+    for (int plane = 0; plane < 6; ++plane)
+    {
+      bool allOutside = true;
+      for (int corner = 0; corner < 8 && allOutside; ++corner)
+      {
+        const double x[4] = { b.Box[corner & 1], b.Box[2 + ((corner >> 1) & 1)],
+          b.Box[4 + ((corner >> 2) & 1)], 1.0 };
+        double c[4];
+        wcdc->MultiplyPoint(x, c);
+        const double d = (plane & 1) ? c[3] - c[plane / 2] : c[3] + c[plane / 2];
+        allOutside = d < 0.0;
+      }
+      if (allOutside)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  // The pixels a brick can cover: its cells' bounds (clipped to its box) projected;
+  // the passes of a brick are scissored to them, so that many small bricks do not
+  // each cost full-screen passes. Full viewport when a corner is behind the eye.
+  auto scissor = [&](const Brick& b, int rect[4])
+  {
+    rect[0] = 0;
+    rect[1] = 0;
+    rect[2] = rw;
+    rect[3] = rh;
+    if (!b.Clip)
+    {
+      return;
+    }
+    double bounds[6];
+    b.Grid->GetBounds(bounds);
+    for (int k = 0; k < 3; ++k)
+    {
+      bounds[2 * k] = std::max(bounds[2 * k], b.Box[2 * k]);
+      bounds[2 * k + 1] = std::min(bounds[2 * k + 1], b.Box[2 * k + 1]);
+    }
+    double lo[2] = { 1.0, 1.0 }, hi[2] = { -1.0, -1.0 };
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const double x[4] = { bounds[corner & 1], bounds[2 + ((corner >> 1) & 1)],
+        bounds[4 + ((corner >> 2) & 1)], 1.0 };
+      double c[4];
+      wcdc->MultiplyPoint(x, c);
+      if (!(c[3] > 1e-12 * (std::fabs(c[0]) + std::fabs(c[1]) + std::fabs(c[2]))))
+      {
+        return;
+      }
+      for (int k = 0; k < 2; ++k)
+      {
+        lo[k] = std::min(lo[k], c[k] / c[3]);
+        hi[k] = std::max(hi[k], c[k] / c[3]);
+      }
+    }
+    const int size[2] = { rw, rh };
+    int r[4];
+    for (int k = 0; k < 2; ++k)
+    {
+      // One pixel of margin: rasterization and the ray's pixel centre may differ by it.
+      r[k] = std::max(0, static_cast<int>(std::floor((lo[k] + 1.0) * 0.5 * size[k])) - 1);
+      r[k + 2] =
+        std::min(size[k], static_cast<int>(std::ceil((hi[k] + 1.0) * 0.5 * size[k])) + 1) - r[k];
+    }
+    if (r[2] > 0 && r[3] > 0)
+    {
+      std::copy(r, r + 4, rect);
+    }
+  };
+  // Front-to-back order of the bricks (the kD-tree's, from the eye).
+  std::vector<int> order;
+  if (in.Bricks.size() > 1 && in.Parts)
+  {
+    vtkNew<vtkIdList> ids;
+    vtkHybridVolumeBrickPartition::GetFrontToBackOrder(in.Parts, eye, ids);
+    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+    {
+      order.push_back(static_cast<int>(ids->GetId(i)));
+    }
+  }
+  else
+  {
+    order.push_back(0);
+  }
+  const float fwdF[3] = { static_cast<float>(F.x), static_cast<float>(F.y),
+    static_cast<float>(F.z) };
+  const float rightF[3] = { static_cast<float>(R.x), static_cast<float>(R.y),
+    static_cast<float>(R.z) };
+  const float upF[3] = { static_cast<float>(U.x), static_cast<float>(U.y),
+    static_cast<float>(U.z) };
+  const float tanF[2] = { static_cast<float>(tanX), static_cast<float>(tanY) };
+  const float sizeF[2] = { static_cast<float>(rw), static_cast<float>(rh) };
+
+  // Programs: only the paths this scene needs (cached by the window's shader cache).
+  std::ostringstream defines;
+  defines << "#define HV_MODEL " << this->OpticalModel << "\n"
+          << "#define HV_BOUNDARY " << this->BoundaryMode << "\n"
+          << "#define HV_SCHEME " << scheme << "\n"
+          << "#define HV_SCALAR_ON_CELLS " << (in.ScalarOnCells ? 1 : 0) << "\n"
+          << "#define HV_DOI_MODE " << in.DOIMode << "\n"
+          << "#define HV_INTERIOR " << (in.MeshInterior && wantInterior && nonTetrahedra ? 1 : 0)
+          << "\n"
+          << "#define HV_MAX_POINTS " << maxCellPoints << "\n"
+          << "#define HV_MAX_EDGES " << maxCellEdges << "\n";
+  const std::string entryVS = PrepareSource(hvEntryVS);
+  const std::string entryPlainFS = PrepareSource(hvEntryFS, "#define HV_RANK_BY_BOX 0\n");
+  const std::string entryRankedFS = PrepareSource(hvEntryFS, "#define HV_RANK_BY_BOX 1\n");
+  const std::string quadVS = PrepareSource(hvQuadVS);
+  const std::string walkFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 0\n");
+  const std::string marchFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 1\n");
+  const std::string emptyFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 2\n");
+  const std::string boxMarchFS =
+    PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 1\n#define HV_BOX_MARCH 1\n");
+  const std::string emptyBoxFS =
+    PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 2\n#define HV_BOX_MARCH 1\n");
+  const std::string exitFS = PrepareSource(hvExitFS);
+  const std::string compositeFS = PrepareSource(hvCompositeFS);
+  const std::string pendingFS = PrepareSource(hvPendingFS);
+  vtkOpenGLShaderCache* cache = window->GetShaderCache();
+
+  if (!in.EnsureTargets(window, rw, rh))
+  {
+    vtkErrorMacro("cannot create the framebuffers of the depth peels");
+    return;
+  }
+  if (!in.VAO)
+  {
+    in.VAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+  }
+  if (!in.Query)
+  {
+    glGenQueries(1, &in.Query);
+  }
+  timer->StopTimer();
+  this->LastPrepareSeconds = timer->GetElapsedTime();
+
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglViewport savedViewport(state);
+  vtkOpenGLState::ScopedglEnableDisable savedDepth(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedBlend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable savedCull(state, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglEnableDisable savedScissor(state, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglScissor savedScissorBox(state);
+  vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
+  vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(state);
+  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(state);
+  state->vtkglDisable(GL_CULL_FACE);
+  state->vtkglDisable(GL_SCISSOR_TEST);
+
+  state->PushFramebufferBindings();
+  state->vtkglViewport(0, 0, rw, rh);
+  in.WalkFBO->Bind();
+  in.WalkFBO->ActivateDrawBuffers(2);
+  {
+    const GLfloat zero[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+    float far = -3.0e38f;
+    GLint exitClear[4] = { 0, -1, 0, 0 };
+    std::memcpy(&exitClear[0], &far, sizeof(float));
+    glClearBufferfv(GL_COLOR, 0, zero);
+    glClearBufferiv(GL_COLOR, 1, exitClear);
+  }
+  in.VAO->Bind();
+  this->LastNumberOfRenderedBricks = 0;
+  this->LastNumberOfBoxMarchedBricks = 0;
+  const int maxSteps = static_cast<int>(std::min<long long>(8LL * numberOfCells + 16, 1LL << 30));
+  auto bindMesh = [&](vtkShaderProgram* program, Brick& br, const BrickView& view)
+  {
+    std::pair<const char*, TextureBuffer*> buffers[] = { { "in_points", &br.Points },
+      { "in_triangles", &br.Triangles }, { "in_triangleCell", &br.TriangleCells },
+      { "in_cells", &br.Cells }, { "in_pointValues", &br.PointValues },
+      { "in_cellValues", &br.CellValues }, { "in_interior", &br.Interior },
+      { "in_cellPoints", &br.CellPoints }, { "in_cellPointIds", &br.CellPointIds },
+      { "in_cellEdges", &br.CellEdges }, { "in_colorMap", &in.ColorMap },
+      { "in_boundary", &br.Boundary } };
+    for (auto& b : buffers)
+    {
+      if (b.second->Texture && program->IsUniformUsed(b.first))
+      {
+        b.second->Texture->Activate();
+        program->SetUniformi(b.first, b.second->Texture->GetTextureUnit());
+      }
+    }
+    program->SetUniform3f("in_eye", view.Eye);
+    program->SetUniform3f("in_boxMin", view.BoxMin);
+    program->SetUniform3f("in_boxMax", view.BoxMax);
+    program->SetUniformf("in_boxSlack", view.BoxSlack);
+    program->SetUniform3f("in_forward", fwdF);
+    program->SetUniform3f("in_right", rightF);
+    program->SetUniform3f("in_up", upF);
+    program->SetUniform2f("in_tan", tanF);
+    program->SetUniform2f("in_size", sizeF);
+  };
+  auto unbindMesh = [&](Brick& br)
+  {
+    for (TextureBuffer* b : br.Buffers())
+    {
+      if (b->Texture)
+      {
+        b->Texture->Deactivate();
+      }
+    }
+    in.ColorMap.Texture->Deactivate();
+  };
+
+  // The ray pass of one brick: one full-screen triangle (scissored), the walk or the
+  // march from this peel's entries (or, for the box march, from the brick box).
+  auto drawRays = [&](const std::string& fs, Brick& br, const BrickView& view)
+  {
+    const bool fromEntries = &fs != &boxMarchFS && &fs != &emptyBoxFS;
+    in.WalkFBO->Bind();
+    in.WalkFBO->ActivateDrawBuffers(2);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglEnable(GL_BLEND);
+    state->vtkglBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+    vtkShaderProgram* walk = cache->ReadyShaderProgram(quadVS.c_str(), fs.c_str(), "");
+    if (!walk)
+    {
+      vtkErrorMacro("the walk shader did not compile");
+      return false;
+    }
+    bindMesh(walk, br, view);
+    if (!fromEntries)
+    {
+      // The box march crosses the box cut to its cells' bounds.
+      walk->SetUniform3f("in_boxMin", view.CellBoxMin);
+      walk->SetUniform3f("in_boxMax", view.CellBoxMax);
+      walk->SetUniformi("in_wallFaces", br.Contact.WallFaces);
+    }
+    if (fromEntries)
+    {
+      in.EntryTexture->Activate();
+      walk->SetUniformi("in_entry", in.EntryTexture->GetTextureUnit());
+    }
+    if (fromEntries && br.Class != 1)
+    {
+      in.ExitTriTexture->Activate();
+      walk->SetUniformi("in_exitTri", in.ExitTriTexture->GetTextureUnit());
+    }
+    if (br.Class == 2 && br.Volume)
+    {
+      br.Volume->Activate();
+      walk->SetUniformi("in_volume", br.Volume->GetTextureUnit());
+      walk->SetUniform3f("in_volumeOrigin", br.VolumeOrigin);
+      walk->SetUniform3f("in_volumeSpacing", br.VolumeSpacing);
+      walk->SetUniform3f("in_volumeDims", br.VolumeDims);
+      walk->SetUniform2f("in_volumeRange", br.VolumeRange);
+    }
+    walk->SetUniformi("in_colorMapSize", in.ColorMapNodes);
+    walk->SetUniformf("in_ll", static_cast<float>(ll * in.MaxCellDiameter));
+    walk->SetUniformf("in_lc", static_cast<float>(lc * in.MaxCellDiameter));
+    const float windowF[2] = { static_cast<float>(window2[0]), static_cast<float>(window2[1]) };
+    walk->SetUniform2f("in_window", windowF);
+    walk->SetUniformf("in_focusOpacity", static_cast<float>(this->FocusOpacity));
+    walk->SetUniformf("in_contextOpacity", static_cast<float>(this->ContextOpacity));
+    walk->SetUniformf("in_contextLuminance", static_cast<float>(this->ContextLuminance));
+    walk->SetUniform3f("in_boundaryColor", this->BoundaryColor);
+    walk->SetUniformf("in_unitDistance", static_cast<float>(unitDistance));
+    walk->SetUniformi("in_maxSteps", maxSteps);
+    walk->SetUniformi("in_one", 1);
+    walk->SetUniformi("in_insideMesh", br.Clip && br.Contact.Inside ? 1 : 0);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    if (fromEntries)
+    {
+      in.EntryTexture->Deactivate();
+    }
+    if (fromEntries && br.Class != 1)
+    {
+      in.ExitTriTexture->Deactivate();
+    }
+    if (br.Class == 2 && br.Volume)
+    {
+      br.Volume->Deactivate();
+    }
+    unbindMesh(br);
+    return true;
+  };
+  // The eye inside a box: the box march would sample behind it; such a brick peels.
+  auto eyeInBox = [&](const Brick& b)
+  {
+    return E.x >= b.CellBox[0] && E.x <= b.CellBox[1] && E.y >= b.CellBox[2] &&
+      E.y <= b.CellBox[3] && E.z >= b.CellBox[4] && E.z <= b.CellBox[5];
+  };
+  bool failed = false;
+  for (int brickIndex : order)
+  {
+    Brick& br = *in.Bricks[brickIndex];
+    if (br.Mesh.Boundary.empty() || culled(br))
+    {
+      continue;
+    }
+    // Structured and empty bricks inside the mesh draw in one box march (boundary
+    // samples only at walls on the box). Empty bricks draw only boundary samples.
+    const bool boxMarch = br.Class != 1 && br.Clip && br.Contact.Inside && !eyeInBox(br);
+    if (br.Class == 0 &&
+      (this->BoundaryMode == BOUNDARY_NONE || (boxMarch && br.Contact.WallFaces == 0)))
+    {
+      continue;
+    }
+    ++this->LastNumberOfRenderedBricks;
+    const BrickView view = brickView(br);
+    int rect[4];
+    scissor(br, rect);
+    state->vtkglScissor(rect[0], rect[1], rect[2], rect[3]);
+    state->vtkglEnable(GL_SCISSOR_TEST);
+    if (boxMarch)
+    {
+      if (!drawRays(br.Class == 2 && br.Volume ? boxMarchFS : emptyBoxFS, br, view))
+      {
+        failed = true;
+        break;
+      }
+      ++this->LastNumberOfPeels;
+      ++this->LastNumberOfBoxMarchedBricks;
+      continue;
+    }
+    // Each brick peels from its own front: reset the previous exits.
+    in.WalkFBO->Bind();
+    in.WalkFBO->ActivateDrawBuffers(2);
+    state->vtkglEnable(GL_SCISSOR_TEST);
+    {
+      float far = -3.0e38f;
+      GLint exitClear[4] = { 0, -1, 0, 0 };
+      std::memcpy(&exitClear[0], &far, sizeof(float));
+      glClearBufferiv(GL_COLOR, 1, exitClear);
+    }
+    const GLsizei boundaryVertices = static_cast<GLsizei>(3 * br.NumberOfEntries);
+    // Unstructured kD bricks enter at their caps first (hvEntryFS.glsl HV_RANK_BY_BOX);
+    // structured and empty bricks peel through the boundary of their cells.
+    const std::string& entryFS = br.Class == 1 && br.Clip ? entryRankedFS : entryPlainFS;
+    for (int peel = 0; peel < this->MaximumNumberOfPeels; ++peel)
+    {
+      // Entry: the nearest entering boundary triangle behind the previous exit.
+      in.EntryFBO->Bind();
+      in.EntryFBO->ActivateDrawBuffers(1);
+      {
+        const GLint none[4] = { -1, 0, 0, 0 };
+        const GLfloat one = 1.0f;
+        state->vtkglDepthMask(GL_TRUE);
+        glClearBufferiv(GL_COLOR, 0, none);
+        glClearBufferfv(GL_DEPTH, 0, &one);
+      }
+      state->vtkglEnable(GL_DEPTH_TEST);
+      state->vtkglDepthFunc(GL_LESS);
+      state->vtkglDisable(GL_BLEND);
+      vtkShaderProgram* entry = cache->ReadyShaderProgram(entryVS.c_str(), entryFS.c_str(), "");
+      if (!entry)
+      {
+        vtkErrorMacro("the entry shader did not compile");
+        failed = true;
+        break;
+      }
+      bindMesh(entry, br, view);
+      entry->SetUniformMatrix4x4("in_mcdc", const_cast<float*>(view.MCDC));
+      in.ExitTexture->Activate();
+      entry->SetUniformi("in_exit", in.ExitTexture->GetTextureUnit());
+      // The interactive preset draws one peel per brick (the paper's): no query, no
+      // wait; the parts of a brick behind its first mesh exit are skipped.
+      const bool onePeel = preset == INTERACTIVE;
+      if (!onePeel)
+      {
+        glBeginQuery(GL_ANY_SAMPLES_PASSED, in.Query);
+      }
+      glDrawArrays(GL_TRIANGLES, 0, boundaryVertices);
+      in.ExitTexture->Deactivate();
+      unbindMesh(br);
+      if (!onePeel)
+      {
+        glEndQuery(GL_ANY_SAMPLES_PASSED);
+        GLuint any = 0;
+        glGetQueryObjectuiv(in.Query, GL_QUERY_RESULT, &any);
+        if (!any)
+        {
+          break;
+        }
+      }
+
+      if (br.Class != 1)
+      {
+        // Structured and empty bricks: the exit, the nearest leaving boundary
+        // triangle behind this peel's entry.
+        in.ExitFBO->Bind();
+        in.ExitFBO->ActivateDrawBuffers(1);
+        {
+          const GLint none[4] = { -1, 0, 0, 0 };
+          const GLfloat one = 1.0f;
+          glClearBufferiv(GL_COLOR, 0, none);
+          glClearBufferfv(GL_DEPTH, 0, &one);
+        }
+        vtkShaderProgram* exitProgram =
+          cache->ReadyShaderProgram(entryVS.c_str(), exitFS.c_str(), "");
+        if (!exitProgram)
+        {
+          vtkErrorMacro("the exit shader did not compile");
+          failed = true;
+          break;
+        }
+        bindMesh(exitProgram, br, view);
+        exitProgram->SetUniformMatrix4x4("in_mcdc", const_cast<float*>(view.MCDC));
+        in.EntryTexture->Activate();
+        exitProgram->SetUniformi("in_entry", in.EntryTexture->GetTextureUnit());
+        glDrawArrays(GL_TRIANGLES, 0, boundaryVertices);
+        in.EntryTexture->Deactivate();
+        unbindMesh(br);
+      }
+
+      // Walk (or march): one ray per pixel from its entry triangle, blended under the
+      // peels before.
+      const std::string& fs =
+        br.Class == 1 ? walkFS : (br.Class == 2 && br.Volume ? marchFS : emptyFS);
+      if (!drawRays(fs, br, view))
+      {
+        failed = true;
+        break;
+      }
+      ++this->LastNumberOfPeels;
+      if (preset == INTERACTIVE)
+      {
+        break;
+      }
+      // Another peel only if some ray of this brick goes on (hvPendingFS.glsl).
+      vtkShaderProgram* pending = cache->ReadyShaderProgram(quadVS.c_str(), pendingFS.c_str(), "");
+      if (!pending)
+      {
+        vtkErrorMacro("the peel test shader did not compile");
+        failed = true;
+        break;
+      }
+      in.ExitFBO->Bind();
+      in.ExitFBO->ActivateDrawBuffers(1);
+      state->vtkglDisable(GL_DEPTH_TEST);
+      state->vtkglDisable(GL_BLEND);
+      state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      in.EntryTexture->Activate();
+      in.ExitTexture->Activate();
+      pending->SetUniformi("in_entry", in.EntryTexture->GetTextureUnit());
+      pending->SetUniformi("in_exit", in.ExitTexture->GetTextureUnit());
+      glBeginQuery(GL_ANY_SAMPLES_PASSED, in.Query);
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+      glEndQuery(GL_ANY_SAMPLES_PASSED);
+      in.EntryTexture->Deactivate();
+      in.ExitTexture->Deactivate();
+      state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      GLuint goesOn = 0;
+      glGetQueryObjectuiv(in.Query, GL_QUERY_RESULT, &goesOn);
+      if (!goesOn)
+      {
+        break;
+      }
+    }
+    if (failed)
+    {
+      break;
+    }
+  } // bricks
+  state->vtkglDisable(GL_SCISSOR_TEST);
+
+  if (this->CaptureImage && !failed)
+  {
+    in.WalkFBO->Bind();
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    vtkFloatArray* rgba = vtkFloatArray::SafeDownCast(last->GetPointData()->GetScalars());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    if (scale == 1)
+    {
+      glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, rgba->GetPointer(0));
+    }
+    else
+    {
+      // The subsampled image, magnified bilinearly as the composite pass does.
+      std::vector<float> small(static_cast<std::size_t>(rw) * rh * 4);
+      glReadPixels(0, 0, rw, rh, GL_RGBA, GL_FLOAT, small.data());
+      float* out = rgba->GetPointer(0);
+      auto texel = [&](int i, int j)
+      {
+        i = std::min(std::max(i, 0), rw - 1);
+        j = std::min(std::max(j, 0), rh - 1);
+        return &small[4 * (static_cast<std::size_t>(j) * rw + i)];
+      };
+      for (int j = 0; j < h; ++j)
+      {
+        const double y = (j + 0.5) / scale - 0.5;
+        const int j0 = static_cast<int>(std::floor(y));
+        const double fy = y - j0;
+        for (int i = 0; i < w; ++i)
+        {
+          const double x = (i + 0.5) / scale - 0.5;
+          const int i0 = static_cast<int>(std::floor(x));
+          const double fx = x - i0;
+          const float *a = texel(i0, j0), *b = texel(i0 + 1, j0), *c = texel(i0, j0 + 1),
+                      *d = texel(i0 + 1, j0 + 1);
+          for (int k = 0; k < 4; ++k)
+          {
+            out[4 * (static_cast<std::size_t>(j) * w + i) + k] = static_cast<float>(
+              (1 - fy) * ((1 - fx) * a[k] + fx * b[k]) + fy * ((1 - fx) * c[k] + fx * d[k]));
+          }
+        }
+      }
+    }
+  }
+  in.VAO->Release();
+  state->PopFramebufferBindings();
+
+  // Composite the volume (premultiplied) over the framebuffer.
+  if (!failed)
+  {
+    state->vtkglViewport(x0, y0, w, h);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglEnable(GL_BLEND);
+    state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    vtkShaderProgram* composite =
+      cache->ReadyShaderProgram(quadVS.c_str(), compositeFS.c_str(), "");
+    if (composite)
+    {
+      in.VAO->Bind();
+      const int filter = scale == 1 ? vtkTextureObject::Nearest : vtkTextureObject::Linear;
+      in.AccumTexture->SetMinificationFilter(filter);
+      in.AccumTexture->SetMagnificationFilter(filter);
+      in.AccumTexture->Activate();
+      composite->SetUniformi("in_image", in.AccumTexture->GetTextureUnit());
+      const float origin[2] = { static_cast<float>(x0), static_cast<float>(y0) };
+      composite->SetUniform2f("in_origin", origin);
+      // Texture coordinates: viewport pixel centre -> [0,1]^2 of the image, whose
+      // texels cover scale x scale pixels (the last row/column partly).
+      const float texScale[2] = { 1.0f / (scale * rw), 1.0f / (scale * rh) };
+      composite->SetUniform2f("in_texScale", texScale);
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+      in.AccumTexture->Deactivate();
+      in.VAO->Release();
+    }
+    else
+    {
+      vtkErrorMacro("the composite shader did not compile");
+    }
+  }
+  // Report (and clear) GL errors: the first one is kept for tests and callers.
+  for (GLenum error = glGetError(); error != GL_NO_ERROR; error = glGetError())
+  {
+    if (!this->LastOpenGLError)
+    {
+      this->LastOpenGLError = error;
+      vtkErrorMacro("OpenGL error " << error << " while rendering the volume");
+    }
+  }
+  timer->StopTimer();
+  this->LastRenderSeconds = timer->GetElapsedTime();
+}
+
+void vtkOpenGLHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Bricks prepared: " << this->Internals->Bricks.size() << "\n";
+}

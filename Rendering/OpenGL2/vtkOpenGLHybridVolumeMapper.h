@@ -1,0 +1,96 @@
+/**
+ * @class vtkOpenGLHybridVolumeMapper
+ * @brief The OpenGL implementation of vtkHybridVolumeMapper (its object-factory
+ * override: vtkHybridVolumeMapper::New() returns one when this module is loaded).
+ *
+ * How: the grid is one brick, or with MaxCellsPerBrick > 0 the kD bricks of
+ * vtkHybridVolumeBrickPartition, classified under TextureBudget into empty,
+ * unstructured and structured (resampled) bricks. Per unstructured brick, its
+ * cells, face triangles (split by the interpolation core's global rule), neighbours
+ * across shared triangles and points (float offsets from the brick's centre, rebased
+ * in double) live in texture buffers. Bricks outside the view frustum are skipped;
+ * the others are drawn in the kD-tree's front-to-back order, each scissored to its
+ * projected bounds. Each depth peel rasterizes the brick's boundary triangles (mesh
+ * boundary and faces cut by the brick), keeps per pixel the nearest one the ray
+ * enters through behind the previous peel's exit; for an unstructured brick a
+ * full-screen pass then walks each ray from that triangle from cell
+ * to cell in the fragment shader: barycentric values where the ray crosses faces,
+ * the chosen scheme (mean value or isoparametric) every ll inside non-tetrahedral
+ * cells, linear midpoint sub-samples every lc, boundary samples at entry and exit,
+ * composited front to back. Only the part of the ray inside the brick's box is
+ * integrated (straddling cells belong to every brick they overlap: the box is their
+ * clip region, so each cell segment counts once); scheme samples stay at t = k ll
+ * from the eye, so bricks continue each other's field without seams. Peels repeat
+ * (non-convex meshes, touching meshes) until an occlusion query finds no further
+ * entry; peels and bricks are blended front to back (under) into one float buffer,
+ * composited (premultiplied) onto the framebuffer. A structured brick's peel adds an
+ * exit pass (the nearest leaving boundary triangle behind the entry) and ray-marches
+ * its resampled 3D texture between the two; an empty brick's peel draws only the
+ * boundary samples (see TextureBudget).
+ *
+ * Preparation (bricks, classification, resampling, uploads) is cached on the input's
+ * points and cells, the fields and the budget; the shaders (shaders/hv*.glsl) are
+ * compiled with only the paths the scene needs and cached by the window.
+ */
+#ifndef vtkOpenGLHybridVolumeMapper_h
+#define vtkOpenGLHybridVolumeMapper_h
+
+#include "HybridVolumeRenderingOpenGL2Module.h" // for export macro
+#include "vtkHybridVolumeMapper.h"
+
+#include <memory> // for std::unique_ptr
+#include <string> // for std::string
+
+class vtkDataArray;
+class vtkOpenGLRenderWindow;
+class vtkUnstructuredGrid;
+class vtkVolumeProperty;
+
+class HYBRIDVOLUMERENDERINGOPENGL2_EXPORT vtkOpenGLHybridVolumeMapper : public vtkHybridVolumeMapper
+{
+public:
+  static vtkOpenGLHybridVolumeMapper* New();
+  vtkTypeMacro(vtkOpenGLHybridVolumeMapper, vtkHybridVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  bool IsSupported(vtkRenderWindow* window) override;
+  vtkImageData* GetLastImage() override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  vtkOpenGLHybridVolumeMapper();
+  ~vtkOpenGLHybridVolumeMapper() override;
+
+private:
+  vtkOpenGLHybridVolumeMapper(const vtkOpenGLHybridVolumeMapper&) = delete;
+  void operator=(const vtkOpenGLHybridVolumeMapper&) = delete;
+
+  /** Bricks (or the one brick) of the input, their GPU meshes built; false on error. */
+  bool PrepareBricks(vtkUnstructuredGrid* input, bool interior);
+  /**
+   * Classifies the bricks (or makes them all unstructured when !classify) and
+   * uploads the 3D textures of the structured ones; false on error.
+   */
+  bool ClassifyBricks(
+    vtkDataArray* scalars, vtkDataArray* pointDOI, bool classify, int scheme, vtkIdType budget);
+  /** The arrays a frame renders (DOI: nullptr for DOI 1; PointDOI: the point DOI). */
+  struct FieldArrays
+  {
+    vtkDataArray* Scalars;
+    bool ScalarsOnCells;
+    vtkDataArray* DOI;
+    bool DOIOnCells;
+    vtkDataArray* PointDOI;
+  };
+  /** Uploads each brick's buffers for its class and the field values; false on error. */
+  bool UploadBricks(vtkOpenGLRenderWindow* window, const FieldArrays& fields, const std::string& key);
+  /** The colour map for the shaders; `scalarWindow` gets the window. False on error. */
+  bool UploadColorMap(
+    vtkOpenGLRenderWindow* window, vtkVolumeProperty* property, double scalarWindow[2]);
+
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif
