@@ -288,6 +288,12 @@ public:
   vtkGetMacro(NumberOfUnstructuredBricks, int);
   vtkGetMacro(NumberOfStructuredBricks, int);
   /**
+   * Structured bricks resampled since their classification: each is resampled (and
+   * its 3D texture made) when first drawn, so bricks outside the view so far cost no
+   * resampling and no texture.
+   */
+  vtkGetMacro(NumberOfResampledBricks, int);
+  /**
    * Texture bytes held by the unstructured bricks (their cell, face, vertex and value
    * buffers; at most TextureBudget when classified) and by the structured and empty
    * bricks (3D textures, plus the boundary triangles and points their peels raster).
@@ -364,6 +370,7 @@ protected:
   int NumberOfEmptyBricks = 0;
   int NumberOfUnstructuredBricks = 0;
   int NumberOfStructuredBricks = 0;
+  int NumberOfResampledBricks = 0;
   vtkIdType UnstructuredTextureBytes = 0;
   vtkIdType StructuredTextureBytes = 0;
   unsigned int LastOpenGLError = 0;

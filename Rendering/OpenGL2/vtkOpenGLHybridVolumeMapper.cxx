@@ -518,6 +518,7 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
     }
   }
   this->NumberOfEmptyBricks = this->NumberOfUnstructuredBricks = this->NumberOfStructuredBricks = 0;
+  this->NumberOfResampledBricks = 0;
   for (int p = 0; p < nb; ++p)
   {
     Brick& b = *in.Bricks[p];
@@ -533,89 +534,99 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
           ? this->NumberOfEmptyBricks
           : (b.Class == 1 ? this->NumberOfUnstructuredBricks : this->NumberOfStructuredBricks));
     }
-    if (b.Class != 2 || b.Grid->GetNumberOfCells() == 0)
+  }
+  // Structured bricks are resampled when first drawn (UploadBrickVolume).
+  this->LastResampleSeconds = vtkTimerLog::GetUniversalTime() - resampleStart;
+  return true;
+}
+
+// On demand: the resampled 3D texture of structured brick p, made the first time
+// the brick is drawn after its classification (a brick outside the view is never
+// resampled).
+bool vtkOpenGLHybridVolumeMapper::UploadBrickVolume(int p)
+{
+  vtkInternals& in = *this->Internals;
+  Brick& b = *in.Bricks[p];
+  const double start = vtkTimerLog::GetUniversalTime();
+  vtkImageData* image = in.Resampler->GetBrickImage(p);
+  vtkDataArray* s = image ? image->GetPointData()->GetArray("hvScalar") : nullptr;
+  vtkDataArray* d = image ? image->GetPointData()->GetArray("DOI") : nullptr;
+  vtkDataArray* m = image ? image->GetPointData()->GetArray("vtkValidPointMask") : nullptr;
+  if (!s)
+  {
+    vtkErrorMacro("brick " << p << " could not be resampled");
+    return false;
+  }
+  int dims[3];
+  double origin[3], spacing[3];
+  image->GetDimensions(dims);
+  image->GetOrigin(origin);
+  image->GetSpacing(spacing);
+  // RGBA16 (unsigned normalized): scalar over the brick's finite range, DOI clamped
+  // to [0,1] as the optical model clamps it, each premultiplied by the validity
+  // mask, which filters alongside: half of float RGBA, and the scalar to 1/65535 of
+  // the brick's range.
+  const vtkIdType n = image->GetNumberOfPoints();
+  double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
+  auto valid = [&](vtkIdType i, double v)
+  { return !(m && !(m->GetComponent(i, 0) > 0.5)) && !std::isnan(v) && !std::isinf(v); };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double v = s->GetComponent(i, 0);
+    if (valid(i, v))
     {
-      continue;
-    }
-    vtkImageData* image = in.Resampler->GetBrickImage(p);
-    vtkDataArray* s = image ? image->GetPointData()->GetArray("hvScalar") : nullptr;
-    vtkDataArray* d = image ? image->GetPointData()->GetArray("DOI") : nullptr;
-    vtkDataArray* m = image ? image->GetPointData()->GetArray("vtkValidPointMask") : nullptr;
-    if (!s)
-    {
-      vtkErrorMacro("brick " << p << " could not be resampled");
-      return false;
-    }
-    int dims[3];
-    double origin[3], spacing[3];
-    image->GetDimensions(dims);
-    image->GetOrigin(origin);
-    image->GetSpacing(spacing);
-    // RGBA16 (unsigned normalized): scalar over the brick's finite range, DOI clamped
-    // to [0,1] as the optical model clamps it, each premultiplied by the validity
-    // mask, which filters alongside: half of float RGBA, and the scalar to 1/65535 of
-    // the brick's range.
-    const vtkIdType n = image->GetNumberOfPoints();
-    double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
-    auto valid = [&](vtkIdType i, double v)
-    { return !(m && !(m->GetComponent(i, 0) > 0.5)) && !std::isnan(v) && !std::isinf(v); };
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      const double v = s->GetComponent(i, 0);
-      if (valid(i, v))
-      {
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
-      }
-    }
-    if (!(hi >= lo))
-    {
-      lo = hi = 0.0;
-    }
-    const double span = hi > lo ? hi - lo : 1.0;
-    std::vector<unsigned short> voxels(4 * static_cast<std::size_t>(n), 0);
-    auto unorm = [](double x)
-    { return static_cast<unsigned short>(std::lround(std::min(1.0, std::max(0.0, x)) * 65535.0)); };
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      const double v = s->GetComponent(i, 0);
-      if (!valid(i, v))
-      {
-        continue; // outside the mesh: no value, weight 0
-      }
-      const double doi = d ? d->GetComponent(i, 0) : 1.0;
-      voxels[4 * i] = unorm((v - lo) / span);
-      voxels[4 * i + 1] = unorm(std::isnan(doi) ? 0.0 : doi);
-      voxels[4 * i + 2] = 65535;
-    }
-    auto t = vtkSmartPointer<vtkTextureObject>::New();
-    t->SetContext(in.Window);
-    t->SetInternalFormat(GL_RGBA16);
-    t->SetFormat(GL_RGBA);
-    t->SetDataType(GL_UNSIGNED_SHORT);
-    t->SetWrapS(vtkTextureObject::ClampToEdge);
-    t->SetWrapT(vtkTextureObject::ClampToEdge);
-    t->SetWrapR(vtkTextureObject::ClampToEdge);
-    t->SetMinificationFilter(vtkTextureObject::Linear);
-    t->SetMagnificationFilter(vtkTextureObject::Linear);
-    if (!t->Create3DFromRaw(static_cast<unsigned int>(dims[0]), static_cast<unsigned int>(dims[1]),
-          static_cast<unsigned int>(dims[2]), 4, VTK_UNSIGNED_SHORT, voxels.data()))
-    {
-      vtkErrorMacro("cannot upload the 3D texture of brick " << p);
-      return false;
-    }
-    b.VolumeRange[0] = static_cast<float>(lo);
-    b.VolumeRange[1] = static_cast<float>(span);
-    b.Volume = t;
-    b.VolumeBytes = voxels.size() * sizeof(unsigned short);
-    for (int k = 0; k < 3; ++k)
-    {
-      b.VolumeOrigin[k] = static_cast<float>(origin[k] - b.Mesh.Origin[k]);
-      b.VolumeSpacing[k] = static_cast<float>(spacing[k]);
-      b.VolumeDims[k] = static_cast<float>(dims[k]);
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
     }
   }
-  this->LastResampleSeconds = vtkTimerLog::GetUniversalTime() - resampleStart;
+  if (!(hi >= lo))
+  {
+    lo = hi = 0.0;
+  }
+  const double span = hi > lo ? hi - lo : 1.0;
+  std::vector<unsigned short> voxels(4 * static_cast<std::size_t>(n), 0);
+  auto unorm = [](double x)
+  { return static_cast<unsigned short>(std::lround(std::min(1.0, std::max(0.0, x)) * 65535.0)); };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double v = s->GetComponent(i, 0);
+    if (!valid(i, v))
+    {
+      continue; // outside the mesh: no value, weight 0
+    }
+    const double doi = d ? d->GetComponent(i, 0) : 1.0;
+    voxels[4 * i] = unorm((v - lo) / span);
+    voxels[4 * i + 1] = unorm(std::isnan(doi) ? 0.0 : doi);
+    voxels[4 * i + 2] = 65535;
+  }
+  auto t = vtkSmartPointer<vtkTextureObject>::New();
+  t->SetContext(in.Window);
+  t->SetInternalFormat(GL_RGBA16);
+  t->SetFormat(GL_RGBA);
+  t->SetDataType(GL_UNSIGNED_SHORT);
+  t->SetWrapS(vtkTextureObject::ClampToEdge);
+  t->SetWrapT(vtkTextureObject::ClampToEdge);
+  t->SetWrapR(vtkTextureObject::ClampToEdge);
+  t->SetMinificationFilter(vtkTextureObject::Linear);
+  t->SetMagnificationFilter(vtkTextureObject::Linear);
+  if (!t->Create3DFromRaw(static_cast<unsigned int>(dims[0]), static_cast<unsigned int>(dims[1]),
+        static_cast<unsigned int>(dims[2]), 4, VTK_UNSIGNED_SHORT, voxels.data()))
+  {
+    vtkErrorMacro("cannot upload the 3D texture of brick " << p);
+    return false;
+  }
+  b.VolumeRange[0] = static_cast<float>(lo);
+  b.VolumeRange[1] = static_cast<float>(span);
+  b.Volume = t;
+  b.VolumeBytes = voxels.size() * sizeof(unsigned short);
+  for (int k = 0; k < 3; ++k)
+  {
+    b.VolumeOrigin[k] = static_cast<float>(origin[k] - b.Mesh.Origin[k]);
+    b.VolumeSpacing[k] = static_cast<float>(spacing[k]);
+    b.VolumeDims[k] = static_cast<float>(dims[k]);
+  }
+  this->LastResampleSeconds += vtkTimerLog::GetUniversalTime() - start;
+  ++this->NumberOfResampledBricks;
   return true;
 }
 
@@ -1412,6 +1423,16 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     if (br.Mesh.Boundary.empty() || culled(br))
     {
       continue;
+    }
+    if (br.Class == 2 && !br.Volume)
+    {
+      if (!this->UploadBrickVolume(brickIndex))
+      {
+        failed = true;
+        break;
+      }
+      this->StructuredTextureBytes += static_cast<vtkIdType>(br.VolumeBytes);
+      this->TextureBytes += static_cast<vtkIdType>(br.VolumeBytes);
     }
     // Structured and empty bricks inside the mesh draw in one box march (boundary
     // samples only at walls on the box). Empty bricks draw only boundary samples.

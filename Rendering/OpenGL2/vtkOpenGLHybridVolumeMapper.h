@@ -83,6 +83,8 @@ private:
     bool DOIOnCells;
     vtkDataArray* PointDOI;
   };
+  /** Resamples structured brick p and uploads its 3D texture; false on error. */
+  bool UploadBrickVolume(int p);
   /** Uploads each brick's buffers for its class and the field values; false on error. */
   bool UploadBricks(vtkOpenGLRenderWindow* window, const FieldArrays& fields, const std::string& key);
   /** The colour map for the shaders; `scalarWindow` gets the window. False on error. */

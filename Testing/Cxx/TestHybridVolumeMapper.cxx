@@ -156,7 +156,7 @@ struct Images
   double Background[3];
   int Peels = 0;
   int Preset = -1;
-  int Bricks = 0, RenderedBricks = 0, BoxMarched = 0;
+  int Bricks = 0, RenderedBricks = 0, BoxMarched = 0, Resampled = 0;
   int Empty = 0, Unstructured = 0, Structured = 0;
   long long UnstructuredBytes = 0, StructuredBytes = 0;
   unsigned int GLError = 0;
@@ -207,6 +207,7 @@ bool RenderBoth(vtkDataSet* grid, const char* array, const std::string& tf, cons
   out.Bricks = mapper->GetLastNumberOfBricks();
   out.RenderedBricks = mapper->GetLastNumberOfRenderedBricks();
   out.BoxMarched = mapper->GetLastNumberOfBoxMarchedBricks();
+  out.Resampled = mapper->GetNumberOfResampledBricks();
   out.Empty = mapper->GetNumberOfEmptyBricks();
   out.Unstructured = mapper->GetNumberOfUnstructuredBricks();
   out.Structured = mapper->GetNumberOfStructuredBricks();
@@ -946,6 +947,43 @@ void TestFactory()
     std::string("factory: vtkHybridVolumeMapper::New() gives ") + mapper->GetClassName());
 }
 
+// Resampling on demand: zoomed in on the inlet, the bricks outside the view are
+// neither resampled nor given a 3D texture, and the image still matches the reference.
+void TestOnDemandResampling()
+{
+  const char* path = std::getenv("HYBRIDVOLUME_DEMO_MESH");
+  if (!path)
+  {
+    hvtest::Check(false, "HYBRIDVOLUME_DEMO_MESH set");
+    return;
+  }
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName(path);
+  reader->Update();
+  const std::string tf = "{\"colormap\": [[0.0, 0.23, 0.30, 0.75], [0.5, 0.87, 0.87, 0.87], [1.0, "
+                         "0.71, 0.02, 0.15]], \"window\": [300.0, 400.0], \"focus_opacity\": 0.8, "
+                         "\"context_opacity\": 0.3, \"boundary\": \"surface\", "
+                         "\"unit_distance\": 0.5, \"background\": [0.1, 0.1, 0.15]}";
+  const double eye[3] = { 0.3, -1.2, 0.6 }, focal[3] = { 0.3, 0.5, 0.45 }, up[3] = { 0, 0, 1 };
+  Images zoomed;
+  Configure = [](vtkHybridVolumeMapper* m) { m->SetTextureBudget(0); };
+  const bool ok = RenderBoth(reader->GetOutput(), "Temperature", tf, Camera(eye, focal, up),
+    vtkHybridVolumeMapper::MEAN_VALUE, zoomed, vtkHybridVolumeMapper::STILL, 4000);
+  Configure = nullptr;
+  if (!ok)
+  {
+    hvtest::Check(false, "on demand: rendered");
+    return;
+  }
+  std::printf("  on demand: %d bricks, %d structured, %d drawn, %d resampled\n", zoomed.Bricks,
+    zoomed.Structured, zoomed.RenderedBricks, zoomed.Resampled);
+  hvtest::Check(zoomed.Unstructured == 0 && zoomed.Resampled > 0 &&
+      zoomed.Resampled <= zoomed.RenderedBricks && zoomed.Resampled < zoomed.Structured,
+    "on demand: only the drawn structured bricks are resampled");
+  Compare("on demand: zoomed in, every brick structured, surface", zoomed, StructuredBound,
+    2.0 * StructuredBound);
+}
+
 int main()
 {
   TestFactory();
@@ -958,6 +996,7 @@ int main()
   TestFieldOnlyUpdates();
   TestBricks();
   TestStructured();
+  TestOnDemandResampling();
   std::printf("%d failures\n", hvtest::Failures());
   return hvtest::Failures() == 0 ? 0 : 1;
 }

@@ -144,7 +144,8 @@ def _render_opengl(args, grid, scene, t_read):
         "bricks": {"unstructured": m.GetNumberOfUnstructuredBricks(), "structured": m.GetNumberOfStructuredBricks(),
                    "empty": m.GetNumberOfEmptyBricks(),
                    "culled": m.GetLastNumberOfBricks() - m.GetLastNumberOfRenderedBricks(),
-                   "box_marched": m.GetLastNumberOfBoxMarchedBricks()},
+                   "box_marched": m.GetLastNumberOfBoxMarchedBricks(),
+                   "resampled": m.GetNumberOfResampledBricks()},
         # Brick textures (what the budget bounds); the screen targets and colour map apart.
         "texture_bytes": m.GetUnstructuredTextureBytes() + m.GetStructuredTextureBytes(),
         "screen_texture_bytes": m.GetTextureBytes() - m.GetUnstructuredTextureBytes() - m.GetStructuredTextureBytes(),
