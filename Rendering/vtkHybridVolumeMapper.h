@@ -274,6 +274,20 @@ public:
    * the same points and cells) re-upload values only; new points or cells rebuild.
    */
   vtkGetMacro(NumberOfMeshBuilds, int);
+  ///@{
+  /**
+   * Progressive still rendering: with N > 0, a render that is not interactive draws at
+   * most N bricks, front to back, and composites what it has accumulated; the next
+   * render of the same view and scene goes on from there, until LastRenderComplete
+   * (an application renders again while it is false, e.g. from a timer, and sees the
+   * image build up). The final image is the one a single render gives. Any change of
+   * the camera, window size, scene, property or input starts over. 0 (default): every
+   * brick in each render.
+   */
+  vtkSetClampMacro(ProgressiveBricks, int, 0, VTK_INT_MAX);
+  vtkGetMacro(ProgressiveBricks, int);
+  vtkGetMacro(LastRenderComplete, bool);
+  ///@}
   /** Bricks of the prepared mesh, and those drawn in the last render (not culled). */
   vtkGetMacro(LastNumberOfBricks, int);
   vtkGetMacro(LastNumberOfRenderedBricks, int);
@@ -362,6 +376,8 @@ protected:
   int LastNumberOfBricks = 0;
   int LastNumberOfRenderedBricks = 0;
   int LastNumberOfBoxMarchedBricks = 0;
+  int ProgressiveBricks = 0;
+  bool LastRenderComplete = true;
   vtkIdType MaxCellsPerBrick = 65536;
   vtkIdType TextureBudget = vtkIdType(128) << 20;
   bool TextureBudgetExceeded = false;

@@ -171,9 +171,15 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
   unsigned int Query = 0;
   vtkNew<vtkImageData> LastImage;
 
+  // Progressive still rendering: the view and scene of the last render, and the
+  // position in its front-to-back order where the next render goes on.
+  std::string ProgressKey;
+  std::size_t ProgressNext = 0;
+
   void ReleaseGL(vtkWindow* window)
   {
     this->ClassKey.clear(); // the structured bricks' 3D textures go with the context
+    this->ProgressKey.clear(); // and the accumulation buffer
     for (auto& b : this->Bricks)
     {
       b->Release(window);
@@ -805,6 +811,9 @@ bool vtkOpenGLHybridVolumeMapper::UploadColorMap(
 
 void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
+  // A render that stops early (an error, nothing to draw) leaves nothing to go on with.
+  const bool previousComplete = this->LastRenderComplete;
+  this->LastRenderComplete = true;
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
   vtkInternals& in = *this->Internals;
@@ -1283,6 +1292,23 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   state->vtkglDisable(GL_CULL_FACE);
   state->vtkglDisable(GL_SCISSOR_TEST);
 
+  // Progressive still rendering: a render of the same view and scene as the last,
+  // incomplete one goes on with its next bricks over its accumulation (the same
+  // operations in the same order as one full render: the same final image).
+  const bool progressive = this->ProgressiveBricks > 0 && preset != INTERACTIVE;
+  std::ostringstream progressKey;
+  progressKey.precision(17);
+  for (int k = 0; k < 16; ++k)
+  {
+    progressKey << wcdc->GetElement(k / 4, k % 4) << ' ';
+  }
+  progressKey << rw << ' ' << rh << ' ' << preset << ' ' << this->GetMTime() << ' '
+              << (property ? property->GetMTime() : 0) << ' ' << input->GetMTime() << ' '
+              << in.ClassKey << ' ' << key.str();
+  const bool resume = progressive && !previousComplete && in.ProgressKey == progressKey.str();
+  in.ProgressKey = progressKey.str();
+  const std::size_t firstBrick = resume ? in.ProgressNext : 0;
+
   state->PushFramebufferBindings();
   state->vtkglViewport(0, 0, rw, rh);
   in.WalkFBO->Bind();
@@ -1292,7 +1318,10 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     float far = -3.0e38f;
     GLint exitClear[4] = { 0, -1, 0, 0 };
     std::memcpy(&exitClear[0], &far, sizeof(float));
-    glClearBufferfv(GL_COLOR, 0, zero);
+    if (!resume)
+    {
+      glClearBufferfv(GL_COLOR, 0, zero);
+    }
     glClearBufferiv(GL_COLOR, 1, exitClear);
   }
   in.VAO->Bind();
@@ -1417,13 +1446,22 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       E.y <= b.CellBox[3] && E.z >= b.CellBox[4] && E.z <= b.CellBox[5];
   };
   bool failed = false;
-  for (int brickIndex : order)
+  int drawnThisRender = 0;
+  for (std::size_t position = firstBrick; position < order.size(); ++position)
   {
+    const int brickIndex = order[position];
     Brick& br = *in.Bricks[brickIndex];
     if (br.Mesh.Boundary.empty() || culled(br))
     {
       continue;
     }
+    if (progressive && drawnThisRender == this->ProgressiveBricks)
+    {
+      in.ProgressNext = position;
+      this->LastRenderComplete = false;
+      break;
+    }
+    ++drawnThisRender;
     if (br.Class == 2 && !br.Volume)
     {
       if (!this->UploadBrickVolume(brickIndex))

@@ -144,6 +144,19 @@ if c1 == 0 and c2 == 0:
             "quality", "camera", "renderer", "version"}
     check(keys <= set(st) and "llvmpipe" in st["renderer"].lower() or "mesa" in st["renderer"].lower(),
           "stats file has the keys of scene-files.md and the GL renderer (%s)" % st.get("renderer"))
+# Progressive rendering: partial images of 2 bricks each, the last one the full image.
+prog_png = os.path.join(tmp, "prog.png")
+c3, _, e3 = run("render", mesh, "--array", "Temperature", "--backend", "opengl", "--bricks", "4000",
+                "--progressive", "2", "-o", prog_png, *scene_args)
+parts = sorted(f for f in os.listdir(tmp) if f.startswith("prog.part"))
+if c3 == 0 and len(parts) > 1:
+    last, full, first = (load(os.path.join(tmp, n)) for n in (parts[-1], "prog.png", parts[0]))
+    check(np.abs(last - full).max() == 0 and np.abs(first - full).max() > 0,
+          "--progressive 2: %d partial images, the first partial, the last the full image" % len(parts))
+else:
+    check(False, "--progressive 2 writes partial images (%d, %s)" % (len(parts), e3.strip()))
+code, _, err = run("render", mesh, "--array", "Temperature", "--progressive", "2", "-o", png, *small)
+check(code == 2 and "--backend opengl" in err, "--progressive with the reference backend: exit 2 (%s)" % err.strip())
 # Without OpenGL 3.3 (Mesa told to offer 3.1) the OpenGL backend says so and exits 2:
 # vtkHybridVolumeMapper::IsSupported is false with its message.
 env = dict(os.environ, MESA_GL_VERSION_OVERRIDE="3.1", MESA_GLSL_VERSION_OVERRIDE="140")

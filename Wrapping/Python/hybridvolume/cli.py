@@ -71,6 +71,8 @@ def _stats(args, scene, renderer, t_read, t_render, ll, lc, converge):
 def cmd_render(args):
     if args.doi and args.brush:
         raise UserError("give either --doi or --brush, not both")
+    if args.progressive is not None and (args.progressive < 1 or args.backend != "opengl"):
+        raise UserError("--progressive needs a brick count of at least 1 and --backend opengl")
     t0 = time.perf_counter()
     grid, _ = read_mesh(args.mesh, args.time, Progress("reading", args.quiet))
     t_read = time.perf_counter() - t0
@@ -122,6 +124,23 @@ def _render_opengl(args, grid, scene, t_read):
         raise UserError("the OpenGL backend cannot run here: %s (use --backend reference)" % message)
     first = gl.first_seconds  # the frame that prepared the mesh
     timed = [gl.render() for _ in range(max(1, args.frames))]
+    if args.progressive:
+        # Progressive still rendering: renders of args.progressive bricks each, every
+        # partial image written (OUT.part01.png, ...); the last is the full image.
+        import os
+        gl.mapper.SetProgressiveBricks(args.progressive)
+        stem, ext = os.path.splitext(args.output)
+        part = 0
+        while True:
+            gl.render()
+            part += 1
+            if not write_png(gl.image(), scene.GetBackground(), "%s.part%02d%s" % (stem, part, ext or ".png")):
+                raise UserError("cannot write the partial images next to '%s'" % args.output)
+            if gl.mapper.GetLastRenderComplete() or part >= 10000:
+                break
+        if not args.quiet:
+            print("progressive: %d partial images of at most %d bricks (%s.partNN%s)"
+                  % (part, args.progressive, stem, ext or ".png"))
     if not args.quiet:
         gl.errors.print_warnings()
     image = gl.image()
@@ -257,6 +276,9 @@ def build_parser():
     r.add_argument("--budget", type=float, metavar="MIB",
                    help="OpenGL backend: texture budget in MiB for all brick textures (default 128); "
                         "the least important bricks are resampled to 3D textures, the rest raycast cell by cell")
+    r.add_argument("--progressive", type=int, metavar="N",
+                   help="OpenGL backend, not interactive: also render progressively, N bricks per "
+                        "render, writing each partial image as OUTPUT.partNN.png")
     r.add_argument("-o", "--output", required=True, help="PNG file")
     r.add_argument("--exr", help="OpenEXR file (float RGBA, premultiplied)")
     r.add_argument("--stats", help="stats JSON file")
