@@ -4,11 +4,16 @@
 set(classes
   vtkOpenGLHybridVolumeMapper)
 
-# Plain C++ (no GL): the brick meshes as the shaders read them.
+# The brick meshes as the shaders read them (hvGPUMesh: plain C++), a brick's view
+# of the camera, and the passes that draw a brick.
 set(private_sources
+  hvBrickPasses.cxx
+  hvBrickView.cxx
   hvGPUBrick.cxx
   hvGPUMesh.cxx)
 set(private_headers
+  hvBrickPasses.h
+  hvBrickView.h
   hvGPUBrick.h
   hvGPUMesh.h
   hvOpenGL.h)

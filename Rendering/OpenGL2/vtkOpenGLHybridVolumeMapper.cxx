@@ -1,5 +1,7 @@
 #include "vtkOpenGLHybridVolumeMapper.h"
 
+#include "hvBrickPasses.h"
+#include "hvBrickView.h"
 #include "hvGPUBrick.h"
 #include "hvBrickResample.h" // ResampleResolution: the structured bricks' texture sizes
 #include "hvGPUMesh.h"
@@ -163,12 +165,7 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
   TextureBuffer ColorMap;
   std::vector<float> ColorMapValues; // what ColorMap holds
   int ColorMapNodes = 0;
-  vtkSmartPointer<vtkOpenGLFramebufferObject> EntryFBO, WalkFBO, ExitFBO;
-  vtkSmartPointer<vtkTextureObject> EntryTexture, DepthTexture, AccumTexture, ExitTexture,
-    ExitTriTexture;
-  int Size[2] = { 0, 0 };
-  vtkSmartPointer<vtkOpenGLVertexArrayObject> VAO;
-  unsigned int Query = 0;
+  hv::PeelTargets Targets;
   vtkNew<vtkImageData> LastImage;
 
   // Progressive still rendering: the view and scene of the last render, and the
@@ -185,106 +182,8 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
       b->Release(window);
     }
     this->ColorMap.Release(window);
-    this->ReleaseTargets(window);
-    if (this->VAO)
-    {
-      this->VAO->ReleaseGraphicsResources();
-    }
-    this->VAO = nullptr;
-    if (this->Query && window)
-    {
-      glDeleteQueries(1, &this->Query);
-    }
-    this->Query = 0;
-    this->Size[0] = this->Size[1] = 0;
+    this->Targets.Release(window);
     this->Window = nullptr;
-  }
-
-  // The screen-sized render targets; recreated whenever the viewport size changes.
-  void ReleaseTargets(vtkWindow* window)
-  {
-    for (auto* t : { &this->EntryTexture, &this->DepthTexture, &this->AccumTexture,
-           &this->ExitTexture, &this->ExitTriTexture })
-    {
-      if (*t)
-      {
-        (*t)->ReleaseGraphicsResources(window);
-      }
-      *t = nullptr;
-    }
-    for (auto* f : { &this->EntryFBO, &this->WalkFBO, &this->ExitFBO })
-    {
-      if (*f)
-      {
-        (*f)->ReleaseGraphicsResources(window);
-      }
-      *f = nullptr;
-    }
-  }
-
-  vtkSmartPointer<vtkTextureObject> MakeTexture(vtkOpenGLRenderWindow* window, int w, int h,
-    unsigned int internalFormat, unsigned int format, unsigned int type, int components,
-    int vtkType)
-  {
-    auto t = vtkSmartPointer<vtkTextureObject>::New();
-    t->SetContext(window);
-    t->SetInternalFormat(internalFormat);
-    t->SetFormat(format);
-    t->SetDataType(type);
-    t->SetMinificationFilter(vtkTextureObject::Nearest);
-    t->SetMagnificationFilter(vtkTextureObject::Nearest);
-    t->SetWrapS(vtkTextureObject::ClampToEdge);
-    t->SetWrapT(vtkTextureObject::ClampToEdge);
-    t->Allocate2D(w, h, components, vtkType);
-    return t;
-  }
-
-  bool EnsureTargets(vtkOpenGLRenderWindow* window, int w, int h)
-  {
-    if (this->EntryFBO && this->Size[0] == w && this->Size[1] == h)
-    {
-      return true;
-    }
-    this->ReleaseTargets(window);
-    this->EntryTexture =
-      this->MakeTexture(window, w, h, GL_R32I, GL_RED_INTEGER, GL_INT, 1, VTK_INT);
-    this->ExitTriTexture =
-      this->MakeTexture(window, w, h, GL_R32I, GL_RED_INTEGER, GL_INT, 1, VTK_INT);
-    this->ExitTexture =
-      this->MakeTexture(window, w, h, GL_RG32I, GL_RG_INTEGER, GL_INT, 2, VTK_INT);
-    this->AccumTexture =
-      this->MakeTexture(window, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT);
-    this->DepthTexture = vtkSmartPointer<vtkTextureObject>::New();
-    this->DepthTexture->SetContext(window);
-    this->DepthTexture->AllocateDepth(w, h, vtkTextureObject::Float32);
-
-    vtkOpenGLState* state = window->GetState();
-    state->PushFramebufferBindings();
-    this->EntryFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-    this->EntryFBO->SetContext(window);
-    this->EntryFBO->Bind();
-    this->EntryFBO->AddColorAttachment(0, this->EntryTexture);
-    this->EntryFBO->AddDepthAttachment(this->DepthTexture);
-    this->EntryFBO->ActivateDrawBuffers(1);
-    const bool entryOk = this->EntryFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
-    this->WalkFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-    this->WalkFBO->SetContext(window);
-    this->WalkFBO->Bind();
-    this->WalkFBO->AddColorAttachment(0, this->AccumTexture);
-    this->WalkFBO->AddColorAttachment(1, this->ExitTexture);
-    this->WalkFBO->ActivateDrawBuffers(2);
-    const bool walkOk = this->WalkFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
-    this->ExitFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-    this->ExitFBO->SetContext(window);
-    this->ExitFBO->Bind();
-    this->ExitFBO->AddColorAttachment(0, this->ExitTriTexture);
-    this->ExitFBO->AddDepthAttachment(this->DepthTexture);
-    this->ExitFBO->ActivateDrawBuffers(1);
-    const bool exitOk = this->ExitFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
-    state->PopFramebufferBindings();
-    this->Size[0] = w;
-    this->Size[1] = h;
-    return entryOk && walkOk && exitOk;
   }
 };
 
@@ -1076,8 +975,7 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     maxCellEdges = std::max(maxCellEdges, b->Mesh.MaxCellEdges);
     nonTetrahedra = nonTetrahedra || b->Mesh.HasNonTetrahedra;
   }
-  this->TextureBytes += static_cast<vtkIdType>(rw) * rh *
-    (4 + 4 + 8 + 16 + 4); // entry, exit triangle, exit, accumulation, depth
+  this->TextureBytes += static_cast<vtkIdType>(hv::PeelTargets::Bytes(rw, rh));
 
   // Camera: the reference renderer's pinhole model, brick-local.
   vtkCamera* camera = ren->GetActiveCamera();
@@ -1101,117 +999,6 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     tanY = tanX / aspect;
   }
   vtkMatrix4x4* wcdc = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
-  // Per brick: eye, clip box and clip matrix relative to the brick's own origin.
-  struct BrickView
-  {
-    // Box: the brick's (the kD root's faces lie at +-1e299: no clipping there);
-    // CellBox: the box cut to its cells' bounds, which the box march crosses.
-    float Eye[3], BoxMin[3], BoxMax[3], CellBoxMin[3], CellBoxMax[3], MCDC[16], BoxSlack;
-  };
-  auto brickView = [&](const Brick& b)
-  {
-    BrickView v;
-    const glm::dvec3 o = b.Mesh.Origin;
-    vtkNew<vtkMatrix4x4> translate;
-    for (int k = 0; k < 3; ++k)
-    {
-      translate->SetElement(k, 3, o[k]);
-      v.Eye[k] = static_cast<float>(E[k] - o[k]);
-      v.BoxMin[k] = b.Clip ? static_cast<float>(b.Box[2 * k] - o[k]) : -3.0e38f;
-      v.BoxMax[k] = b.Clip ? static_cast<float>(b.Box[2 * k + 1] - o[k]) : 3.0e38f;
-      v.CellBoxMin[k] = static_cast<float>(b.CellBox[2 * k] - o[k]);
-      v.CellBoxMax[k] = static_cast<float>(b.CellBox[2 * k + 1] - o[k]);
-    }
-    // Caps lie on the box (in float, brick-local): entries that far outside count.
-    v.BoxSlack = static_cast<float>(1e-5 * std::max(b.Grid->GetLength(), 1e-30));
-    vtkNew<vtkMatrix4x4> mcdc;
-    vtkMatrix4x4::Multiply4x4(wcdc, translate, mcdc);
-    for (int r = 0; r < 4; ++r)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        v.MCDC[c * 4 + r] = static_cast<float>(mcdc->GetElement(r, c)); // column-major
-      }
-    }
-    return v;
-  };
-  // View-frustum culling: a brick whose box lies beyond one clip plane is skipped.
-  auto culled = [&](const Brick& b)
-  {
-    if (!b.Clip)
-    {
-      return false;
-    }
-    for (int plane = 0; plane < 6; ++plane)
-    {
-      bool allOutside = true;
-      for (int corner = 0; corner < 8 && allOutside; ++corner)
-      {
-        const double x[4] = { b.Box[corner & 1], b.Box[2 + ((corner >> 1) & 1)],
-          b.Box[4 + ((corner >> 2) & 1)], 1.0 };
-        double c[4];
-        wcdc->MultiplyPoint(x, c);
-        const double d = (plane & 1) ? c[3] - c[plane / 2] : c[3] + c[plane / 2];
-        allOutside = d < 0.0;
-      }
-      if (allOutside)
-      {
-        return true;
-      }
-    }
-    return false;
-  };
-  // The pixels a brick can cover: its cells' bounds (clipped to its box) projected;
-  // the passes of a brick are scissored to them, so that many small bricks do not
-  // each cost full-screen passes. Full viewport when a corner is behind the eye.
-  auto scissor = [&](const Brick& b, int rect[4])
-  {
-    rect[0] = 0;
-    rect[1] = 0;
-    rect[2] = rw;
-    rect[3] = rh;
-    if (!b.Clip)
-    {
-      return;
-    }
-    double bounds[6];
-    b.Grid->GetBounds(bounds);
-    for (int k = 0; k < 3; ++k)
-    {
-      bounds[2 * k] = std::max(bounds[2 * k], b.Box[2 * k]);
-      bounds[2 * k + 1] = std::min(bounds[2 * k + 1], b.Box[2 * k + 1]);
-    }
-    double lo[2] = { 1.0, 1.0 }, hi[2] = { -1.0, -1.0 };
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      const double x[4] = { bounds[corner & 1], bounds[2 + ((corner >> 1) & 1)],
-        bounds[4 + ((corner >> 2) & 1)], 1.0 };
-      double c[4];
-      wcdc->MultiplyPoint(x, c);
-      if (!(c[3] > 1e-12 * (std::fabs(c[0]) + std::fabs(c[1]) + std::fabs(c[2]))))
-      {
-        return;
-      }
-      for (int k = 0; k < 2; ++k)
-      {
-        lo[k] = std::min(lo[k], c[k] / c[3]);
-        hi[k] = std::max(hi[k], c[k] / c[3]);
-      }
-    }
-    const int size[2] = { rw, rh };
-    int r[4];
-    for (int k = 0; k < 2; ++k)
-    {
-      // One pixel of margin: rasterization and the ray's pixel centre may differ by it.
-      r[k] = std::max(0, static_cast<int>(std::floor((lo[k] + 1.0) * 0.5 * size[k])) - 1);
-      r[k + 2] =
-        std::min(size[k], static_cast<int>(std::ceil((hi[k] + 1.0) * 0.5 * size[k])) + 1) - r[k];
-    }
-    if (r[2] > 0 && r[3] > 0)
-    {
-      std::copy(r, r + 4, rect);
-    }
-  };
   // Front-to-back order of the bricks (the kD-tree's, from the eye).
   std::vector<int> order;
   if (in.Bricks.size() > 1 && in.Parts)
@@ -1227,14 +1014,28 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     order.push_back(0);
   }
-  const float fwdF[3] = { static_cast<float>(F.x), static_cast<float>(F.y),
-    static_cast<float>(F.z) };
-  const float rightF[3] = { static_cast<float>(R.x), static_cast<float>(R.y),
-    static_cast<float>(R.z) };
-  const float upF[3] = { static_cast<float>(U.x), static_cast<float>(U.y),
-    static_cast<float>(U.z) };
-  const float tanF[2] = { static_cast<float>(tanX), static_cast<float>(tanY) };
-  const float sizeF[2] = { static_cast<float>(rw), static_cast<float>(rh) };
+  hv::FrameUniforms uniforms;
+  for (int k = 0; k < 3; ++k)
+  {
+    uniforms.Forward[k] = static_cast<float>(F[k]);
+    uniforms.Right[k] = static_cast<float>(R[k]);
+    uniforms.Up[k] = static_cast<float>(U[k]);
+    uniforms.BoundaryColor[k] = static_cast<float>(this->BoundaryColor[k]);
+  }
+  uniforms.Tan[0] = static_cast<float>(tanX);
+  uniforms.Tan[1] = static_cast<float>(tanY);
+  uniforms.Size[0] = static_cast<float>(rw);
+  uniforms.Size[1] = static_cast<float>(rh);
+  uniforms.MeanValueSpacing = static_cast<float>(ll * in.MaxCellDiameter);
+  uniforms.LinearSpacing = static_cast<float>(lc * in.MaxCellDiameter);
+  uniforms.Window[0] = static_cast<float>(window2[0]);
+  uniforms.Window[1] = static_cast<float>(window2[1]);
+  uniforms.FocusOpacity = static_cast<float>(this->FocusOpacity);
+  uniforms.ContextOpacity = static_cast<float>(this->ContextOpacity);
+  uniforms.ContextLuminance = static_cast<float>(this->ContextLuminance);
+  uniforms.UnitDistance = static_cast<float>(unitDistance);
+  uniforms.MaxSteps = static_cast<int>(std::min<long long>(8LL * numberOfCells + 16, 1LL << 30));
+  uniforms.ColorMapNodes = in.ColorMapNodes;
 
   // Programs: only the paths this scene needs (cached by the window's shader cache).
   std::ostringstream defines;
@@ -1247,34 +1048,28 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
           << "\n"
           << "#define HV_MAX_POINTS " << maxCellPoints << "\n"
           << "#define HV_MAX_EDGES " << maxCellEdges << "\n";
-  const std::string entryVS = PrepareSource(hvEntryVS);
-  const std::string entryPlainFS = PrepareSource(hvEntryFS, "#define HV_RANK_BY_BOX 0\n");
-  const std::string entryRankedFS = PrepareSource(hvEntryFS, "#define HV_RANK_BY_BOX 1\n");
-  const std::string quadVS = PrepareSource(hvQuadVS);
-  const std::string walkFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 0\n");
-  const std::string marchFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 1\n");
-  const std::string emptyFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 2\n");
-  const std::string boxMarchFS =
+  hv::PassSources sources;
+  sources.EntryVS = PrepareSource(hvEntryVS);
+  sources.EntryPlainFS = PrepareSource(hvEntryFS, "#define HV_RANK_BY_BOX 0\n");
+  sources.EntryRankedFS = PrepareSource(hvEntryFS, "#define HV_RANK_BY_BOX 1\n");
+  sources.ExitFS = PrepareSource(hvExitFS);
+  sources.QuadVS = PrepareSource(hvQuadVS);
+  sources.PendingFS = PrepareSource(hvPendingFS);
+  sources.WalkFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 0\n");
+  sources.MarchFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 1\n");
+  sources.EmptyFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 2\n");
+  sources.BoxMarchFS =
     PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 1\n#define HV_BOX_MARCH 1\n");
-  const std::string emptyBoxFS =
+  sources.EmptyBoxFS =
     PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 2\n#define HV_BOX_MARCH 1\n");
-  const std::string exitFS = PrepareSource(hvExitFS);
   const std::string compositeFS = PrepareSource(hvCompositeFS);
-  const std::string pendingFS = PrepareSource(hvPendingFS);
   vtkOpenGLShaderCache* cache = window->GetShaderCache();
 
-  if (!in.EnsureTargets(window, rw, rh))
+  hv::PeelTargets& targets = in.Targets;
+  if (!targets.Ensure(window, rw, rh))
   {
     vtkErrorMacro("cannot create the framebuffers of the depth peels");
     return;
-  }
-  if (!in.VAO)
-  {
-    in.VAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
-  }
-  if (!in.Query)
-  {
-    glGenQueries(1, &in.Query);
   }
   timer->StopTimer();
   this->LastPrepareSeconds = timer->GetElapsedTime();
@@ -1311,147 +1106,25 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   state->PushFramebufferBindings();
   state->vtkglViewport(0, 0, rw, rh);
-  in.WalkFBO->Bind();
-  in.WalkFBO->ActivateDrawBuffers(2);
+  targets.WalkFBO->Bind();
+  targets.WalkFBO->ActivateDrawBuffers(2);
+  if (!resume)
   {
     const GLfloat zero[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
-    float far = -3.0e38f;
-    GLint exitClear[4] = { 0, -1, 0, 0 };
-    std::memcpy(&exitClear[0], &far, sizeof(float));
-    if (!resume)
-    {
-      glClearBufferfv(GL_COLOR, 0, zero);
-    }
-    glClearBufferiv(GL_COLOR, 1, exitClear);
+    glClearBufferfv(GL_COLOR, 0, zero);
   }
-  in.VAO->Bind();
+  hv::PeelTargets::ClearExits();
+  targets.VAO->Bind();
   this->LastNumberOfRenderedBricks = 0;
   this->LastNumberOfBoxMarchedBricks = 0;
-  const int maxSteps = static_cast<int>(std::min<long long>(8LL * numberOfCells + 16, 1LL << 30));
-  auto bindMesh = [&](vtkShaderProgram* program, Brick& br, const BrickView& view)
-  {
-    std::pair<const char*, TextureBuffer*> buffers[] = { { "in_points", &br.Points },
-      { "in_triangles", &br.Triangles }, { "in_triangleCell", &br.TriangleCells },
-      { "in_cells", &br.Cells }, { "in_pointValues", &br.PointValues },
-      { "in_cellValues", &br.CellValues }, { "in_interior", &br.Interior },
-      { "in_cellPoints", &br.CellPoints }, { "in_cellPointIds", &br.CellPointIds },
-      { "in_cellEdges", &br.CellEdges }, { "in_colorMap", &in.ColorMap },
-      { "in_boundary", &br.Boundary } };
-    for (auto& b : buffers)
-    {
-      if (b.second->Texture && program->IsUniformUsed(b.first))
-      {
-        b.second->Texture->Activate();
-        program->SetUniformi(b.first, b.second->Texture->GetTextureUnit());
-      }
-    }
-    program->SetUniform3f("in_eye", view.Eye);
-    program->SetUniform3f("in_boxMin", view.BoxMin);
-    program->SetUniform3f("in_boxMax", view.BoxMax);
-    program->SetUniformf("in_boxSlack", view.BoxSlack);
-    program->SetUniform3f("in_forward", fwdF);
-    program->SetUniform3f("in_right", rightF);
-    program->SetUniform3f("in_up", upF);
-    program->SetUniform2f("in_tan", tanF);
-    program->SetUniform2f("in_size", sizeF);
-  };
-  auto unbindMesh = [&](Brick& br)
-  {
-    for (TextureBuffer* b : br.Buffers())
-    {
-      if (b->Texture)
-      {
-        b->Texture->Deactivate();
-      }
-    }
-    in.ColorMap.Texture->Deactivate();
-  };
-
-  // The ray pass of one brick: one full-screen triangle (scissored), the walk or the
-  // march from this peel's entries (or, for the box march, from the brick box).
-  auto drawRays = [&](const std::string& fs, Brick& br, const BrickView& view)
-  {
-    const bool fromEntries = &fs != &boxMarchFS && &fs != &emptyBoxFS;
-    in.WalkFBO->Bind();
-    in.WalkFBO->ActivateDrawBuffers(2);
-    state->vtkglDisable(GL_DEPTH_TEST);
-    state->vtkglEnable(GL_BLEND);
-    state->vtkglBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);
-    vtkShaderProgram* walk = cache->ReadyShaderProgram(quadVS.c_str(), fs.c_str(), "");
-    if (!walk)
-    {
-      vtkErrorMacro("the walk shader did not compile");
-      return false;
-    }
-    bindMesh(walk, br, view);
-    if (!fromEntries)
-    {
-      // The box march crosses the box cut to its cells' bounds.
-      walk->SetUniform3f("in_boxMin", view.CellBoxMin);
-      walk->SetUniform3f("in_boxMax", view.CellBoxMax);
-      walk->SetUniformi("in_wallFaces", br.Contact.WallFaces);
-    }
-    if (fromEntries)
-    {
-      in.EntryTexture->Activate();
-      walk->SetUniformi("in_entry", in.EntryTexture->GetTextureUnit());
-    }
-    if (fromEntries && br.Class != 1)
-    {
-      in.ExitTriTexture->Activate();
-      walk->SetUniformi("in_exitTri", in.ExitTriTexture->GetTextureUnit());
-    }
-    if (br.Class == 2 && br.Volume)
-    {
-      br.Volume->Activate();
-      walk->SetUniformi("in_volume", br.Volume->GetTextureUnit());
-      walk->SetUniform3f("in_volumeOrigin", br.VolumeOrigin);
-      walk->SetUniform3f("in_volumeSpacing", br.VolumeSpacing);
-      walk->SetUniform3f("in_volumeDims", br.VolumeDims);
-      walk->SetUniform2f("in_volumeRange", br.VolumeRange);
-    }
-    walk->SetUniformi("in_colorMapSize", in.ColorMapNodes);
-    walk->SetUniformf("in_ll", static_cast<float>(ll * in.MaxCellDiameter));
-    walk->SetUniformf("in_lc", static_cast<float>(lc * in.MaxCellDiameter));
-    const float windowF[2] = { static_cast<float>(window2[0]), static_cast<float>(window2[1]) };
-    walk->SetUniform2f("in_window", windowF);
-    walk->SetUniformf("in_focusOpacity", static_cast<float>(this->FocusOpacity));
-    walk->SetUniformf("in_contextOpacity", static_cast<float>(this->ContextOpacity));
-    walk->SetUniformf("in_contextLuminance", static_cast<float>(this->ContextLuminance));
-    walk->SetUniform3f("in_boundaryColor", this->BoundaryColor);
-    walk->SetUniformf("in_unitDistance", static_cast<float>(unitDistance));
-    walk->SetUniformi("in_maxSteps", maxSteps);
-    walk->SetUniformi("in_one", 1);
-    walk->SetUniformi("in_insideMesh", br.Clip && br.Contact.Inside ? 1 : 0);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    if (fromEntries)
-    {
-      in.EntryTexture->Deactivate();
-    }
-    if (fromEntries && br.Class != 1)
-    {
-      in.ExitTriTexture->Deactivate();
-    }
-    if (br.Class == 2 && br.Volume)
-    {
-      br.Volume->Deactivate();
-    }
-    unbindMesh(br);
-    return true;
-  };
-  // The eye inside a box: the box march would sample behind it; such a brick peels.
-  auto eyeInBox = [&](const Brick& b)
-  {
-    return E.x >= b.CellBox[0] && E.x <= b.CellBox[1] && E.y >= b.CellBox[2] &&
-      E.y <= b.CellBox[3] && E.z >= b.CellBox[4] && E.z <= b.CellBox[5];
-  };
+  hv::BrickPasses passes(window, targets, in.ColorMap, sources, uniforms);
   bool failed = false;
   int drawnThisRender = 0;
   for (std::size_t position = firstBrick; position < order.size(); ++position)
   {
     const int brickIndex = order[position];
     Brick& br = *in.Bricks[brickIndex];
-    if (br.Mesh.Boundary.empty() || culled(br))
+    if (br.Mesh.Boundary.empty() || hv::OutsideFrustum(br, wcdc))
     {
       continue;
     }
@@ -1474,173 +1147,36 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     // Structured and empty bricks inside the mesh draw in one box march (boundary
     // samples only at walls on the box). Empty bricks draw only boundary samples.
-    const bool boxMarch = br.Class != 1 && br.Clip && br.Contact.Inside && !eyeInBox(br);
+    const bool boxMarch = br.Class != 1 && br.Clip && br.Contact.Inside && !hv::EyeInCellBox(br, E);
     if (br.Class == 0 &&
       (this->BoundaryMode == BOUNDARY_NONE || (boxMarch && br.Contact.WallFaces == 0)))
     {
       continue;
     }
     ++this->LastNumberOfRenderedBricks;
-    const BrickView view = brickView(br);
+    const hv::BrickView view = hv::MakeBrickView(br, E, wcdc);
     int rect[4];
-    scissor(br, rect);
+    hv::ScreenRect(br, wcdc, rw, rh, rect);
     state->vtkglScissor(rect[0], rect[1], rect[2], rect[3]);
     state->vtkglEnable(GL_SCISSOR_TEST);
-    if (boxMarch)
+    int peels = 0;
+    const bool drawn = boxMarch
+      ? passes.BoxMarch(br, view)
+      : passes.Peel(br, view, preset == INTERACTIVE, this->MaximumNumberOfPeels, peels);
+    if (!drawn)
     {
-      if (!drawRays(br.Class == 2 && br.Volume ? boxMarchFS : emptyBoxFS, br, view))
-      {
-        failed = true;
-        break;
-      }
-      ++this->LastNumberOfPeels;
-      ++this->LastNumberOfBoxMarchedBricks;
-      continue;
-    }
-    // Each brick peels from its own front: reset the previous exits.
-    in.WalkFBO->Bind();
-    in.WalkFBO->ActivateDrawBuffers(2);
-    state->vtkglEnable(GL_SCISSOR_TEST);
-    {
-      float far = -3.0e38f;
-      GLint exitClear[4] = { 0, -1, 0, 0 };
-      std::memcpy(&exitClear[0], &far, sizeof(float));
-      glClearBufferiv(GL_COLOR, 1, exitClear);
-    }
-    const GLsizei boundaryVertices = static_cast<GLsizei>(3 * br.NumberOfEntries);
-    // Unstructured kD bricks enter at their caps first (hvEntryFS.glsl HV_RANK_BY_BOX);
-    // structured and empty bricks peel through the boundary of their cells.
-    const std::string& entryFS = br.Class == 1 && br.Clip ? entryRankedFS : entryPlainFS;
-    for (int peel = 0; peel < this->MaximumNumberOfPeels; ++peel)
-    {
-      // Entry: the nearest entering boundary triangle behind the previous exit.
-      in.EntryFBO->Bind();
-      in.EntryFBO->ActivateDrawBuffers(1);
-      {
-        const GLint none[4] = { -1, 0, 0, 0 };
-        const GLfloat one = 1.0f;
-        state->vtkglDepthMask(GL_TRUE);
-        glClearBufferiv(GL_COLOR, 0, none);
-        glClearBufferfv(GL_DEPTH, 0, &one);
-      }
-      state->vtkglEnable(GL_DEPTH_TEST);
-      state->vtkglDepthFunc(GL_LESS);
-      state->vtkglDisable(GL_BLEND);
-      vtkShaderProgram* entry = cache->ReadyShaderProgram(entryVS.c_str(), entryFS.c_str(), "");
-      if (!entry)
-      {
-        vtkErrorMacro("the entry shader did not compile");
-        failed = true;
-        break;
-      }
-      bindMesh(entry, br, view);
-      entry->SetUniformMatrix4x4("in_mcdc", const_cast<float*>(view.MCDC));
-      in.ExitTexture->Activate();
-      entry->SetUniformi("in_exit", in.ExitTexture->GetTextureUnit());
-      // The interactive preset draws one peel per brick (the paper's): no query, no
-      // wait; the parts of a brick behind its first mesh exit are skipped.
-      const bool onePeel = preset == INTERACTIVE;
-      if (!onePeel)
-      {
-        glBeginQuery(GL_ANY_SAMPLES_PASSED, in.Query);
-      }
-      glDrawArrays(GL_TRIANGLES, 0, boundaryVertices);
-      in.ExitTexture->Deactivate();
-      unbindMesh(br);
-      if (!onePeel)
-      {
-        glEndQuery(GL_ANY_SAMPLES_PASSED);
-        GLuint any = 0;
-        glGetQueryObjectuiv(in.Query, GL_QUERY_RESULT, &any);
-        if (!any)
-        {
-          break;
-        }
-      }
-
-      if (br.Class != 1)
-      {
-        // Structured and empty bricks: the exit, the nearest leaving boundary
-        // triangle behind this peel's entry.
-        in.ExitFBO->Bind();
-        in.ExitFBO->ActivateDrawBuffers(1);
-        {
-          const GLint none[4] = { -1, 0, 0, 0 };
-          const GLfloat one = 1.0f;
-          glClearBufferiv(GL_COLOR, 0, none);
-          glClearBufferfv(GL_DEPTH, 0, &one);
-        }
-        vtkShaderProgram* exitProgram =
-          cache->ReadyShaderProgram(entryVS.c_str(), exitFS.c_str(), "");
-        if (!exitProgram)
-        {
-          vtkErrorMacro("the exit shader did not compile");
-          failed = true;
-          break;
-        }
-        bindMesh(exitProgram, br, view);
-        exitProgram->SetUniformMatrix4x4("in_mcdc", const_cast<float*>(view.MCDC));
-        in.EntryTexture->Activate();
-        exitProgram->SetUniformi("in_entry", in.EntryTexture->GetTextureUnit());
-        glDrawArrays(GL_TRIANGLES, 0, boundaryVertices);
-        in.EntryTexture->Deactivate();
-        unbindMesh(br);
-      }
-
-      // Walk (or march): one ray per pixel from its entry triangle, blended under the
-      // peels before.
-      const std::string& fs =
-        br.Class == 1 ? walkFS : (br.Class == 2 && br.Volume ? marchFS : emptyFS);
-      if (!drawRays(fs, br, view))
-      {
-        failed = true;
-        break;
-      }
-      ++this->LastNumberOfPeels;
-      if (preset == INTERACTIVE)
-      {
-        break;
-      }
-      // Another peel only if some ray of this brick goes on (hvPendingFS.glsl).
-      vtkShaderProgram* pending = cache->ReadyShaderProgram(quadVS.c_str(), pendingFS.c_str(), "");
-      if (!pending)
-      {
-        vtkErrorMacro("the peel test shader did not compile");
-        failed = true;
-        break;
-      }
-      in.ExitFBO->Bind();
-      in.ExitFBO->ActivateDrawBuffers(1);
-      state->vtkglDisable(GL_DEPTH_TEST);
-      state->vtkglDisable(GL_BLEND);
-      state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-      in.EntryTexture->Activate();
-      in.ExitTexture->Activate();
-      pending->SetUniformi("in_entry", in.EntryTexture->GetTextureUnit());
-      pending->SetUniformi("in_exit", in.ExitTexture->GetTextureUnit());
-      glBeginQuery(GL_ANY_SAMPLES_PASSED, in.Query);
-      glDrawArrays(GL_TRIANGLES, 0, 3);
-      glEndQuery(GL_ANY_SAMPLES_PASSED);
-      in.EntryTexture->Deactivate();
-      in.ExitTexture->Deactivate();
-      state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-      GLuint goesOn = 0;
-      glGetQueryObjectuiv(in.Query, GL_QUERY_RESULT, &goesOn);
-      if (!goesOn)
-      {
-        break;
-      }
-    }
-    if (failed)
-    {
+      vtkErrorMacro(<< passes.GetError());
+      failed = true;
       break;
     }
-  } // bricks
+    this->LastNumberOfPeels += boxMarch ? 1 : peels;
+    this->LastNumberOfBoxMarchedBricks += boxMarch ? 1 : 0;
+  }
   state->vtkglDisable(GL_SCISSOR_TEST);
 
   if (this->CaptureImage && !failed)
   {
-    in.WalkFBO->Bind();
+    targets.WalkFBO->Bind();
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     vtkFloatArray* rgba = vtkFloatArray::SafeDownCast(last->GetPointData()->GetScalars());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -1681,7 +1217,7 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       }
     }
   }
-  in.VAO->Release();
+  targets.VAO->Release();
   state->PopFramebufferBindings();
 
   // Composite the volume (premultiplied) over the framebuffer.
@@ -1692,15 +1228,15 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     state->vtkglEnable(GL_BLEND);
     state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     vtkShaderProgram* composite =
-      cache->ReadyShaderProgram(quadVS.c_str(), compositeFS.c_str(), "");
+      cache->ReadyShaderProgram(sources.QuadVS.c_str(), compositeFS.c_str(), "");
     if (composite)
     {
-      in.VAO->Bind();
+      targets.VAO->Bind();
       const int filter = scale == 1 ? vtkTextureObject::Nearest : vtkTextureObject::Linear;
-      in.AccumTexture->SetMinificationFilter(filter);
-      in.AccumTexture->SetMagnificationFilter(filter);
-      in.AccumTexture->Activate();
-      composite->SetUniformi("in_image", in.AccumTexture->GetTextureUnit());
+      targets.AccumTexture->SetMinificationFilter(filter);
+      targets.AccumTexture->SetMagnificationFilter(filter);
+      targets.AccumTexture->Activate();
+      composite->SetUniformi("in_image", targets.AccumTexture->GetTextureUnit());
       const float origin[2] = { static_cast<float>(x0), static_cast<float>(y0) };
       composite->SetUniform2f("in_origin", origin);
       // Texture coordinates: viewport pixel centre -> [0,1]^2 of the image, whose
@@ -1708,8 +1244,8 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       const float texScale[2] = { 1.0f / (scale * rw), 1.0f / (scale * rh) };
       composite->SetUniform2f("in_texScale", texScale);
       glDrawArrays(GL_TRIANGLES, 0, 3);
-      in.AccumTexture->Deactivate();
-      in.VAO->Release();
+      targets.AccumTexture->Deactivate();
+      targets.VAO->Release();
     }
     else
     {

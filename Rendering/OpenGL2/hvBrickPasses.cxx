@@ -1,0 +1,394 @@
+#include "hvBrickPasses.h"
+#include "hvOpenGL.h"
+
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
+
+#include <cstring>
+#include <utility>
+
+namespace hv
+{
+namespace
+{
+vtkSmartPointer<vtkTextureObject> MakeTexture(vtkOpenGLRenderWindow* window, int w, int h,
+  unsigned int internalFormat, unsigned int format, unsigned int type, int components, int vtkType)
+{
+  auto t = vtkSmartPointer<vtkTextureObject>::New();
+  t->SetContext(window);
+  t->SetInternalFormat(internalFormat);
+  t->SetFormat(format);
+  t->SetDataType(type);
+  t->SetMinificationFilter(vtkTextureObject::Nearest);
+  t->SetMagnificationFilter(vtkTextureObject::Nearest);
+  t->SetWrapS(vtkTextureObject::ClampToEdge);
+  t->SetWrapT(vtkTextureObject::ClampToEdge);
+  t->Allocate2D(w, h, components, vtkType);
+  return t;
+}
+}
+
+bool PeelTargets::Ensure(vtkOpenGLRenderWindow* window, int w, int h)
+{
+  if (!this->VAO)
+  {
+    this->VAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+  }
+  if (!this->Query)
+  {
+    glGenQueries(1, &this->Query);
+  }
+  if (this->EntryFBO && this->Size[0] == w && this->Size[1] == h)
+  {
+    return true;
+  }
+  for (auto* t : { &this->EntryTexture, &this->DepthTexture, &this->AccumTexture,
+         &this->ExitTexture, &this->ExitTriTexture })
+  {
+    if (*t)
+    {
+      (*t)->ReleaseGraphicsResources(window);
+    }
+  }
+  for (auto* f : { &this->EntryFBO, &this->WalkFBO, &this->ExitFBO })
+  {
+    if (*f)
+    {
+      (*f)->ReleaseGraphicsResources(window);
+    }
+  }
+  this->EntryTexture = MakeTexture(window, w, h, GL_R32I, GL_RED_INTEGER, GL_INT, 1, VTK_INT);
+  this->ExitTriTexture = MakeTexture(window, w, h, GL_R32I, GL_RED_INTEGER, GL_INT, 1, VTK_INT);
+  this->ExitTexture = MakeTexture(window, w, h, GL_RG32I, GL_RG_INTEGER, GL_INT, 2, VTK_INT);
+  this->AccumTexture = MakeTexture(window, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT);
+  this->DepthTexture = vtkSmartPointer<vtkTextureObject>::New();
+  this->DepthTexture->SetContext(window);
+  this->DepthTexture->AllocateDepth(w, h, vtkTextureObject::Float32);
+
+  vtkOpenGLState* state = window->GetState();
+  state->PushFramebufferBindings();
+  auto makeFBO = [&](std::initializer_list<vtkTextureObject*> colors, vtkTextureObject* depth)
+  {
+    auto fbo = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    fbo->SetContext(window);
+    fbo->Bind();
+    unsigned int index = 0;
+    for (vtkTextureObject* c : colors)
+    {
+      fbo->AddColorAttachment(index++, c);
+    }
+    if (depth)
+    {
+      fbo->AddDepthAttachment(depth);
+    }
+    fbo->ActivateDrawBuffers(index);
+    return fbo;
+  };
+  this->EntryFBO = makeFBO({ this->EntryTexture }, this->DepthTexture);
+  const bool entryOk = this->EntryFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+  this->WalkFBO = makeFBO({ this->AccumTexture, this->ExitTexture }, nullptr);
+  const bool walkOk = this->WalkFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+  this->ExitFBO = makeFBO({ this->ExitTriTexture }, this->DepthTexture);
+  const bool exitOk = this->ExitFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+  state->PopFramebufferBindings();
+  this->Size[0] = w;
+  this->Size[1] = h;
+  return entryOk && walkOk && exitOk;
+}
+
+void PeelTargets::Release(vtkWindow* window)
+{
+  for (auto* t : { &this->EntryTexture, &this->DepthTexture, &this->AccumTexture,
+         &this->ExitTexture, &this->ExitTriTexture })
+  {
+    if (*t)
+    {
+      (*t)->ReleaseGraphicsResources(window);
+    }
+    *t = nullptr;
+  }
+  for (auto* f : { &this->EntryFBO, &this->WalkFBO, &this->ExitFBO })
+  {
+    if (*f)
+    {
+      (*f)->ReleaseGraphicsResources(window);
+    }
+    *f = nullptr;
+  }
+  if (this->VAO)
+  {
+    this->VAO->ReleaseGraphicsResources();
+  }
+  this->VAO = nullptr;
+  if (this->Query && window)
+  {
+    glDeleteQueries(1, &this->Query);
+  }
+  this->Query = 0;
+  this->Size[0] = this->Size[1] = 0;
+}
+
+void PeelTargets::ClearExits()
+{
+  float far = -3.0e38f;
+  GLint exitClear[4] = { 0, -1, 0, 0 };
+  std::memcpy(&exitClear[0], &far, sizeof(float));
+  glClearBufferiv(GL_COLOR, 1, exitClear);
+}
+
+vtkShaderProgram* BrickPasses::Ready(const std::string& vs, const std::string& fs, const char* what)
+{
+  vtkShaderProgram* program =
+    this->Window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
+  if (!program)
+  {
+    this->Error = std::string("the ") + what + " shader did not compile";
+  }
+  return program;
+}
+
+void BrickPasses::BindMesh(vtkShaderProgram* program, GPUBrick& br, const BrickView& view)
+{
+  std::pair<const char*, TextureBuffer*> buffers[] = { { "in_points", &br.Points },
+    { "in_triangles", &br.Triangles }, { "in_triangleCell", &br.TriangleCells },
+    { "in_cells", &br.Cells }, { "in_pointValues", &br.PointValues },
+    { "in_cellValues", &br.CellValues }, { "in_interior", &br.Interior },
+    { "in_cellPoints", &br.CellPoints }, { "in_cellPointIds", &br.CellPointIds },
+    { "in_cellEdges", &br.CellEdges }, { "in_colorMap", &this->ColorMap },
+    { "in_boundary", &br.Boundary } };
+  for (auto& b : buffers)
+  {
+    if (b.second->Texture && program->IsUniformUsed(b.first))
+    {
+      b.second->Texture->Activate();
+      program->SetUniformi(b.first, b.second->Texture->GetTextureUnit());
+    }
+  }
+  const FrameUniforms& u = this->Uniforms;
+  program->SetUniform3f("in_eye", view.Eye);
+  program->SetUniform3f("in_boxMin", view.BoxMin);
+  program->SetUniform3f("in_boxMax", view.BoxMax);
+  program->SetUniformf("in_boxSlack", view.BoxSlack);
+  program->SetUniform3f("in_forward", u.Forward);
+  program->SetUniform3f("in_right", u.Right);
+  program->SetUniform3f("in_up", u.Up);
+  program->SetUniform2f("in_tan", u.Tan);
+  program->SetUniform2f("in_size", u.Size);
+}
+
+void BrickPasses::UnbindMesh(GPUBrick& br)
+{
+  for (TextureBuffer* b : br.Buffers())
+  {
+    if (b->Texture)
+    {
+      b->Texture->Deactivate();
+    }
+  }
+  this->ColorMap.Texture->Deactivate();
+}
+
+// The ray pass: one full-screen triangle (scissored), the walk or the march from
+// this peel's entries, or the box march from the brick's CellBox.
+bool BrickPasses::DrawRays(
+  const std::string& fs, bool fromEntries, GPUBrick& br, const BrickView& view)
+{
+  PeelTargets& t = this->Targets;
+  vtkOpenGLState* state = this->Window->GetState();
+  t.WalkFBO->Bind();
+  t.WalkFBO->ActivateDrawBuffers(2);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglEnable(GL_BLEND);
+  // Under: each pass adds what the rays see behind the accumulation so far.
+  state->vtkglBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+  vtkShaderProgram* walk = this->Ready(this->Sources.QuadVS, fs, "walk");
+  if (!walk)
+  {
+    return false;
+  }
+  this->BindMesh(walk, br, view);
+  if (!fromEntries)
+  {
+    walk->SetUniform3f("in_boxMin", view.CellBoxMin);
+    walk->SetUniform3f("in_boxMax", view.CellBoxMax);
+    walk->SetUniformi("in_wallFaces", br.Contact.WallFaces);
+  }
+  if (fromEntries)
+  {
+    t.EntryTexture->Activate();
+    walk->SetUniformi("in_entry", t.EntryTexture->GetTextureUnit());
+  }
+  if (fromEntries && br.Class != 1)
+  {
+    t.ExitTriTexture->Activate();
+    walk->SetUniformi("in_exitTri", t.ExitTriTexture->GetTextureUnit());
+  }
+  if (br.Class == 2 && br.Volume)
+  {
+    br.Volume->Activate();
+    walk->SetUniformi("in_volume", br.Volume->GetTextureUnit());
+    walk->SetUniform3f("in_volumeOrigin", br.VolumeOrigin);
+    walk->SetUniform3f("in_volumeSpacing", br.VolumeSpacing);
+    walk->SetUniform3f("in_volumeDims", br.VolumeDims);
+    walk->SetUniform2f("in_volumeRange", br.VolumeRange);
+  }
+  const FrameUniforms& u = this->Uniforms;
+  walk->SetUniformi("in_colorMapSize", u.ColorMapNodes);
+  walk->SetUniformf("in_ll", u.MeanValueSpacing);
+  walk->SetUniformf("in_lc", u.LinearSpacing);
+  walk->SetUniform2f("in_window", u.Window);
+  walk->SetUniformf("in_focusOpacity", u.FocusOpacity);
+  walk->SetUniformf("in_contextOpacity", u.ContextOpacity);
+  walk->SetUniformf("in_contextLuminance", u.ContextLuminance);
+  walk->SetUniform3f("in_boundaryColor", u.BoundaryColor);
+  walk->SetUniformf("in_unitDistance", u.UnitDistance);
+  walk->SetUniformi("in_maxSteps", u.MaxSteps);
+  walk->SetUniformi("in_one", 1);
+  walk->SetUniformi("in_insideMesh", br.Clip && br.Contact.Inside ? 1 : 0);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  if (fromEntries)
+  {
+    t.EntryTexture->Deactivate();
+  }
+  if (fromEntries && br.Class != 1)
+  {
+    t.ExitTriTexture->Deactivate();
+  }
+  if (br.Class == 2 && br.Volume)
+  {
+    br.Volume->Deactivate();
+  }
+  this->UnbindMesh(br);
+  return true;
+}
+
+bool BrickPasses::BoxMarch(GPUBrick& br, const BrickView& view)
+{
+  const std::string& fs =
+    br.Class == 2 && br.Volume ? this->Sources.BoxMarchFS : this->Sources.EmptyBoxFS;
+  return this->DrawRays(fs, false, br, view);
+}
+
+bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int maxPeels, int& peels)
+{
+  PeelTargets& t = this->Targets;
+  const PassSources& src = this->Sources;
+  vtkOpenGLState* state = this->Window->GetState();
+  // Each brick peels from its own front: reset the previous exits.
+  t.WalkFBO->Bind();
+  t.WalkFBO->ActivateDrawBuffers(2);
+  PeelTargets::ClearExits();
+  const GLsizei boundaryVertices = static_cast<GLsizei>(3 * br.NumberOfEntries);
+  // Unstructured kD bricks enter at their caps first (hvEntryFS.glsl HV_RANK_BY_BOX);
+  // structured and empty bricks peel through the boundary of their cells.
+  const std::string& entryFS = br.Class == 1 && br.Clip ? src.EntryRankedFS : src.EntryPlainFS;
+  const std::string& raysFS =
+    br.Class == 1 ? src.WalkFS : (br.Class == 2 && br.Volume ? src.MarchFS : src.EmptyFS);
+  const GLint none[4] = { -1, 0, 0, 0 };
+  const GLfloat one = 1.0f;
+  for (int peel = 0; peel < maxPeels; ++peel)
+  {
+    // Entry: the nearest entering boundary triangle behind the previous exit.
+    t.EntryFBO->Bind();
+    t.EntryFBO->ActivateDrawBuffers(1);
+    state->vtkglDepthMask(GL_TRUE);
+    glClearBufferiv(GL_COLOR, 0, none);
+    glClearBufferfv(GL_DEPTH, 0, &one);
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_LESS);
+    state->vtkglDisable(GL_BLEND);
+    vtkShaderProgram* entry = this->Ready(src.EntryVS, entryFS, "entry");
+    if (!entry)
+    {
+      return false;
+    }
+    this->BindMesh(entry, br, view);
+    entry->SetUniformMatrix4x4("in_mcdc", const_cast<float*>(view.MCDC));
+    t.ExitTexture->Activate();
+    entry->SetUniformi("in_exit", t.ExitTexture->GetTextureUnit());
+    // One peel (the interactive preset, the paper's): no query, no wait; the parts of
+    // a brick behind its first mesh exit are skipped.
+    if (!onePeel)
+    {
+      glBeginQuery(GL_ANY_SAMPLES_PASSED, t.Query);
+    }
+    glDrawArrays(GL_TRIANGLES, 0, boundaryVertices);
+    t.ExitTexture->Deactivate();
+    this->UnbindMesh(br);
+    if (!onePeel)
+    {
+      glEndQuery(GL_ANY_SAMPLES_PASSED);
+      GLuint any = 0;
+      glGetQueryObjectuiv(t.Query, GL_QUERY_RESULT, &any);
+      if (!any)
+      {
+        break;
+      }
+    }
+
+    if (br.Class != 1)
+    {
+      // Structured and empty bricks: the exit, the nearest leaving boundary triangle
+      // behind this peel's entry.
+      t.ExitFBO->Bind();
+      t.ExitFBO->ActivateDrawBuffers(1);
+      glClearBufferiv(GL_COLOR, 0, none);
+      glClearBufferfv(GL_DEPTH, 0, &one);
+      vtkShaderProgram* exitProgram = this->Ready(src.EntryVS, src.ExitFS, "exit");
+      if (!exitProgram)
+      {
+        return false;
+      }
+      this->BindMesh(exitProgram, br, view);
+      exitProgram->SetUniformMatrix4x4("in_mcdc", const_cast<float*>(view.MCDC));
+      t.EntryTexture->Activate();
+      exitProgram->SetUniformi("in_entry", t.EntryTexture->GetTextureUnit());
+      glDrawArrays(GL_TRIANGLES, 0, boundaryVertices);
+      t.EntryTexture->Deactivate();
+      this->UnbindMesh(br);
+    }
+
+    // Walk (or march): one ray per pixel from its entry triangle, blended under the
+    // peels before.
+    if (!this->DrawRays(raysFS, true, br, view))
+    {
+      return false;
+    }
+    ++peels;
+    if (onePeel)
+    {
+      break;
+    }
+    // Another peel only if some ray of this brick goes on (hvPendingFS.glsl).
+    vtkShaderProgram* pending = this->Ready(src.QuadVS, src.PendingFS, "peel test");
+    if (!pending)
+    {
+      return false;
+    }
+    t.ExitFBO->Bind();
+    t.ExitFBO->ActivateDrawBuffers(1);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglDisable(GL_BLEND);
+    state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    t.EntryTexture->Activate();
+    t.ExitTexture->Activate();
+    pending->SetUniformi("in_entry", t.EntryTexture->GetTextureUnit());
+    pending->SetUniformi("in_exit", t.ExitTexture->GetTextureUnit());
+    glBeginQuery(GL_ANY_SAMPLES_PASSED, t.Query);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glEndQuery(GL_ANY_SAMPLES_PASSED);
+    t.EntryTexture->Deactivate();
+    t.ExitTexture->Deactivate();
+    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    GLuint goesOn = 0;
+    glGetQueryObjectuiv(t.Query, GL_QUERY_RESULT, &goesOn);
+    if (!goesOn)
+    {
+      break;
+    }
+  }
+  return true;
+}
+}

@@ -1,0 +1,103 @@
+// The OpenGL passes that draw one brick into the frame's accumulation, front to
+// back: depth peels (entry, exit, walk or march, peel test) or one box march. The
+// mapper (vtkOpenGLHybridVolumeMapper) decides which bricks and in what order.
+// Private to HybridVolume::RenderingOpenGL2.
+#ifndef hvBrickPasses_h
+#define hvBrickPasses_h
+
+#include "hvBrickView.h"
+#include "hvGPUBrick.h"
+
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+
+#include <string>
+
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+
+namespace hv
+{
+// The screen-sized targets of the peels, recreated when the size changes. Entry:
+// the nearest entry triangle per pixel (with depth); exit triangle; walk: the
+// accumulation (float RGBA, premultiplied) and each ray's exit (t, entry triangle).
+struct PeelTargets
+{
+  vtkSmartPointer<vtkOpenGLFramebufferObject> EntryFBO, WalkFBO, ExitFBO;
+  vtkSmartPointer<vtkTextureObject> EntryTexture, DepthTexture, AccumTexture, ExitTexture,
+    ExitTriTexture;
+  vtkSmartPointer<vtkOpenGLVertexArrayObject> VAO;
+  unsigned int Query = 0;
+  int Size[2] = { 0, 0 };
+
+  bool Ensure(vtkOpenGLRenderWindow* window, int w, int h);
+  void Release(vtkWindow* window);
+  /** Clears the bound walk target's exits: every ray starts at the brick's front. */
+  static void ClearExits();
+  /** Bytes of the targets of a w x h frame. */
+  static long long Bytes(int w, int h) { return static_cast<long long>(w) * h * (4 + 4 + 8 + 16 + 4); }
+};
+
+// The shader sources of a frame (hvWalkFS.glsl and others, with the frame's defines).
+struct PassSources
+{
+  std::string EntryVS, EntryPlainFS, EntryRankedFS, ExitFS, QuadVS, PendingFS;
+  std::string WalkFS, MarchFS, EmptyFS, BoxMarchFS, EmptyBoxFS;
+};
+
+// The uniforms every brick of a frame shares.
+struct FrameUniforms
+{
+  float Forward[3], Right[3], Up[3], Tan[2], Size[2]; // the pinhole camera, world units
+  float MeanValueSpacing, LinearSpacing;              // ll, lc (world units)
+  float Window[2];
+  float FocusOpacity, ContextOpacity, ContextLuminance, UnitDistance;
+  float BoundaryColor[3];
+  int MaxSteps;
+  int ColorMapNodes;
+};
+
+class BrickPasses
+{
+public:
+  BrickPasses(vtkOpenGLRenderWindow* window, PeelTargets& targets, TextureBuffer& colorMap,
+    const PassSources& sources, const FrameUniforms& uniforms)
+    : Window(window)
+    , Targets(targets)
+    , ColorMap(colorMap)
+    , Sources(sources)
+    , Uniforms(uniforms)
+  {
+  }
+
+  /**
+   * Brick br (structured or empty, inside the mesh, eye outside its box) in one pass
+   * from CellBox face to CellBox face. False with Error set if a shader fails.
+   */
+  bool BoxMarch(GPUBrick& br, const BrickView& view);
+  /**
+   * Brick br in depth peels until no ray of it goes on (occlusion queries), at most
+   * maxPeels, or one peel without queries (onePeel); `peels` counts them. False with
+   * Error set if a shader fails.
+   */
+  bool Peel(GPUBrick& br, const BrickView& view, bool onePeel, int maxPeels, int& peels);
+  const std::string& GetError() const { return this->Error; }
+
+private:
+  vtkShaderProgram* Ready(const std::string& vs, const std::string& fs, const char* what);
+  void BindMesh(vtkShaderProgram* program, GPUBrick& br, const BrickView& view);
+  void UnbindMesh(GPUBrick& br);
+  bool DrawRays(const std::string& fs, bool fromEntries, GPUBrick& br, const BrickView& view);
+
+  vtkOpenGLRenderWindow* Window;
+  PeelTargets& Targets;
+  TextureBuffer& ColorMap;
+  const PassSources& Sources;
+  const FrameUniforms& Uniforms;
+  std::string Error;
+};
+}
+
+#endif
