@@ -26,7 +26,12 @@
  * composited (premultiplied) onto the framebuffer. A structured brick's peel adds an
  * exit pass (the nearest leaving boundary triangle behind the entry) and ray-marches
  * its resampled 3D texture between the two; an empty brick's peel draws only the
- * boundary samples (see TextureBudget).
+ * boundary samples (see TextureBudget). A structured or empty brick whose box lies
+ * inside the mesh (hv::BoxMeetsBoundary: no mesh boundary in it but planar walls on its
+ * faces) instead draws in one pass from box face to box face, with the walls' boundary
+ * samples, and an empty one without walls not at all. Structured bricks are resampled
+ * when first drawn (a brick outside the view is never resampled). The passes of one
+ * brick are hv::BrickPasses (hvBrickPasses.h).
  *
  * Preparation (bricks, classification, resampling, uploads) is cached on the input's
  * points and cells, the fields and the budget; the shaders (shaders/hv*.glsl) are
