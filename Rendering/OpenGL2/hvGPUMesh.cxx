@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace hv
 {
@@ -201,7 +202,10 @@ BoxContact BoxMeetsBoundary(const GPUMesh& mesh, const double box[6])
   {
     lo[k] = box[2 * k] - mesh.Origin[k];
     hi[k] = box[2 * k + 1] - mesh.Origin[k];
-    slack[k] = 1e-6 * (hi[k] - lo[k]) + 1e-6 * std::fabs(box[2 * k]);
+    // Relative to the box (the points are float offsets from the brick's origin),
+    // above the double rounding of a box far from the origin.
+    slack[k] = 1e-6 * (hi[k] - lo[k]) +
+      64.0 * std::numeric_limits<double>::epsilon() * std::fabs(box[2 * k]);
   }
   // Triangles meeting the box shrunk by the slack are inside it.
   const glm::dvec3 centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo) - slack;

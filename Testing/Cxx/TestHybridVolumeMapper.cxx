@@ -472,6 +472,23 @@ void TestBricksFarAway()
     hvtest::Check(im.Bricks >= 16, "far bricks: many small bricks (" + std::to_string(im.Bricks) + ")");
     Compare("bricks: 40 cells per brick, offset 1e6", im, 1.0 / 255.0, 2.0 / 255.0);
   }
+  // Every brick structured: the bricks inside the box-shaped mesh box-march, their
+  // walls found within float offsets from brick origins 1e6 away.
+  Images structured;
+  Configure = [](vtkHybridVolumeMapper* m) { m->SetTextureBudget(0); };
+  const bool ok = RenderBoth(g, "s", TF(", \"doi\": \"doi\", \"unit_distance\": 0.4"),
+    Camera(eye, focal, up), vtkHybridVolumeMapper::MEAN_VALUE, structured,
+    vtkHybridVolumeMapper::STILL, 40);
+  Configure = nullptr;
+  if (ok)
+  {
+    std::printf("  far bricks, budget 0: %d of %d drawn bricks box-marched\n", structured.BoxMarched,
+      structured.RenderedBricks);
+    hvtest::Check(structured.Structured > 0 && structured.BoxMarched > 0,
+      "far bricks, budget 0: bricks box-march at offset 1e6");
+    Compare("bricks: every brick structured, offset 1e6", structured, StructuredBound,
+      2.0 * StructuredBound);
+  }
 }
 
 void TestErrors()
