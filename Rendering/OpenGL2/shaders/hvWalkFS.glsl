@@ -960,8 +960,10 @@ void main()
           {
             BoundarySample(TriangleNormal(exitTri));
           }
-          // In a brick inside the mesh, mesh boundary lies only on walls of its box.
-          beyond = neighbour == -1 && in_insideMesh != 0;
+          // In a brick inside the mesh, mesh boundary the ray meets after reaching the
+          // box lies on walls of the box: it is done here. (Before the box, e.g. from
+          // a fallback entry in a straddling cell, the ray meets the mesh again.)
+          beyond = neighbour == -1 && in_insideMesh != 0 && tOut >= g_tb0;
           break;
         }
         if (tOut >= g_tb1)
