@@ -131,7 +131,7 @@ def build(args):
         in_poly[qs] = True
 
     # Transition centroids are extra points after the lattice points.
-    tr = np.nonzero(ck == kt)[0]
+    tr = np.nonzero(ck == kt)[0] if not args.all_tets else np.zeros(0, int)
     cid = len(pts) + np.arange(len(tr))
     pts = np.vstack([pts, pts[corners[tr]].mean(axis=1)])
     I, J, K = [np.concatenate([a, -np.ones(len(tr), int)]) for a in (I, J, K)]
@@ -143,11 +143,16 @@ def build(args):
         conn = np.concatenate([cubes_local[:, list(t)] for t in templates])
         groups.append((vtype, region, conn))
 
-    add(vtk.VTK_WEDGE, 0, corners[ck < nbl], WEDGES)
-    add(vtk.VTK_TETRA, 1, corners[(ck >= nbl) & (ck < kt)], kuhn_tets())
-    add(vtk.VTK_PYRAMID, 2, local, [PYRAMID])
-    add(vtk.VTK_TETRA, 2, local, TRANSITION_TETS)
-    add(vtk.VTK_HEXAHEDRON, 3, corners[(ck > kt) & ~in_poly], [tuple(range(8))])
+    if args.all_tets:
+        # Every cube in 6 Kuhn tetrahedra: conforming (the global diagonal), unlike a
+        # tetrahedralization of the mixed cells cell by cell.
+        add(vtk.VTK_TETRA, 1, corners, kuhn_tets())
+    else:
+        add(vtk.VTK_WEDGE, 0, corners[ck < nbl], WEDGES)
+        add(vtk.VTK_TETRA, 1, corners[(ck >= nbl) & (ck < kt)], kuhn_tets())
+        add(vtk.VTK_PYRAMID, 2, local, [PYRAMID])
+        add(vtk.VTK_TETRA, 2, local, TRANSITION_TETS)
+        add(vtk.VTK_HEXAHEDRON, 3, corners[(ck > kt) & ~in_poly], [tuple(range(8))])
 
     # Polyhedra as face streams, faces taken from the hexes' outward faces, minus the
     # internal face between the two hexes of a pair (x-max of the first = x-min of the next).
@@ -265,7 +270,10 @@ def check(m, pts):
 
     (I, J, K), (nx, ny, nz), (i0, i1, j0, j1, ko) = m["ijk"], m["dims"], m["obs"]
     nopen = {}
-    for kind, f in (("triangle", np.vstack(tri)), ("quad", np.vstack(quad))):
+    for kind, f in (("triangle", tri), ("quad", quad)):
+        if not f:
+            continue  # e.g. no quads: --all-tets
+        f = np.vstack(f)
         key, inv, cnt = np.unique(np.sort(f, axis=1), axis=0, return_inverse=True,
                                   return_counts=True)
         inv = inv.ravel()
@@ -351,6 +359,9 @@ def vtk_checks(m, vol, nopen):
         errors.append(f"vtkCellSizeFilter: {(v <= 0).sum()} cells with volume <= 0")
     cv = vtk.vtkCellValidator()
     sample = [(t, r, c[::-(-len(c) // 20000)]) for t, r, c in m["groups"] if t != vtk.VTK_TETRA]
+    if not sample and not m["polys"]:
+        return errors, (f"  VTK: same boundary faces; vtkCellSizeFilter volumes all > 0, within "
+                        f"{np.max(np.abs(v / vol - 1)):.2g} of ours; no non-tet cells to validate")
     cv.SetInputData(to_vtk(m["pts"], sample, m["polys"]))
     sys.stdout.flush()
     saved = os.dup(1)  # the validator prints every cell it flags to std::cout: mute it
@@ -386,8 +397,12 @@ def main():
     arg("--twist", type=float, default=0.1, help="z checkerboard above the transition layer, in layer heights")
     arg("--polyhedra", type=int, default=6, help="number of 2x1x1 polyhedra (0: no polyhedra at all)")
     arg("--no-obstacle", action="store_true", help="plain channel (convex before the warp), same fields")
+    arg("--all-tets", action="store_true",
+        help="every cube in 6 tetrahedra (Kuhn, conforming), no other cell types, no polyhedra")
     arg("--no-vtk-check", action="store_true", help="skip the (slower) cross-checks with VTK's filters")
     args = ap.parse_args()
+    if args.all_tets:
+        args.polyhedra = 0
     if args.resolution < 4:
         ap.error("--resolution must be >= 4")
 
@@ -426,7 +441,7 @@ def main():
           "  bounds: " + " ".join(f"[{a:.9g}, {b:.9g}]" for a, b in zip(pts.min(0), pts.max(0))),
           f"  layer heights {h.min():.3g} .. {h.max():.3g}, lateral spacing "
           f"{args.scale / args.resolution:.3g}; cell volumes {rng(vol)}, total {vol.sum():.9g}",
-          f"  boundary faces: {nopen['triangle']} triangles, {nopen['quad']} quads", sep="\n")
+          f"  boundary faces: {nopen['triangle']} triangles, {nopen.get('quad', 0)} quads", sep="\n")
     for name, a in list(arrays.items()) + list(cells.items()):
         print(f"  {name}: " + (rng(a) if a.ndim == 1 else " ".join(rng(c) for c in a.T)))
     if errors:
