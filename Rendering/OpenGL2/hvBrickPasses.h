@@ -59,6 +59,13 @@ struct FrameUniforms
   int ColorMapNodes;
 };
 
+/**
+ * Composites the accumulation (premultiplied, rw x rh texels of scale x scale pixels)
+ * over the bound framebuffer's viewport (x, y, w, h). False if the shader fails.
+ */
+bool CompositeAccumulation(vtkOpenGLRenderWindow* window, PeelTargets& targets,
+  const std::string& vs, const std::string& fs, const int viewport[4], int scale);
+
 class BrickPasses
 {
 public:

@@ -133,6 +133,50 @@ vtkIdType StructuredBrickBytes(hv::GPUBrick& b, double resolutionScale)
   hv::ResampleResolution(b.Grid->GetNumberOfCells(), ext, resolutionScale, dims);
   return b.ShellBytes + static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2] * 8;
 }
+
+// Reads the bound accumulation (rw x rh, premultiplied RGBA) into rgba (w x h): as it
+// is, or magnified bilinearly as the composite pass does for the interactive preset.
+void ReadAccumulation(vtkFloatArray* rgba, int w, int h, int rw, int rh, int scale)
+{
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  if (scale == 1)
+  {
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, rgba->GetPointer(0));
+  }
+  else
+  {
+    // The subsampled image, magnified bilinearly as the composite pass does.
+    std::vector<float> small(static_cast<std::size_t>(rw) * rh * 4);
+    glReadPixels(0, 0, rw, rh, GL_RGBA, GL_FLOAT, small.data());
+    float* out = rgba->GetPointer(0);
+    auto texel = [&](int i, int j)
+    {
+      i = std::min(std::max(i, 0), rw - 1);
+      j = std::min(std::max(j, 0), rh - 1);
+      return &small[4 * (static_cast<std::size_t>(j) * rw + i)];
+    };
+    for (int j = 0; j < h; ++j)
+    {
+      const double y = (j + 0.5) / scale - 0.5;
+      const int j0 = static_cast<int>(std::floor(y));
+      const double fy = y - j0;
+      for (int i = 0; i < w; ++i)
+      {
+        const double x = (i + 0.5) / scale - 0.5;
+        const int i0 = static_cast<int>(std::floor(x));
+        const double fx = x - i0;
+        const float *a = texel(i0, j0), *b = texel(i0 + 1, j0), *c = texel(i0, j0 + 1),
+                    *d = texel(i0 + 1, j0 + 1);
+        for (int k = 0; k < 4; ++k)
+        {
+          out[4 * (static_cast<std::size_t>(j) * w + i) + k] = static_cast<float>(
+            (1 - fy) * ((1 - fx) * a[k] + fx * b[k]) + fy * ((1 - fx) * c[k] + fx * d[k]));
+        }
+      }
+    }
+  }
+}
 }
 
 struct vtkOpenGLHybridVolumeMapper::vtkInternals
@@ -708,6 +752,170 @@ bool vtkOpenGLHybridVolumeMapper::UploadColorMap(
   return true;
 }
 
+// The arrays a frame renders, by the mapper's names; false (with an error) if missing.
+bool vtkOpenGLHybridVolumeMapper::FindFields(vtkUnstructuredGrid* input, FieldArrays& fields)
+{
+  const char* name = this->ScalarArrayName;
+  vtkDataArray* scalars = name ? input->GetPointData()->GetArray(name) : nullptr;
+  bool scalarsOnCells = false;
+  if (!scalars && name)
+  {
+    scalars = input->GetCellData()->GetArray(name);
+    scalarsOnCells = scalars != nullptr;
+  }
+  if (!scalars)
+  {
+    vtkErrorMacro("scalar array '" << (name ? name : "(none: call SetScalarArrayName)")
+                                   << "' not found (" << hv::ListArrays(input) << ")");
+    return false;
+  }
+  if (this->ScalarComponent >= scalars->GetNumberOfComponents())
+  {
+    vtkErrorMacro("scalar array '" << name << "' has " << scalars->GetNumberOfComponents()
+                                   << " components; component " << this->ScalarComponent
+                                   << " does not exist");
+    return false;
+  }
+  vtkDataArray* doiArray = nullptr;
+  bool doiOnCells = false;
+  if (this->DOIArrayName)
+  {
+    doiArray = input->GetPointData()->GetArray(this->DOIArrayName);
+    if (!doiArray)
+    {
+      doiArray = input->GetCellData()->GetArray(this->DOIArrayName);
+      doiOnCells = doiArray != nullptr;
+    }
+    if (!doiArray)
+    {
+      vtkErrorMacro(
+        "DOI array '" << this->DOIArrayName << "' not found (" << hv::ListArrays(input) << ")");
+      return false;
+    }
+  }
+  fields.Scalars = scalars;
+  fields.ScalarsOnCells = scalarsOnCells;
+  fields.DOI = doiArray;
+  fields.DOIOnCells = doiOnCells;
+  return true;
+}
+
+// The bricks and their GPU meshes, rebuilt only when the points, cells, bricking or
+// the need for interior data change (meshTime: the geometry's modification time).
+bool vtkOpenGLHybridVolumeMapper::EnsureMesh(
+  vtkUnstructuredGrid* input, bool prepareInterior, vtkMTimeType& meshTime)
+{
+  vtkInternals& in = *this->Internals;
+  meshTime = input->GetCells() ? input->GetCells()->GetMTime() : 0;
+  meshTime = std::max(meshTime, input->GetPoints()->GetMTime());
+  meshTime =
+    std::max(meshTime, input->GetCellTypesArray() ? input->GetCellTypesArray()->GetMTime() : 0);
+  meshTime = std::max(meshTime, input->GetFaces() ? input->GetFaces()->GetMTime() : 0);
+  if (!in.MeshValid || in.MeshTime != meshTime || in.MeshPoints != input->GetPoints() ||
+    in.MeshCells != input->GetCells() || in.MeshCellsPerBrick != this->MaxCellsPerBrick ||
+    (prepareInterior && !in.MeshInterior))
+  {
+    in.MeshValid = false;
+    if (in.Window)
+    {
+      for (auto& b : in.Bricks)
+      {
+        b->Release(in.Window);
+      }
+    }
+    in.Bricks.clear();
+    in.ClassKey.clear();
+    const double t0 = vtkTimerLog::GetUniversalTime();
+    const bool prepared = this->PrepareBricks(input, prepareInterior);
+    this->LastPartitionSeconds = vtkTimerLog::GetUniversalTime() - t0;
+    if (!prepared)
+    {
+      return false;
+    }
+    in.MeshValid = true;
+    in.MeshTime = meshTime;
+    in.MeshPoints = input->GetPoints();
+    in.MeshCells = input->GetCells();
+    in.MeshCellsPerBrick = this->MaxCellsPerBrick;
+    ++this->NumberOfMeshBuilds;
+    in.MeshInterior = prepareInterior;
+  }
+  return true;
+}
+
+// The fields on the bricks: classification (and resampling) when the fields, the
+// budget or the scheme change, the DOI of brushes, and the value uploads; `key` gets
+// the fields' identity. False on error.
+bool vtkOpenGLHybridVolumeMapper::EnsureFields(vtkUnstructuredGrid* input,
+  vtkOpenGLRenderWindow* window, FieldArrays& fields, int preset, int scheme,
+  vtkMTimeType meshTime, std::string& key)
+{
+  vtkInternals& in = *this->Internals;
+  vtkDataArray* scalars = fields.Scalars;
+  const bool scalarsOnCells = fields.ScalarsOnCells;
+  vtkDataArray* doiArray = fields.DOI;
+  const bool doiOnCells = fields.DOIOnCells;
+  std::ostringstream fieldKey;
+  fieldKey << scalars << ':' << scalars->GetMTime() << ':' << this->ScalarComponent << ':' << doiArray
+      << ':' << (doiArray ? doiArray->GetMTime() : 0) << ':' << this->DOIGeneration << ':'
+      << meshTime << ':'
+      << input->GetMTime();
+  // Classification needs point fields and bricks.
+  // PRESENTATION and REFERENCE resample nothing: every non-empty brick cell by cell.
+  const bool classify = in.Parts && in.Bricks.size() > 1 && !scalarsOnCells && !doiOnCells;
+  const vtkIdType budget =
+    (preset == PRESENTATION || preset == REFERENCE) ? VTK_ID_MAX : this->TextureBudget;
+  std::ostringstream classKey;
+  classKey << fieldKey.str() << ':' << classify << ':' << budget << ':'
+           << this->ResampleResolutionScale << ':' << (scheme == ISOPARAMETRIC);
+  const bool reclassify = classKey.str() != in.ClassKey;
+  vtkSmartPointer<vtkDataArray> pointDOI;
+  if (doiArray && !doiOnCells)
+  {
+    pointDOI = doiArray;
+  }
+  else if (!doiArray && this->DOIFilter)
+  {
+    bool stale = reclassify && classify;
+    for (auto& b : in.Bricks)
+    {
+      stale = stale || b->FieldKey != FieldKey(fieldKey.str(), *b);
+    }
+    if (stale)
+    {
+      vtkNew<vtkUnstructuredGrid> shallow;
+      shallow->ShallowCopy(input);
+      this->DOIFilter->SetInputData(shallow);
+      this->DOIFilter->Update();
+      pointDOI = this->DOIFilter->GetOutput()
+        ? this->DOIFilter->GetOutput()->GetPointData()->GetArray(
+            this->DOIFilter->GetOutputArrayName())
+        : nullptr;
+      this->DOIFilter->SetInputData(static_cast<vtkDataObject*>(nullptr));
+      if (!pointDOI)
+      {
+        vtkErrorMacro(
+          "the degree of interest could not be computed (" << hv::ListArrays(input) << ")");
+        return false;
+      }
+    }
+  }
+  if (reclassify && !this->ClassifyBricks(scalars, pointDOI, classify, scheme, budget))
+  {
+    return false;
+  }
+  in.ClassKey = classKey.str();
+  const double uploadStart = vtkTimerLog::GetUniversalTime();
+  fields.PointDOI = pointDOI;
+  if (!this->UploadBricks(window, fields, fieldKey.str()))
+  {
+    return false;
+  }
+  this->LastUploadSeconds = vtkTimerLog::GetUniversalTime() - uploadStart;
+  key = fieldKey.str();
+  return true;
+}
+
 void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   // A render that stops early (an error, nothing to draw) leaves nothing to go on with.
@@ -753,45 +961,14 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return; // nothing to draw
   }
 
-  // Arrays.
-  const char* name = this->ScalarArrayName;
-  vtkDataArray* scalars = name ? input->GetPointData()->GetArray(name) : nullptr;
-  bool scalarsOnCells = false;
-  if (!scalars && name)
+  FieldArrays fields{ nullptr, false, nullptr, false, nullptr };
+  if (!this->FindFields(input, fields))
   {
-    scalars = input->GetCellData()->GetArray(name);
-    scalarsOnCells = scalars != nullptr;
-  }
-  if (!scalars)
-  {
-    vtkErrorMacro("scalar array '" << (name ? name : "(none: call SetScalarArrayName)")
-                                   << "' not found (" << hv::ListArrays(input) << ")");
     return;
   }
-  if (this->ScalarComponent >= scalars->GetNumberOfComponents())
-  {
-    vtkErrorMacro("scalar array '" << name << "' has " << scalars->GetNumberOfComponents()
-                                   << " components; component " << this->ScalarComponent
-                                   << " does not exist");
-    return;
-  }
-  vtkDataArray* doiArray = nullptr;
-  bool doiOnCells = false;
-  if (this->DOIArrayName)
-  {
-    doiArray = input->GetPointData()->GetArray(this->DOIArrayName);
-    if (!doiArray)
-    {
-      doiArray = input->GetCellData()->GetArray(this->DOIArrayName);
-      doiOnCells = doiArray != nullptr;
-    }
-    if (!doiArray)
-    {
-      vtkErrorMacro(
-        "DOI array '" << this->DOIArrayName << "' not found (" << hv::ListArrays(input) << ")");
-      return;
-    }
-  }
+  const bool scalarsOnCells = fields.ScalarsOnCells;
+  vtkDataArray* doiArray = fields.DOI;
+  const bool doiOnCells = fields.DOIOnCells;
 
   // Quality.
   int preset = this->QualityPreset;
@@ -841,40 +1018,10 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const bool prepareInterior =
     wantInterior || (preset == INTERACTIVE && this->InterpolationScheme != LINEAR && pointFields);
 
-  // Mesh preparation, cached while points and cells stay the same.
-  vtkMTimeType meshTime = input->GetCells() ? input->GetCells()->GetMTime() : 0;
-  meshTime = std::max(meshTime, input->GetPoints()->GetMTime());
-  meshTime =
-    std::max(meshTime, input->GetCellTypesArray() ? input->GetCellTypesArray()->GetMTime() : 0);
-  meshTime = std::max(meshTime, input->GetFaces() ? input->GetFaces()->GetMTime() : 0);
-  if (!in.MeshValid || in.MeshTime != meshTime || in.MeshPoints != input->GetPoints() ||
-    in.MeshCells != input->GetCells() || in.MeshCellsPerBrick != this->MaxCellsPerBrick ||
-    (prepareInterior && !in.MeshInterior))
+  vtkMTimeType meshTime = 0;
+  if (!this->EnsureMesh(input, prepareInterior, meshTime))
   {
-    in.MeshValid = false;
-    if (in.Window)
-    {
-      for (auto& b : in.Bricks)
-      {
-        b->Release(in.Window);
-      }
-    }
-    in.Bricks.clear();
-    in.ClassKey.clear();
-    const double t0 = vtkTimerLog::GetUniversalTime();
-    const bool prepared = this->PrepareBricks(input, prepareInterior);
-    this->LastPartitionSeconds = vtkTimerLog::GetUniversalTime() - t0;
-    if (!prepared)
-    {
-      return;
-    }
-    in.MeshValid = true;
-    in.MeshTime = meshTime;
-    in.MeshPoints = input->GetPoints();
-    in.MeshCells = input->GetCells();
-    in.MeshCellsPerBrick = this->MaxCellsPerBrick;
-    ++this->NumberOfMeshBuilds;
-    in.MeshInterior = prepareInterior;
+    return;
   }
   this->MaximumCellDiameter = in.MaxCellDiameter;
   this->LastNumberOfBricks = static_cast<int>(in.Bricks.size());
@@ -889,64 +1036,11 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   in.Window = window;
 
-  // Field values, cached by names and array modification times.
-  std::ostringstream key;
-  key << scalars << ':' << scalars->GetMTime() << ':' << this->ScalarComponent << ':' << doiArray
-      << ':' << (doiArray ? doiArray->GetMTime() : 0) << ':' << this->DOIGeneration << ':'
-      << meshTime << ':'
-      << input->GetMTime();
-  // Classification needs point fields and bricks.
-  // PRESENTATION and REFERENCE resample nothing: every non-empty brick cell by cell.
-  const bool classify = in.Parts && in.Bricks.size() > 1 && !scalarsOnCells && !doiOnCells;
-  const vtkIdType budget =
-    (preset == PRESENTATION || preset == REFERENCE) ? VTK_ID_MAX : this->TextureBudget;
-  std::ostringstream classKey;
-  classKey << key.str() << ':' << classify << ':' << budget << ':'
-           << this->ResampleResolutionScale << ':' << (scheme == ISOPARAMETRIC);
-  const bool reclassify = classKey.str() != in.ClassKey;
-  vtkSmartPointer<vtkDataArray> pointDOI;
-  if (doiArray && !doiOnCells)
-  {
-    pointDOI = doiArray;
-  }
-  else if (!doiArray && this->DOIFilter)
-  {
-    bool stale = reclassify && classify;
-    for (auto& b : in.Bricks)
-    {
-      stale = stale || b->FieldKey != FieldKey(key.str(), *b);
-    }
-    if (stale)
-    {
-      vtkNew<vtkUnstructuredGrid> shallow;
-      shallow->ShallowCopy(input);
-      this->DOIFilter->SetInputData(shallow);
-      this->DOIFilter->Update();
-      pointDOI = this->DOIFilter->GetOutput()
-        ? this->DOIFilter->GetOutput()->GetPointData()->GetArray(
-            this->DOIFilter->GetOutputArrayName())
-        : nullptr;
-      this->DOIFilter->SetInputData(static_cast<vtkDataObject*>(nullptr));
-      if (!pointDOI)
-      {
-        vtkErrorMacro(
-          "the degree of interest could not be computed (" << hv::ListArrays(input) << ")");
-        return;
-      }
-    }
-  }
-  if (reclassify && !this->ClassifyBricks(scalars, pointDOI, classify, scheme, budget))
+  std::string key; // the fields' identity (names, arrays, modification times)
+  if (!this->EnsureFields(input, window, fields, preset, scheme, meshTime, key))
   {
     return;
   }
-  in.ClassKey = classKey.str();
-  const double uploadStart = vtkTimerLog::GetUniversalTime();
-  const FieldArrays fields{ scalars, scalarsOnCells, doiArray, doiOnCells, pointDOI };
-  if (!this->UploadBricks(window, fields, key.str()))
-  {
-    return;
-  }
-  this->LastUploadSeconds = vtkTimerLog::GetUniversalTime() - uploadStart;
 
   // Transfer function: the CTF's node range is the window.
   vtkVolumeProperty* property = vol->GetProperty();
@@ -1063,7 +1157,6 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   sources.EmptyBoxFS =
     PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 2\n#define HV_BOX_MARCH 1\n");
   const std::string compositeFS = PrepareSource(hvCompositeFS);
-  vtkOpenGLShaderCache* cache = window->GetShaderCache();
 
   hv::PeelTargets& targets = in.Targets;
   if (!targets.Ensure(window, rw, rh))
@@ -1099,7 +1192,7 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   progressKey << rw << ' ' << rh << ' ' << preset << ' ' << this->GetMTime() << ' '
               << (property ? property->GetMTime() : 0) << ' ' << input->GetMTime() << ' '
-              << in.ClassKey << ' ' << key.str();
+              << in.ClassKey << ' ' << key;
   const bool resume = progressive && !previousComplete && in.ProgressKey == progressKey.str();
   in.ProgressKey = progressKey.str();
   const std::size_t firstBrick = resume ? in.ProgressNext : 0;
@@ -1177,80 +1270,18 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (this->CaptureImage && !failed)
   {
     targets.WalkFBO->Bind();
-    glReadBuffer(GL_COLOR_ATTACHMENT0);
-    vtkFloatArray* rgba = vtkFloatArray::SafeDownCast(last->GetPointData()->GetScalars());
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    if (scale == 1)
-    {
-      glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, rgba->GetPointer(0));
-    }
-    else
-    {
-      // The subsampled image, magnified bilinearly as the composite pass does.
-      std::vector<float> small(static_cast<std::size_t>(rw) * rh * 4);
-      glReadPixels(0, 0, rw, rh, GL_RGBA, GL_FLOAT, small.data());
-      float* out = rgba->GetPointer(0);
-      auto texel = [&](int i, int j)
-      {
-        i = std::min(std::max(i, 0), rw - 1);
-        j = std::min(std::max(j, 0), rh - 1);
-        return &small[4 * (static_cast<std::size_t>(j) * rw + i)];
-      };
-      for (int j = 0; j < h; ++j)
-      {
-        const double y = (j + 0.5) / scale - 0.5;
-        const int j0 = static_cast<int>(std::floor(y));
-        const double fy = y - j0;
-        for (int i = 0; i < w; ++i)
-        {
-          const double x = (i + 0.5) / scale - 0.5;
-          const int i0 = static_cast<int>(std::floor(x));
-          const double fx = x - i0;
-          const float *a = texel(i0, j0), *b = texel(i0 + 1, j0), *c = texel(i0, j0 + 1),
-                      *d = texel(i0 + 1, j0 + 1);
-          for (int k = 0; k < 4; ++k)
-          {
-            out[4 * (static_cast<std::size_t>(j) * w + i) + k] = static_cast<float>(
-              (1 - fy) * ((1 - fx) * a[k] + fx * b[k]) + fy * ((1 - fx) * c[k] + fx * d[k]));
-          }
-        }
-      }
-    }
+    ReadAccumulation(
+      vtkFloatArray::SafeDownCast(last->GetPointData()->GetScalars()), w, h, rw, rh, scale);
   }
   targets.VAO->Release();
   state->PopFramebufferBindings();
 
   // Composite the volume (premultiplied) over the framebuffer.
-  if (!failed)
+  const int viewport[4] = { x0, y0, w, h };
+  if (!failed &&
+    !hv::CompositeAccumulation(window, targets, sources.QuadVS, compositeFS, viewport, scale))
   {
-    state->vtkglViewport(x0, y0, w, h);
-    state->vtkglDisable(GL_DEPTH_TEST);
-    state->vtkglEnable(GL_BLEND);
-    state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    vtkShaderProgram* composite =
-      cache->ReadyShaderProgram(sources.QuadVS.c_str(), compositeFS.c_str(), "");
-    if (composite)
-    {
-      targets.VAO->Bind();
-      const int filter = scale == 1 ? vtkTextureObject::Nearest : vtkTextureObject::Linear;
-      targets.AccumTexture->SetMinificationFilter(filter);
-      targets.AccumTexture->SetMagnificationFilter(filter);
-      targets.AccumTexture->Activate();
-      composite->SetUniformi("in_image", targets.AccumTexture->GetTextureUnit());
-      const float origin[2] = { static_cast<float>(x0), static_cast<float>(y0) };
-      composite->SetUniform2f("in_origin", origin);
-      // Texture coordinates: viewport pixel centre -> [0,1]^2 of the image, whose
-      // texels cover scale x scale pixels (the last row/column partly).
-      const float texScale[2] = { 1.0f / (scale * rw), 1.0f / (scale * rh) };
-      composite->SetUniform2f("in_texScale", texScale);
-      glDrawArrays(GL_TRIANGLES, 0, 3);
-      targets.AccumTexture->Deactivate();
-      targets.VAO->Release();
-    }
-    else
-    {
-      vtkErrorMacro("the composite shader did not compile");
-    }
+    vtkErrorMacro("the composite shader did not compile");
   }
   // Report (and clear) GL errors: the first one is kept for tests and callers.
   for (GLenum error = glGetError(); error != GL_NO_ERROR; error = glGetError())

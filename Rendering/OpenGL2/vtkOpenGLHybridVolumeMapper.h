@@ -90,6 +90,13 @@ private:
   };
   /** Resamples structured brick p and uploads its 3D texture; false on error. */
   bool UploadBrickVolume(int p);
+  /** The arrays a frame renders (see FieldArrays); false with an error if missing. */
+  bool FindFields(vtkUnstructuredGrid* input, FieldArrays& fields);
+  /** Bricks and GPU meshes of the input, cached on its geometry; false on error. */
+  bool EnsureMesh(vtkUnstructuredGrid* input, bool prepareInterior, vtkMTimeType& meshTime);
+  /** Classification, DOI and value uploads for the frame's fields; false on error. */
+  bool EnsureFields(vtkUnstructuredGrid* input, vtkOpenGLRenderWindow* window,
+    FieldArrays& fields, int preset, int scheme, vtkMTimeType meshTime, std::string& key);
   /** Uploads each brick's buffers for its class and the field values; false on error. */
   bool UploadBricks(vtkOpenGLRenderWindow* window, const FieldArrays& fields, const std::string& key);
   /** The colour map for the shaders; `scalarWindow` gets the window. False on error. */
