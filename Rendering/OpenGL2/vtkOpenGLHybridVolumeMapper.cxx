@@ -134,6 +134,34 @@ vtkIdType StructuredBrickBytes(hv::GPUBrick& b, double resolutionScale)
   return b.ShellBytes + static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2] * 8;
 }
 
+// The scheme and the spacings ll, lc (in units of the largest cell diameter) of a
+// quality preset; CUSTOM keeps the mapper's.
+void PresetSettings(int preset, int& scheme, double& ll, double& lc)
+{
+  switch (preset)
+  {
+    case vtkHybridVolumeMapper::INTERACTIVE:
+      scheme = vtkHybridVolumeMapper::LINEAR;
+      ll = 0.25;
+      lc = 1.0 / 8.0;
+      break;
+    case vtkHybridVolumeMapper::STILL:
+      ll = 0.25;
+      lc = 1.0 / 16.0;
+      break;
+    case vtkHybridVolumeMapper::PRESENTATION:
+      ll = 1.0 / 8.0;
+      lc = 1.0 / 32.0;
+      break;
+    case vtkHybridVolumeMapper::REFERENCE:
+      ll = 1.0 / 16.0;
+      lc = 1.0 / 64.0;
+      break;
+    default:
+      break;
+  }
+}
+
 // Reads the bound accumulation (rw x rh, premultiplied RGBA) into rgba (w x h): as it
 // is, or magnified bilinearly as the composite pass does for the interactive preset.
 void ReadAccumulation(vtkFloatArray* rgba, int w, int h, int rw, int rh, int scale)
@@ -987,28 +1015,7 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const int rw = std::max(1, (w + scale - 1) / scale), rh = std::max(1, (h + scale - 1) / scale);
   int scheme = this->InterpolationScheme;
   double ll = this->MeanValueSpacing, lc = this->LinearSpacing;
-  switch (preset)
-  {
-    case INTERACTIVE:
-      scheme = LINEAR;
-      ll = 0.25;
-      lc = 1.0 / 8.0;
-      break;
-    case STILL:
-      ll = 0.25;
-      lc = 1.0 / 16.0;
-      break;
-    case PRESENTATION:
-      ll = 1.0 / 8.0;
-      lc = 1.0 / 32.0;
-      break;
-    case REFERENCE:
-      ll = 1.0 / 16.0;
-      lc = 1.0 / 64.0;
-      break;
-    default:
-      break;
-  }
+  PresetSettings(preset, scheme, ll, lc);
   const bool pointFields =
     !scalarsOnCells || (doiArray && !doiOnCells) || (!doiArray && this->DOIFilter);
   const bool wantInterior = scheme != LINEAR && pointFields; // scheme samples in the walk
