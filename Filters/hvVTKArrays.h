@@ -31,6 +31,25 @@ inline double TupleValue(vtkDataArray* a, vtkIdType i, int component = -1)
   return std::sqrt(s);
 }
 
+/**
+ * The array `name` of ds's point data, else of its cell data (onCells says which);
+ * nullptr when neither has it or name is null.
+ */
+inline vtkDataArray* FindArray(vtkDataSet* ds, const char* name, bool* onCells = nullptr)
+{
+  vtkDataArray* a = name ? ds->GetPointData()->GetArray(name) : nullptr;
+  const bool cells = !a && name;
+  if (cells)
+  {
+    a = ds->GetCellData()->GetArray(name);
+  }
+  if (onCells)
+  {
+    *onCells = cells && a;
+  }
+  return a;
+}
+
 /** "point arrays: 'a' 'b'; cell arrays: 'c'", for messages about missing arrays. */
 inline std::string ListArrays(vtkDataSet* ds)
 {

@@ -35,6 +35,7 @@ struct vtkHybridVolumeDOIFilter::vtkInternals
   std::vector<NamedBrush> Brushes;
 };
 
+using hv::FindArray;
 using hv::ListArrays;
 using hv::TupleValue;
 
@@ -298,13 +299,7 @@ int vtkHybridVolumeDOIFilter::RequestData(
   std::vector<Source> sources;
   auto findArray = [&](const std::string& name, Source& s)
   {
-    s.Array = input->GetPointData()->GetArray(name.c_str());
-    s.OnCells = false;
-    if (!s.Array)
-    {
-      s.Array = input->GetCellData()->GetArray(name.c_str());
-      s.OnCells = true;
-    }
+    s.Array = FindArray(input, name.c_str(), &s.OnCells);
     if (!s.Array)
     {
       vtkErrorMacro("DOI array '" << name << "' not found (" << ListArrays(input) << ")");

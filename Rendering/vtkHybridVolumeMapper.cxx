@@ -1,4 +1,5 @@
 #include "vtkHybridVolumeMapper.h"
+#include "hvVTKArrays.h"
 
 #include "vtkCamera.h"
 #include "vtkCellData.h"
@@ -114,12 +115,7 @@ bool vtkHybridVolumeMapper::ApplyScene(
     else
     {
       vtkDataSet* input = this->GetDataSetInput();
-      vtkDataArray* a = nullptr;
-      if (input && this->ScalarArrayName)
-      {
-        a = input->GetPointData()->GetArray(this->ScalarArrayName);
-        a = a ? a : input->GetCellData()->GetArray(this->ScalarArrayName);
-      }
+      vtkDataArray* a = input ? hv::FindArray(input, this->ScalarArrayName) : nullptr;
       if (!a)
       {
         vtkErrorMacro("ApplyScene: the scene has no window; set the input and the scalar array "

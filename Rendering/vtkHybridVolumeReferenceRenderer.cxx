@@ -43,6 +43,7 @@ struct vtkHybridVolumeReferenceRenderer::vtkInternals
   bool MeshValid = false;
 };
 
+using hv::FindArray;
 using hv::ListArrays;
 using hv::TupleValue;
 
@@ -123,13 +124,8 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
 
   // The scalar, by name, on points or cells.
   const char* name = this->ScalarArrayName;
-  vtkDataArray* scalars = name ? input->GetPointData()->GetArray(name) : nullptr;
   bool scalarsOnCells = false;
-  if (!scalars && name)
-  {
-    scalars = input->GetCellData()->GetArray(name);
-    scalarsOnCells = scalars != nullptr;
-  }
+  vtkDataArray* scalars = FindArray(input, name, &scalarsOnCells);
   if (!scalars)
   {
     vtkErrorMacro(
@@ -238,12 +234,9 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
       vtkErrorMacro("bad degree of interest in the scene");
       return 0;
     }
-    vtkDataArray* cellDOI = nullptr;
-    if (doiFilter->GetInputDOIArrayName() &&
-      !input->GetPointData()->GetArray(doiFilter->GetInputDOIArrayName()))
-    {
-      cellDOI = input->GetCellData()->GetArray(doiFilter->GetInputDOIArrayName());
-    }
+    bool doiOnCells = false;
+    vtkDataArray* doiArray = FindArray(input, doiFilter->GetInputDOIArrayName(), &doiOnCells);
+    vtkDataArray* cellDOI = doiOnCells ? doiArray : nullptr;
     if (cellDOI)
     {
       // A per-cell DOI stays per cell (constant in each cell).

@@ -784,13 +784,8 @@ bool vtkOpenGLHybridVolumeMapper::UploadColorMap(
 bool vtkOpenGLHybridVolumeMapper::FindFields(vtkUnstructuredGrid* input, FieldArrays& fields)
 {
   const char* name = this->ScalarArrayName;
-  vtkDataArray* scalars = name ? input->GetPointData()->GetArray(name) : nullptr;
   bool scalarsOnCells = false;
-  if (!scalars && name)
-  {
-    scalars = input->GetCellData()->GetArray(name);
-    scalarsOnCells = scalars != nullptr;
-  }
+  vtkDataArray* scalars = hv::FindArray(input, name, &scalarsOnCells);
   if (!scalars)
   {
     vtkErrorMacro("scalar array '" << (name ? name : "(none: call SetScalarArrayName)")
@@ -804,22 +799,13 @@ bool vtkOpenGLHybridVolumeMapper::FindFields(vtkUnstructuredGrid* input, FieldAr
                                    << " does not exist");
     return false;
   }
-  vtkDataArray* doiArray = nullptr;
   bool doiOnCells = false;
-  if (this->DOIArrayName)
+  vtkDataArray* doiArray = hv::FindArray(input, this->DOIArrayName, &doiOnCells);
+  if (this->DOIArrayName && !doiArray)
   {
-    doiArray = input->GetPointData()->GetArray(this->DOIArrayName);
-    if (!doiArray)
-    {
-      doiArray = input->GetCellData()->GetArray(this->DOIArrayName);
-      doiOnCells = doiArray != nullptr;
-    }
-    if (!doiArray)
-    {
-      vtkErrorMacro(
-        "DOI array '" << this->DOIArrayName << "' not found (" << hv::ListArrays(input) << ")");
-      return false;
-    }
+    vtkErrorMacro(
+      "DOI array '" << this->DOIArrayName << "' not found (" << hv::ListArrays(input) << ")");
+    return false;
   }
   fields.Scalars = scalars;
   fields.ScalarsOnCells = scalarsOnCells;
