@@ -44,21 +44,7 @@ bool PeelTargets::Ensure(vtkOpenGLRenderWindow* window, int w, int h)
   {
     return true;
   }
-  for (auto* t : { &this->EntryTexture, &this->DepthTexture, &this->AccumTexture,
-         &this->ExitTexture, &this->ExitTriTexture })
-  {
-    if (*t)
-    {
-      (*t)->ReleaseGraphicsResources(window);
-    }
-  }
-  for (auto* f : { &this->EntryFBO, &this->WalkFBO, &this->ExitFBO })
-  {
-    if (*f)
-    {
-      (*f)->ReleaseGraphicsResources(window);
-    }
-  }
+  this->ReleaseScreenTargets(window);
   this->EntryTexture = MakeTexture(window, w, h, GL_R32I, GL_RED_INTEGER, GL_INT, 1, VTK_INT);
   this->ExitTriTexture = MakeTexture(window, w, h, GL_R32I, GL_RED_INTEGER, GL_INT, 1, VTK_INT);
   this->ExitTexture = MakeTexture(window, w, h, GL_RG32I, GL_RG_INTEGER, GL_INT, 2, VTK_INT);
@@ -98,7 +84,7 @@ bool PeelTargets::Ensure(vtkOpenGLRenderWindow* window, int w, int h)
   return entryOk && walkOk && exitOk;
 }
 
-void PeelTargets::Release(vtkWindow* window)
+void PeelTargets::ReleaseScreenTargets(vtkWindow* window)
 {
   for (auto* t : { &this->EntryTexture, &this->DepthTexture, &this->AccumTexture,
          &this->ExitTexture, &this->ExitTriTexture })
@@ -117,6 +103,12 @@ void PeelTargets::Release(vtkWindow* window)
     }
     *f = nullptr;
   }
+  this->Size[0] = this->Size[1] = 0;
+}
+
+void PeelTargets::Release(vtkWindow* window)
+{
+  this->ReleaseScreenTargets(window);
   if (this->VAO)
   {
     this->VAO->ReleaseGraphicsResources();
@@ -127,7 +119,6 @@ void PeelTargets::Release(vtkWindow* window)
     glDeleteQueries(1, &this->Query);
   }
   this->Query = 0;
-  this->Size[0] = this->Size[1] = 0;
 }
 
 void PeelTargets::ClearExits()

@@ -33,6 +33,9 @@ struct PeelTargets
   int Size[2] = { 0, 0 };
 
   bool Ensure(vtkOpenGLRenderWindow* window, int w, int h);
+  /** The screen-sized textures and framebuffers (Ensure recreates them). */
+  void ReleaseScreenTargets(vtkWindow* window);
+  /** Everything, the vertex array and the query included. */
   void Release(vtkWindow* window);
   /** Clears the bound walk target's exits: every ray starts at the brick's front. */
   static void ClearExits();
