@@ -93,7 +93,6 @@ struct GPUBrick
   int Class = 1;
   vtkSmartPointer<vtkTextureObject> Volume; // RGBA16 (scalar m, doi m, m, 0), normalized
   std::size_t VolumeBytes = 0;
-  std::string VolumeKey;
   float VolumeOrigin[3] = { 0, 0, 0 }; // brick-local centre of voxel (0,0,0)
   float VolumeSpacing[3] = { 1, 1, 1 };
   float VolumeDims[3] = { 1, 1, 1 };
@@ -119,7 +118,6 @@ struct GPUBrick
     }
     this->Volume = nullptr;
     this->VolumeBytes = 0;
-    this->VolumeKey.clear();
     this->Uploaded = 0;
     this->UploadedCells = false;
     this->FieldKey.clear();

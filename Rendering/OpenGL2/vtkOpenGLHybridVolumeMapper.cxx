@@ -1043,7 +1043,6 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   const double unitDistance = property ? property->GetScalarOpacityUnitDistance(0) : 1.0;
-  this->TextureBytes = 0;
   this->TextureBytes = static_cast<vtkIdType>(in.ColorMap.Bytes);
   int maxCellPoints = 4, maxCellEdges = 6;
   bool nonTetrahedra = false;
@@ -1178,14 +1177,17 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // operations in the same order as one full render: the same final image).
   const bool progressive = this->ProgressiveBricks > 0 && preset != INTERACTIVE;
   std::ostringstream progressKey;
-  progressKey.precision(17);
-  for (int k = 0; k < 16; ++k)
+  if (progressive)
   {
-    progressKey << wcdc->GetElement(k / 4, k % 4) << ' ';
+    progressKey.precision(17);
+    for (int k = 0; k < 16; ++k)
+    {
+      progressKey << wcdc->GetElement(k / 4, k % 4) << ' ';
+    }
+    progressKey << rw << ' ' << rh << ' ' << preset << ' ' << this->GetMTime() << ' '
+                << (property ? property->GetMTime() : 0) << ' ' << input->GetMTime() << ' '
+                << in.ClassKey << ' ' << key;
   }
-  progressKey << rw << ' ' << rh << ' ' << preset << ' ' << this->GetMTime() << ' '
-              << (property ? property->GetMTime() : 0) << ' ' << input->GetMTime() << ' '
-              << in.ClassKey << ' ' << key;
   const bool resume = progressive && !previousComplete && in.ProgressKey == progressKey.str();
   in.ProgressKey = progressKey.str();
   const std::size_t firstBrick = resume ? in.ProgressNext : 0;
