@@ -142,6 +142,18 @@ float OneMinusExp(float x)
   return x < 1e-3 ? x * (1.0 - x * (0.5 - x * (1.0 / 6.0))) : 1.0 - exp(-x);
 }
 
+// Slab test of the ray (g_dir from in_eye) against the brick box: g_tb0, g_tb1, and
+// the per-axis entry and exit parameters lo, hi they are the max and min of.
+void SetupBox(out vec3 lo, out vec3 hi)
+{
+  vec3 inv = 1.0 / g_dir;
+  vec3 ta = (in_boxMin - in_eye) * inv, tb = (in_boxMax - in_eye) * inv;
+  lo = min(ta, tb);
+  hi = max(ta, tb);
+  g_tb0 = max(lo.x, max(lo.y, lo.z));
+  g_tb1 = min(hi.x, min(hi.y, hi.z));
+}
+
 // Whether a boundary crossing at t is this brick's to composite (half-open box
 // interval: a crossing on a shared brick face counts once).
 bool InBox(float t)
@@ -239,23 +251,29 @@ vec2 PointValue(int p)
   return texelFetch(in_pointValues, p).xy;
 }
 
-// (scalar, doi) on triangle tri at barycentrics b.
-vec2 FaceValues(int tri, int cell, vec3 b)
+// The (scalar, doi) v interpolated from points, with what cell data and a constant
+// DOI replace.
+vec2 WithCellValues(vec2 v, int cell)
 {
-  ivec4 t = texelFetch(in_triangles, tri);
-  vec2 pv = b.x * PointValue(t.x) + b.y * PointValue(t.y) + b.z * PointValue(t.z);
 #if HV_SCALAR_ON_CELLS || HV_DOI_MODE == 2
   vec2 cv = texelFetch(in_cellValues, cell).xy;
 #endif
 #if HV_SCALAR_ON_CELLS
-  pv.x = cv.x;
+  v.x = cv.x;
 #endif
 #if HV_DOI_MODE == 0
-  pv.y = 1.0;
+  v.y = 1.0;
 #elif HV_DOI_MODE == 2
-  pv.y = cv.y;
+  v.y = cv.y;
 #endif
-  return pv;
+  return v;
+}
+
+// (scalar, doi) on triangle tri at barycentrics b.
+vec2 FaceValues(int tri, int cell, vec3 b)
+{
+  ivec4 t = texelFetch(in_triangles, tri);
+  return WithCellValues(b.x * PointValue(t.x) + b.y * PointValue(t.y) + b.z * PointValue(t.z), cell);
 }
 
 #if HV_INTERIOR
@@ -621,18 +639,7 @@ vec2 InteriorValues(int cell, ivec4 header, vec3 x)
     v = MeanValue(n, header.x, header.y, xl);
 #endif
   }
-#if HV_SCALAR_ON_CELLS || HV_DOI_MODE == 2
-  vec2 cv = texelFetch(in_cellValues, cell).xy;
-#endif
-#if HV_SCALAR_ON_CELLS
-  v.x = cv.x;
-#endif
-#if HV_DOI_MODE == 0
-  v.y = 1.0;
-#elif HV_DOI_MODE == 2
-  v.y = cv.y;
-#endif
-  return v;
+  return WithCellValues(v, cell);
 }
 #endif
 
@@ -854,14 +861,8 @@ void main()
     SetupRay(in_eye, g_dir);
     Intersect(pa, pb, pc, tIn, bIn);
   }
-  {
-    // Slab test against the brick box.
-    vec3 inv = 1.0 / g_dir;
-    vec3 ta = (in_boxMin - in_eye) * inv, tb = (in_boxMax - in_eye) * inv;
-    vec3 lo = min(ta, tb), hi = max(ta, tb);
-    g_tb0 = max(lo.x, max(lo.y, lo.z));
-    g_tb1 = min(hi.x, min(hi.y, hi.z));
-  }
+  vec3 lo, hi;
+  SetupBox(lo, hi);
   float tEntry = tIn;
   if (t4.w == -4)
   {
@@ -947,28 +948,18 @@ void main()
           beyond = true; // past the box (which the ray never re-enters): done here
           break;
         }
-        if (neighbour == -2 && tOut >= g_tb0)
-        {
-          // A cut face lies outside the open box: a ray in the box that reaches one
-          // has left it (not only when float rounding puts tOut past g_tb1).
-          beyond = true;
-          break;
-        }
         if (neighbour < 0)
         {
           if (neighbour == -1 && !Opaque() && InBox(tOut))
           {
             BoundarySample(TriangleNormal(exitTri));
           }
-          // In a brick inside the mesh, mesh boundary the ray meets after reaching the
-          // box lies on walls of the box: it is done here. (Before the box, e.g. from
-          // a fallback entry in a straddling cell, the ray meets the mesh again.)
-          beyond = neighbour == -1 && in_insideMesh != 0 && tOut >= g_tb0;
-          break;
-        }
-        if (tOut >= g_tb1)
-        {
-          beyond = true;
+          // Once the ray has reached the box, it leaves the box through a cut face
+          // (outside the open box, even where float rounding puts tOut before g_tb1)
+          // and, in a brick inside the mesh, through mesh boundary (walls on the box).
+          // Before the box (a fallback entry in a straddling cell) it may meet the
+          // mesh again.
+          beyond = tOut >= g_tb0 && (neighbour == -2 || (neighbour == -1 && in_insideMesh != 0));
           break;
         }
         tri = neighbour;
@@ -1058,13 +1049,8 @@ void main()
   vec2 ndc = gl_FragCoord.xy / in_size * 2.0 - 1.0;
   g_dir = normalize(in_forward + ndc.x * in_tan.x * in_right + ndc.y * in_tan.y * in_up);
   SetupRay(in_eye, g_dir);
-  {
-    vec3 inv = 1.0 / g_dir;
-    vec3 ta = (in_boxMin - in_eye) * inv, tb = (in_boxMax - in_eye) * inv;
-    vec3 lo = min(ta, tb), hi = max(ta, tb);
-    g_tb0 = max(lo.x, max(lo.y, lo.z));
-    g_tb1 = min(hi.x, min(hi.y, hi.z));
-  }
+  vec3 lo, hi;
+  SetupBox(lo, hi);
 #if HV_BOX_MARCH
   // A brick inside the mesh, the eye outside its box (vtkHybridVolumeMapper): the ray
   // meets its cells exactly from g_tb0 to g_tb1, with no boundary between, so one
@@ -1076,9 +1062,6 @@ void main()
   float tIn = g_tb0, tOut = g_tb1;
   // The faces the ray enters and leaves the box through: the slab bounds that give
   // g_tb0 and g_tb1 (min face on axis k when the ray goes along +k).
-  vec3 inv = 1.0 / g_dir;
-  vec3 lo = min((in_boxMin - in_eye) * inv, (in_boxMax - in_eye) * inv);
-  vec3 hi = max((in_boxMin - in_eye) * inv, (in_boxMax - in_eye) * inv);
   int kIn = lo.x >= lo.y && lo.x >= lo.z ? 0 : (lo.y >= lo.z ? 1 : 2);
   int kOut = hi.x <= hi.y && hi.x <= hi.z ? 0 : (hi.y <= hi.z ? 1 : 2);
   int faceIn = 2 * kIn + (g_dir[kIn] < 0.0 ? 1 : 0);
