@@ -165,6 +165,32 @@ struct Images
 // Extra mapper settings of the next RenderBoth calls (e.g. the texture budget).
 std::function<void(vtkHybridVolumeMapper*)> Configure;
 
+// The mapper's last captured image (CaptureImageOn), premultiplied RGBA floats.
+std::vector<float> CapturedImage(vtkHybridVolumeMapper* mapper)
+{
+  vtkDataArray* rgba = mapper->GetLastImage()->GetPointData()->GetScalars();
+  std::vector<float> image(rgba ? static_cast<std::size_t>(rgba->GetNumberOfTuples()) * 4 : 0);
+  for (vtkIdType i = 0; rgba && i < rgba->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      image[4 * i + c] = static_cast<float>(rgba->GetComponent(i, c));
+    }
+  }
+  return image;
+}
+
+// Largest per-channel difference of two images (1e30 when their sizes differ).
+double MaxDifference(const std::vector<float>& a, const std::vector<float>& b)
+{
+  double m = a.size() == b.size() ? 0.0 : 1e30;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+  {
+    m = std::max(m, static_cast<double>(std::fabs(a[i] - b[i])));
+  }
+  return m;
+}
+
 bool RenderBoth(vtkDataSet* grid, const char* array, const std::string& tf, const std::string& cam,
   int scheme, Images& out, int preset = vtkHybridVolumeMapper::STILL, vtkIdType cellsPerBrick = -1)
 {
@@ -214,15 +240,8 @@ bool RenderBoth(vtkDataSet* grid, const char* array, const std::string& tf, cons
   out.UnstructuredBytes = mapper->GetUnstructuredTextureBytes();
   out.StructuredBytes = mapper->GetStructuredTextureBytes();
   out.GLError = mapper->GetLastOpenGLError();
-  vtkDataArray* rgba = mapper->GetLastImage()->GetPointData()->GetScalars();
-  out.Mapper.assign(static_cast<std::size_t>(Size) * Size * 4, 0.0f);
-  for (vtkIdType i = 0; rgba && i < rgba->GetNumberOfTuples(); ++i)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      out.Mapper[4 * i + c] = static_cast<float>(rgba->GetComponent(i, c));
-    }
-  }
+  out.Mapper = CapturedImage(mapper);
+  out.Mapper.resize(static_cast<std::size_t>(Size) * Size * 4, 0.0f);
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
   grab->SetInputBufferTypeToRGBA();
@@ -294,18 +313,31 @@ void Compare(const std::string& what, const Images& im, double floatBound, doubl
   hvtest::Check(wrmse <= windowBound, what + ": window image within the bound");
 }
 
-void TestDemo()
+// The demo mesh the build generated (HYBRIDVOLUME_DEMO_MESH); nullptr, with a failed
+// check, without it.
+vtkSmartPointer<vtkUnstructuredGrid> ReadDemoMesh()
 {
   const char* path = std::getenv("HYBRIDVOLUME_DEMO_MESH");
-  const char* source = std::getenv("HYBRIDVOLUME_SOURCE_DIR");
-  if (!path || !source)
+  if (!path)
   {
-    hvtest::Check(false, "HYBRIDVOLUME_DEMO_MESH / HYBRIDVOLUME_SOURCE_DIR set");
-    return;
+    hvtest::Check(false, "HYBRIDVOLUME_DEMO_MESH set");
+    return nullptr;
   }
   vtkNew<vtkXMLUnstructuredGridReader> reader;
   reader->SetFileName(path);
   reader->Update();
+  return reader->GetOutput();
+}
+
+void TestDemo()
+{
+  const char* source = std::getenv("HYBRIDVOLUME_SOURCE_DIR");
+  vtkSmartPointer<vtkUnstructuredGrid> demo = ReadDemoMesh();
+  if (!demo || !source)
+  {
+    hvtest::Check(source != nullptr, "HYBRIDVOLUME_SOURCE_DIR set");
+    return;
+  }
   vtkNew<vtkHybridVolumeScene> scene;
   const std::string data = std::string(source) + "/Testing/Data/";
   if (!scene->LoadTransferFunction((data + "demo_tf.json").c_str()) ||
@@ -321,7 +353,7 @@ void TestDemo()
                    "\"background\": [0.1, 0.1, 0.15], \"doi\": \"DOI\"}";
   const double eye[3] = { -0.1, -6.7, 4.1 }, focal[3] = { 1.95, 0.5, 0.35 }, up[3] = { 0, 0, 1 };
   Images im;
-  if (RenderBoth(reader->GetOutput(), "Temperature", tf, Camera(eye, focal, up),
+  if (RenderBoth(demo, "Temperature", tf, Camera(eye, focal, up),
         vtkHybridVolumeMapper::MEAN_VALUE, im))
   {
     // Measured 1.9e-3: one silhouette pixel where the rasterizer's sub-pixel coverage of a
@@ -332,14 +364,14 @@ void TestDemo()
   std::string tfIso = tf;
   tfIso.insert(tfIso.size() - 1, ", \"optical_model\": \"iso\"");
   tfIso.replace(tfIso.find("\"silhouette\""), 12, "\"surface\"");
-  if (RenderBoth(reader->GetOutput(), "Temperature", tfIso, Camera(eye, focal, up),
+  if (RenderBoth(demo, "Temperature", tfIso, Camera(eye, focal, up),
         vtkHybridVolumeMapper::ISOPARAMETRIC, iso))
   {
     Compare("demo mesh, still, isoparametric, iso model, surface", iso, 1.0 / 255.0, 2.0 / 255.0);
   }
   // The still scene in kD bricks of at most 10,000 cells.
   Images bricked;
-  if (RenderBoth(reader->GetOutput(), "Temperature", tf, Camera(eye, focal, up),
+  if (RenderBoth(demo, "Temperature", tf, Camera(eye, focal, up),
         vtkHybridVolumeMapper::MEAN_VALUE, bricked, vtkHybridVolumeMapper::STILL, 10000))
   {
     hvtest::Check(bricked.Bricks >= 8, "demo mesh: bricks of 10,000 cells (" +
@@ -352,7 +384,7 @@ void TestDemo()
   // magnification: measured 1.1e-2 float (edges of the silhouette, one reference
   // pixel in four), so the bound is 4/255; the window bound is the same.
   Images fast;
-  if (RenderBoth(reader->GetOutput(), "Temperature", tf, Camera(eye, focal, up),
+  if (RenderBoth(demo, "Temperature", tf, Camera(eye, focal, up),
         vtkHybridVolumeMapper::LINEAR, fast, vtkHybridVolumeMapper::INTERACTIVE))
   {
 
@@ -606,23 +638,11 @@ void TestFieldOnlyUpdates()
     mapper->ApplyScene(scene, property, renderer);
     renderer->ResetCameraClippingRange();
     window->Render();
-    vtkDataArray* rgba = mapper->GetLastImage()->GetPointData()->GetScalars();
-    std::vector<float> image(static_cast<std::size_t>(rgba->GetNumberOfValues()));
-    for (vtkIdType i = 0; i < rgba->GetNumberOfValues(); ++i)
-    {
-      image[i] = static_cast<float>(rgba->GetVariantValue(i).ToDouble());
-    }
+    std::vector<float> image = CapturedImage(mapper);
     mapper->ReleaseGraphicsResources(window);
     return image;
   };
-  auto maxDiff = [](const std::vector<float>& a, const std::vector<float>& b) {
-    double m = a.size() == b.size() ? 0.0 : 1e30;
-    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
-    {
-      m = std::max(m, static_cast<double>(std::fabs(a[i] - b[i])));
-    }
-    return m;
-  };
+  const auto maxDiff = MaxDifference;
   auto fresh = [&](vtkUnstructuredGrid* grid, const char* array) {
     vtkNew<vtkHybridVolumeMapper> other;
     return render(grid, array, other);
@@ -706,11 +726,7 @@ void TestBricks()
     // Measured: RMSE 1.5e-4, max 2.3e-3 (float); the window check compares the 8-bit
     // window of the bricked render with the one-brick float image.
     Compare("bricks: 40 cells per brick vs one brick (seams)", diff, 1.0 / 255.0, 2.0 / 255.0);
-    double maxError = 0.0;
-    for (std::size_t i = 0; i < many.Mapper.size(); ++i)
-    {
-      maxError = std::max(maxError, static_cast<double>(std::fabs(many.Mapper[i] - one.Mapper[i])));
-    }
+    const double maxError = MaxDifference(many.Mapper, one.Mapper);
     hvtest::Check(maxError < 0.1, "bricks: no seam (max difference " + std::to_string(maxError) + ")");
   }
 
@@ -754,15 +770,11 @@ void TestBricks()
 // empty (boundary only).
 void TestStructured()
 {
-  const char* path = std::getenv("HYBRIDVOLUME_DEMO_MESH");
-  if (!path)
+  vtkSmartPointer<vtkUnstructuredGrid> demo = ReadDemoMesh();
+  if (!demo)
   {
-    hvtest::Check(false, "HYBRIDVOLUME_DEMO_MESH set");
     return;
   }
-  vtkNew<vtkXMLUnstructuredGridReader> reader;
-  reader->SetFileName(path);
-  reader->Update();
   const std::string tf = "{\"colormap\": [[0.0, 0.23, 0.30, 0.75], [0.5, 0.87, 0.87, 0.87], [1.0, "
                          "0.71, 0.02, 0.15]], \"window\": [300.0, 400.0], \"focus_opacity\": 0.8, "
                          "\"context_opacity\": 0.3, \"boundary\": \"silhouette\", "
@@ -770,11 +782,11 @@ void TestStructured()
                          "\"DOI\"}";
   const double eye[3] = { -0.1, -6.7, 4.1 }, focal[3] = { 1.95, 0.5, 0.35 }, up[3] = { 0, 0, 1 };
   Images unstructured, structured;
-  const bool ok = RenderBoth(reader->GetOutput(), "Temperature", tf, Camera(eye, focal, up),
+  const bool ok = RenderBoth(demo, "Temperature", tf, Camera(eye, focal, up),
     vtkHybridVolumeMapper::MEAN_VALUE, unstructured, vtkHybridVolumeMapper::STILL, 10000);
   Configure = [](vtkHybridVolumeMapper* m) { m->SetTextureBudget(0); };
   const bool ok2 = ok &&
-    RenderBoth(reader->GetOutput(), "Temperature", tf, Camera(eye, focal, up),
+    RenderBoth(demo, "Temperature", tf, Camera(eye, focal, up),
       vtkHybridVolumeMapper::MEAN_VALUE, structured, vtkHybridVolumeMapper::STILL, 10000);
   Configure = nullptr;
   if (ok2)
@@ -807,12 +819,7 @@ void TestStructured()
     diff.Reference = unstructured.Mapper;
     Compare("structured: every brick structured vs every brick unstructured", diff,
       StructuredBound, 2.0 * StructuredBound);
-    double maxError = 0.0;
-    for (std::size_t i = 0; i < structured.Mapper.size(); ++i)
-    {
-      maxError = std::max(
-        maxError, static_cast<double>(std::fabs(structured.Mapper[i] - structured.Reference[i])));
-    }
+    const double maxError = MaxDifference(structured.Mapper, structured.Reference);
     // Against the reference, not the unstructured image: that one has a silhouette
     // pixel off by 0.24 (a ray grazing a wall), which the box march of the structured
     // bricks draws from the wall's plane. Measured: max 0.017.
@@ -850,7 +857,7 @@ void TestStructured()
       (unstructured.UnstructuredBytes - structured.StructuredBytes) / 2;
     Configure = [budget](vtkHybridVolumeMapper* m) { m->SetTextureBudget(budget); };
     Images mixed;
-    if (RenderBoth(reader->GetOutput(), "Temperature", tf, Camera(eye, focal, up),
+    if (RenderBoth(demo, "Temperature", tf, Camera(eye, focal, up),
           vtkHybridVolumeMapper::MEAN_VALUE, mixed, vtkHybridVolumeMapper::STILL, 10000))
     {
       std::printf("  budget %lld: %d empty, %d unstructured, %d structured bricks; %lld + %lld bytes\n",
@@ -918,23 +925,9 @@ void TestStructured()
     auto render = [&]()
     {
       window->Render();
-      vtkDataArray* rgba = mapper->GetLastImage()->GetPointData()->GetScalars();
-      std::vector<float> image(static_cast<std::size_t>(rgba->GetNumberOfValues()));
-      for (vtkIdType i = 0; i < rgba->GetNumberOfValues(); ++i)
-      {
-        image[i] = static_cast<float>(rgba->GetVariantValue(i).ToDouble());
-      }
-      return image;
+      return CapturedImage(mapper);
     };
-    auto maxDiff = [](const std::vector<float>& x, const std::vector<float>& y)
-    {
-      double m = x.size() == y.size() ? 0.0 : 1e30;
-      for (std::size_t i = 0; i < x.size() && i < y.size(); ++i)
-      {
-        m = std::max(m, static_cast<double>(std::fabs(x[i] - y[i])));
-      }
-      return m;
-    };
+    const auto maxDiff = MaxDifference;
     const std::vector<float> first = render();
     const int unstructuredFirst = mapper->GetNumberOfUnstructuredBricks();
     mapper->SetTextureBudget(0);
@@ -968,15 +961,11 @@ void TestFactory()
 // neither resampled nor given a 3D texture, and the image still matches the reference.
 void TestOnDemandResampling()
 {
-  const char* path = std::getenv("HYBRIDVOLUME_DEMO_MESH");
-  if (!path)
+  vtkSmartPointer<vtkUnstructuredGrid> demo = ReadDemoMesh();
+  if (!demo)
   {
-    hvtest::Check(false, "HYBRIDVOLUME_DEMO_MESH set");
     return;
   }
-  vtkNew<vtkXMLUnstructuredGridReader> reader;
-  reader->SetFileName(path);
-  reader->Update();
   const std::string tf = "{\"colormap\": [[0.0, 0.23, 0.30, 0.75], [0.5, 0.87, 0.87, 0.87], [1.0, "
                          "0.71, 0.02, 0.15]], \"window\": [300.0, 400.0], \"focus_opacity\": 0.8, "
                          "\"context_opacity\": 0.3, \"boundary\": \"surface\", "
@@ -984,7 +973,7 @@ void TestOnDemandResampling()
   const double eye[3] = { 0.3, -1.2, 0.6 }, focal[3] = { 0.3, 0.5, 0.45 }, up[3] = { 0, 0, 1 };
   Images zoomed;
   Configure = [](vtkHybridVolumeMapper* m) { m->SetTextureBudget(0); };
-  const bool ok = RenderBoth(reader->GetOutput(), "Temperature", tf, Camera(eye, focal, up),
+  const bool ok = RenderBoth(demo, "Temperature", tf, Camera(eye, focal, up),
     vtkHybridVolumeMapper::MEAN_VALUE, zoomed, vtkHybridVolumeMapper::STILL, 4000);
   Configure = nullptr;
   if (!ok)
@@ -1006,15 +995,11 @@ void TestOnDemandResampling()
 // a camera change starts over.
 void TestProgressive()
 {
-  const char* path = std::getenv("HYBRIDVOLUME_DEMO_MESH");
-  if (!path)
+  vtkSmartPointer<vtkUnstructuredGrid> demo = ReadDemoMesh();
+  if (!demo)
   {
-    hvtest::Check(false, "HYBRIDVOLUME_DEMO_MESH set");
     return;
   }
-  vtkNew<vtkXMLUnstructuredGridReader> reader;
-  reader->SetFileName(path);
-  reader->Update();
   const std::string tf = "{\"colormap\": [[0.0, 0.23, 0.30, 0.75], [1.0, 0.71, 0.02, 0.15]], "
                          "\"window\": [300.0, 400.0], \"boundary\": \"silhouette\", "
                          "\"unit_distance\": 0.5, \"background\": [0.1, 0.1, 0.15]}";
@@ -1023,7 +1008,7 @@ void TestProgressive()
   scene->ParseTransferFunction(tf.c_str());
   scene->ParseCamera(Camera(eye, focal, up).c_str());
   vtkNew<vtkHybridVolumeMapper> mapper;
-  mapper->SetInputData(reader->GetOutput());
+  mapper->SetInputData(demo);
   mapper->SetScalarArrayName("Temperature");
   mapper->SetMaxCellsPerBrick(4000);
   mapper->CaptureImageOn();
@@ -1041,19 +1026,7 @@ void TestProgressive()
     return;
   }
   renderer->ResetCameraClippingRange();
-  auto grab = [&]()
-  {
-    vtkDataArray* rgba = mapper->GetLastImage()->GetPointData()->GetScalars();
-    std::vector<float> image(static_cast<std::size_t>(rgba->GetNumberOfTuples()) * 4);
-    for (vtkIdType i = 0; i < rgba->GetNumberOfTuples(); ++i)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        image[4 * i + c] = static_cast<float>(rgba->GetComponent(i, c));
-      }
-    }
-    return image;
-  };
+  auto grab = [&]() { return CapturedImage(mapper); };
   window->Render();
   const std::vector<float> single = grab();
   const int bricks = mapper->GetLastNumberOfRenderedBricks();
@@ -1076,11 +1049,7 @@ void TestProgressive()
     }
     previous = image;
   } while (!mapper->GetLastRenderComplete() && renders < 100);
-  double maxDiff = 0.0;
-  for (std::size_t i = 0; i < single.size(); ++i)
-  {
-    maxDiff = std::max(maxDiff, static_cast<double>(std::fabs(previous[i] - single[i])));
-  }
+  double maxDiff = MaxDifference(previous, single);
   std::printf("  progressive: %d bricks in %d renders of at most 3 (%d drawn); max difference "
               "to the single render %g\n",
     bricks, renders, drawn, maxDiff);
@@ -1102,11 +1071,7 @@ void TestProgressive()
   mapper->SetProgressiveBricks(0);
   window->Render();
   const std::vector<float> movedSingle = grab();
-  maxDiff = 0.0;
-  for (std::size_t i = 0; i < moved.size(); ++i)
-  {
-    maxDiff = std::max(maxDiff, static_cast<double>(std::fabs(moved[i] - movedSingle[i])));
-  }
+  maxDiff = MaxDifference(moved, movedSingle);
   hvtest::Check(maxDiff < 1e-6,
     "progressive: a camera change starts over (max difference " + std::to_string(maxDiff) + ")");
 }
