@@ -1,5 +1,7 @@
 #include "hvGPUMesh.h"
 
+#include "hvConvexClip.h" // ClipPolygonToBox, AreaVector
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -156,44 +158,6 @@ void ExtractBoundaryShell(const GPUMesh& mesh, BoundaryShell& shell)
   }
 }
 
-namespace
-{
-// Area of the triangle (u, v) clipped to the rectangle [lo, hi] (Sutherland-Hodgman).
-double ClippedArea(std::vector<glm::dvec2> poly, const glm::dvec2& lo, const glm::dvec2& hi)
-{
-  for (int edge = 0; edge < 4 && !poly.empty(); ++edge)
-  {
-    const int k = edge / 2;
-    const double bound = edge % 2 ? hi[k] : lo[k];
-    const double sign = edge % 2 ? -1.0 : 1.0;
-    std::vector<glm::dvec2> out;
-    for (std::size_t i = 0; i < poly.size(); ++i)
-    {
-      const glm::dvec2& a = poly[i];
-      const glm::dvec2& b = poly[(i + 1) % poly.size()];
-      const double da = sign * (a[k] - bound), db = sign * (b[k] - bound);
-      if (da >= 0.0)
-      {
-        out.push_back(a);
-      }
-      if ((da >= 0.0) != (db >= 0.0))
-      {
-        out.push_back(a + (da / (da - db)) * (b - a));
-      }
-    }
-    poly.swap(out);
-  }
-  double area = 0.0;
-  for (std::size_t i = 0; i < poly.size(); ++i)
-  {
-    const glm::dvec2& a = poly[i];
-    const glm::dvec2& b = poly[(i + 1) % poly.size()];
-    area += a.x * b.y - a.y * b.x;
-  }
-  return 0.5 * std::fabs(area);
-}
-}
-
 BoxContact BoxMeetsBoundary(const GPUMesh& mesh, const double box[6])
 {
   BoxContact contact;
@@ -214,6 +178,12 @@ BoxContact BoxMeetsBoundary(const GPUMesh& mesh, const double box[6])
     return contact; // a flat box: nothing to march through
   }
   double wallArea[6] = { 0, 0, 0, 0, 0, 0 };
+  Box faceBox;
+  for (int k = 0; k < 3; ++k)
+  {
+    faceBox.lo[k] = lo[k];
+    faceBox.hi[k] = hi[k];
+  }
   auto point = [&](int id)
   {
     const float* p = &mesh.Points[4 * static_cast<std::size_t>(id)];
@@ -236,10 +206,13 @@ BoxContact BoxMeetsBoundary(const GPUMesh& mesh, const double box[6])
       if (std::fabs(p[0][k] - plane) <= slack[k] && std::fabs(p[1][k] - plane) <= slack[k] &&
         std::fabs(p[2][k] - plane) <= slack[k])
       {
-        const int u = (k + 1) % 3, v = (k + 2) % 3;
-        wallArea[face] += ClippedArea({ { p[0][u], p[0][v] }, { p[1][u], p[1][v] },
-                                        { p[2][u], p[2][v] } },
-          { lo[u], lo[v] }, { hi[u], hi[v] });
+        // Its part on the face (not clipped by the face's own plane, which it lies on
+        // within the slack).
+        Polygon poly{ p[0], p[1], p[2] };
+        if (ClipPolygonToBox(poly, faceBox, face))
+        {
+          wallArea[face] += glm::length(AreaVector(poly));
+        }
         onFace = true;
       }
     }
