@@ -127,7 +127,6 @@ def _render_opengl(args, grid, scene, t_read):
     if args.progressive:
         # Progressive still rendering: renders of args.progressive bricks each, every
         # partial image written (OUT.part01.png, ...); the last is the full image.
-        import os
         gl.mapper.SetProgressiveBricks(args.progressive)
         stem, ext = os.path.splitext(args.output)
         part = 0
