@@ -213,6 +213,39 @@ void BrickPasses::UnbindMesh(GPUBrick& br)
   this->ColorMap.Texture->Deactivate();
 }
 
+void BrickPasses::DrawEntries(
+  vtkShaderProgram* program, GPUBrick& br, const BrickView& view, bool exits)
+{
+  // Rays enter through triangles facing the eye (outward normal against the ray) and
+  // leave through the others: the rasterizer culls the rest, as the shaders would.
+  vtkOpenGLState* state = this->Window->GetState();
+  state->vtkglEnable(GL_CULL_FACE);
+  state->vtkglCullFace(exits ? GL_FRONT : GL_BACK);
+  br.EntryCorners->Bind();
+  // Group 0 (the boundary triangles) always, the caps of box face f (group f + 1)
+  // only where the eye lies in front of it; each run of drawn groups in one draw
+  // (group 7 ends the last run).
+  int first = 0;
+  for (int g = 0; g <= 7; ++g)
+  {
+    const int begin = g == 0 ? 0 : br.EntryGroupEnd[g - 1];
+    const bool drawn = g < 7 && (g == 0 || exits || (view.CapFaces >> (g - 1) & 1));
+    if (drawn)
+    {
+      continue;
+    }
+    if (begin > first)
+    {
+      program->SetUniformi("in_firstEntry", first);
+      glDrawElements(GL_TRIANGLES, 3 * (begin - first), GL_UNSIGNED_INT,
+        reinterpret_cast<const void*>(3 * sizeof(unsigned int) * static_cast<std::size_t>(first)));
+    }
+    first = g < 7 ? br.EntryGroupEnd[g] : begin;
+  }
+  br.EntryCorners->Release();
+  state->vtkglDisable(GL_CULL_FACE);
+}
+
 // The ray pass: one full-screen triangle (scissored), the walk or the march from
 // this peel's entries, or the box march from the brick's CellBox.
 bool BrickPasses::DrawRays(
@@ -303,7 +336,6 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
   t.WalkFBO->Bind();
   t.WalkFBO->ActivateDrawBuffers(2);
   PeelTargets::ClearExits();
-  const GLsizei boundaryVertices = static_cast<GLsizei>(3 * br.NumberOfEntries);
   // Unstructured kD bricks enter at their caps first (hvEntryFS.glsl HV_RANK_BY_BOX);
   // structured and empty bricks peel through the boundary of their cells.
   const std::string& entryFS = br.Class == 1 && br.Clip ? src.EntryRankedFS : src.EntryPlainFS;
@@ -337,7 +369,7 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
     {
       glBeginQuery(GL_ANY_SAMPLES_PASSED, t.Query);
     }
-    glDrawArrays(GL_TRIANGLES, 0, boundaryVertices);
+    this->DrawEntries(entry, br, view, false);
     t.ExitTexture->Deactivate();
     this->UnbindMesh(br);
     if (!onePeel)
@@ -368,7 +400,7 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
       exitProgram->SetUniformMatrix4x4("in_mcdc", const_cast<float*>(view.MCDC));
       t.EntryTexture->Activate();
       exitProgram->SetUniformi("in_entry", t.EntryTexture->GetTextureUnit());
-      glDrawArrays(GL_TRIANGLES, 0, boundaryVertices);
+      this->DrawEntries(exitProgram, br, view, true);
       t.EntryTexture->Deactivate();
       this->UnbindMesh(br);
     }

@@ -99,6 +99,8 @@ private:
   vtkShaderProgram* Ready(const std::string& vs, const std::string& fs, const char* what);
   void BindMesh(vtkShaderProgram* program, GPUBrick& br, const BrickView& view);
   void UnbindMesh(GPUBrick& br);
+  /** The brick's entry triangles (front faces; back faces: `exits`), indexed. */
+  void DrawEntries(vtkShaderProgram* program, GPUBrick& br, const BrickView& view, bool exits);
   bool DrawRays(const std::string& fs, bool fromEntries, GPUBrick& br, const BrickView& view);
 
   vtkOpenGLRenderWindow* Window;

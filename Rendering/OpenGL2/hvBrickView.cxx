@@ -23,7 +23,14 @@ BrickView MakeBrickView(const GPUBrick& b, const glm::dvec3& eye, vtkMatrix4x4* 
     v.CellBoxMax[k] = static_cast<float>(b.CellBox[2 * k + 1] - o[k]);
   }
   // Caps lie on the box (in float, brick-local): entries that far outside count.
-  v.BoxSlack = static_cast<float>(1e-5 * std::max(b.Grid->GetLength(), 1e-30));
+  const double slack = 1e-5 * std::max(b.Grid->GetLength(), 1e-30);
+  v.BoxSlack = static_cast<float>(slack);
+  v.CapFaces = 0;
+  for (int f = 0; f < 6; ++f)
+  {
+    const double outside = f % 2 ? eye[f / 2] - b.Box[f] : b.Box[f] - eye[f / 2];
+    v.CapFaces |= outside > -slack ? 1 << f : 0;
+  }
   vtkNew<vtkMatrix4x4> mcdc;
   vtkMatrix4x4::Multiply4x4(wcdc, translate, mcdc);
   for (int r = 0; r < 4; ++r)

@@ -21,6 +21,9 @@ struct BrickView
   float Eye[3], BoxMin[3], BoxMax[3], CellBoxMin[3], CellBoxMax[3];
   float MCDC[16]; // brick-local -> clip coordinates, column-major
   float BoxSlack; // how far outside its box an entry still counts (caps lie on it)
+  // Bit f: the eye lies in front of box face f (-x, +x, -y, +y, -z, +z), within
+  // BoxSlack, so rays may enter at its caps; the caps of the other faces face away.
+  int CapFaces;
 };
 
 /** The view of brick b from eye (world) with world-to-clip matrix wcdc. */

@@ -1,4 +1,5 @@
 #include "hvGPUBrick.h"
+#include "hvOpenGL.h"
 #include "hvVTKMesh.h"
 
 #include "vtkCellArray.h"
@@ -85,6 +86,53 @@ bool BuildBrickMesh(
   return true;
 }
 
+bool UploadEntries(GPUBrick& b, vtkOpenGLRenderWindow* window, const std::vector<int>& triangles,
+  const std::vector<int>& entries, const int groupEnd[7])
+{
+  std::vector<unsigned int> corners;
+  corners.reserve(3 * entries.size());
+  for (int t : entries)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      corners.push_back(static_cast<unsigned int>(triangles[4 * static_cast<std::size_t>(t) + k]));
+    }
+  }
+  if (corners.empty())
+  {
+    corners.assign(3, 0u); // an empty buffer cannot be bound; nothing is drawn from it
+  }
+  if (!b.EntryCorners)
+  {
+    b.EntryCorners = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+  }
+  if (!b.Boundary.Upload(window, entries, 1, VTK_INT, GL_R32I) ||
+    !b.EntryCorners->Upload(corners, vtkOpenGLBufferObject::ElementArrayBuffer))
+  {
+    return false;
+  }
+  b.EntryCornerBytes = corners.size() * sizeof(unsigned int);
+  b.NumberOfEntries = static_cast<int>(entries.size());
+  std::copy(groupEnd, groupEnd + 7, b.EntryGroupEnd);
+  return true;
+}
+
+int NearestBoxFace(const double box[6], const glm::dvec3& x)
+{
+  int nearest = 0;
+  double distance = VTK_DOUBLE_MAX;
+  for (int f = 0; f < 6; ++f)
+  {
+    const double d = std::fabs(x[f / 2] - box[f]);
+    if (d < distance)
+    {
+      distance = d;
+      nearest = f;
+    }
+  }
+  return nearest;
+}
+
 void AddCaps(GPUBrick& b)
 {
   // Rays enter the brick where it meets the mesh: through mesh boundary triangles
@@ -106,6 +154,7 @@ void AddCaps(GPUBrick& b)
   // those outside the box rank behind the caps and catch rays through cracks).
   std::vector<int>& boundary = m.Entries;
   boundary = m.Boundary;
+  std::fill(m.CapGroupEnd, m.CapGroupEnd + 6, static_cast<int>(boundary.size()));
   if (!capCell || !capOffsets || !capPoints || capOffsets->GetNumberOfTuples() < 1)
   {
     return;
@@ -156,6 +205,9 @@ void AddCaps(GPUBrick& b)
     m.Points.push_back(0.0f);
     return id;
   };
+  // The caps of each box face, apart: the entry pass draws only those of faces the
+  // eye lies in front of (the others face away from every ray).
+  std::vector<int> faceCaps[6];
   const vtkIdType polygons = capCell->GetNumberOfTuples();
   for (vtkIdType q = 0; q < polygons && q + 1 < capOffsets->GetNumberOfTuples(); ++q)
   {
@@ -168,11 +220,15 @@ void AddCaps(GPUBrick& b)
       continue; // a skipped cell, or a degenerate polygon
     }
     std::vector<int> ids;
+    glm::dvec3 centre(0.0);
     for (vtkIdType p = p0; p < p1; ++p)
     {
-      ids.push_back(weld(glm::dvec3(
-        capPoints->GetComponent(p, 0), capPoints->GetComponent(p, 1), capPoints->GetComponent(p, 2))));
+      const glm::dvec3 x(
+        capPoints->GetComponent(p, 0), capPoints->GetComponent(p, 1), capPoints->GetComponent(p, 2));
+      centre += x / static_cast<double>(p1 - p0);
+      ids.push_back(weld(x));
     }
+    const int face = NearestBoxFace(b.Box, centre);
     // A fan: the polygon is convex (a convex cell's section) and oriented along the
     // box face's outward normal, as boundary triangles are.
     for (std::size_t k = 1; k + 1 < ids.size(); ++k)
@@ -180,8 +236,13 @@ void AddCaps(GPUBrick& b)
       const int t = static_cast<int>(m.Triangles.size() / 4);
       m.Triangles.insert(m.Triangles.end(), { ids[0], ids[k], ids[k + 1], -4 });
       m.TriangleCells.insert(m.TriangleCells.end(), { compact[cell], 0 });
-      boundary.push_back(t);
+      faceCaps[face].push_back(t);
     }
+  }
+  for (int f = 0; f < 6; ++f)
+  {
+    boundary.insert(boundary.end(), faceCaps[f].begin(), faceCaps[f].end());
+    m.CapGroupEnd[f] = static_cast<int>(boundary.size());
   }
 }
 }

@@ -85,6 +85,14 @@ struct GPUBrick
   hv::GPUMesh Mesh;
   int Uploaded = 0; // geometry on the GPU: 0 none, 1 the walk mesh, 2 the boundary shell
   int NumberOfEntries = 0; // triangles in the uploaded Boundary buffer (the peels raster them)
+  // The uploaded entries' groups (hvGPUMesh.h CapGroupEnd): where the boundary
+  // triangles (0) and the caps of box face f (f + 1) end; a shell has only group 0.
+  int EntryGroupEnd[7] = { 0, 0, 0, 0, 0, 0, 0 };
+  // The entries' corners (3 point ids per entry triangle, in the Boundary buffer's
+  // order) as an element buffer: the entry pass draws them indexed, so that a corner
+  // shared by several triangles is transformed once (vertex reuse).
+  vtkSmartPointer<vtkOpenGLBufferObject> EntryCorners;
+  std::size_t EntryCornerBytes = 0;
   vtkIdType ShellBytes = -1; // texture bytes of its boundary shell, once computed
   bool UploadedCells = false; // the walk's cell sets (unstructured bricks only)
   std::string FieldKey;
@@ -118,6 +126,12 @@ struct GPUBrick
     }
     this->Volume = nullptr;
     this->VolumeBytes = 0;
+    if (this->EntryCorners)
+    {
+      this->EntryCorners->ReleaseGraphicsResources();
+    }
+    this->EntryCorners = nullptr;
+    this->EntryCornerBytes = 0;
     this->Uploaded = 0;
     this->UploadedCells = false;
     this->FieldKey.clear();
@@ -145,6 +159,15 @@ bool BuildBrickMesh(GPUBrick& b, vtkUnstructuredGrid* input, bool interior, std:
  * (hvEntryFS.glsl); the others catch the rays that miss every cap.
  */
 void AddCaps(GPUBrick& b);
+/**
+ * Uploads the entries of b (indices into `triangles`, 4 ints per triangle: corners
+ * and neighbour) with their groups: the Boundary texture buffer (the entry pass's
+ * triangle per primitive) and the EntryCorners element buffer. False on failure.
+ */
+bool UploadEntries(GPUBrick& b, vtkOpenGLRenderWindow* window, const std::vector<int>& triangles,
+  const std::vector<int>& entries, const int groupEnd[7]);
+/** The face (-x, +x, -y, +y, -z, +z: 0..5) of box (xmin, xmax, ...) nearest to x. */
+int NearestBoxFace(const double box[6], const glm::dvec3& x);
 /** The warning a report calls for (skipped cells, non-manifold triangles), or "". */
 std::string MeshWarning(const MeshReport& report);
 }

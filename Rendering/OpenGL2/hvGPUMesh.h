@@ -43,8 +43,12 @@ struct GPUMesh
   std::vector<float> CellSizes;     // 1 per cell: world diameter
   std::vector<int> Boundary;        // boundary triangle indices (mesh boundary, brick cuts)
   // Where the walk of a kD brick's rays begins: Boundary plus the caps
-  // (hvGPUBrick.h AddCaps); empty without a box (then Boundary).
+  // (hvGPUBrick.h AddCaps); empty without a box (then Boundary). Entries are grouped:
+  // Boundary first, then the caps on each box face (-x, +x, -y, +y, -z, +z), so
+  // that the entry pass skips the faces the eye lies behind; CapGroupEnd[f] is
+  // where face f's caps end in Entries (face f - 1's end, or Boundary's, is its start).
   std::vector<int> Entries;
+  int CapGroupEnd[6] = { 0, 0, 0, 0, 0, 0 };
   const std::vector<int>& EntryTriangles() const { return Entries.empty() ? Boundary : Entries; }
   std::vector<long long> InputCells; // input cell id per (compacted) cell
   int MaxCellPoints = 4;

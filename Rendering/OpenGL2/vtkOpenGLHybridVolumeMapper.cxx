@@ -82,7 +82,7 @@ vtkIdType UnstructuredBrickBytes(const hv::GPUMesh& m)
 {
   const std::size_t np = m.NumberOfPoints, nc = m.CellSizes.size();
   return BufferBytes(m.Points, 4) + BufferBytes(m.Triangles, 4) + BufferBytes(m.TriangleCells, 2) +
-    BufferBytes(m.Boundary, 1) + BufferBytes(m.Cells, 4) + BufferBytes(m.Interior, 4) +
+    4 * BufferBytes(m.EntryTriangles(), 1) + BufferBytes(m.Cells, 4) + BufferBytes(m.Interior, 4) +
     BufferBytes(m.CellPoints, 4) + BufferBytes(m.CellPointIds, 1) + BufferBytes(m.CellEdges, 1) +
     static_cast<vtkIdType>(std::max<std::size_t>(2 * np, 2) * sizeof(float)) +
     static_cast<vtkIdType>(std::max<std::size_t>(4 * nc, 4) * sizeof(float));
@@ -104,7 +104,7 @@ vtkIdType StructuredBrickBytes(hv::GPUBrick& b, double resolutionScale)
     hv::BoundaryShell shell;
     hv::ExtractBoundaryShell(b.Mesh, shell);
     b.ShellBytes = BufferBytes(shell.Points, 4) + BufferBytes(shell.Triangles, 4) +
-      BufferBytes(shell.Boundary, 1);
+      4 * BufferBytes(shell.Boundary, 1);
   }
   double box[6];
   vtkDataArray* bb = b.Grid->GetFieldData()->GetArray("hvBrickBounds");
@@ -623,8 +623,18 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
         ok = b.Points.Upload(window, b.Mesh.Points, 4, VTK_FLOAT, GL_RGBA32F);
         ok = ok && b.Triangles.Upload(window, b.Mesh.Triangles, 4, VTK_INT, GL_RGBA32I);
         ok = ok && b.TriangleCells.Upload(window, b.Mesh.TriangleCells, 2, VTK_INT, GL_RG32I);
-        ok = ok && b.Boundary.Upload(window, b.Mesh.EntryTriangles(), 1, VTK_INT, GL_R32I);
-        b.NumberOfEntries = static_cast<int>(b.Mesh.EntryTriangles().size());
+        const std::vector<int>& entries = b.Mesh.EntryTriangles();
+        int groupEnd[7] = { static_cast<int>(entries.size()) };
+        if (!b.Mesh.Entries.empty())
+        {
+          groupEnd[0] = static_cast<int>(b.Mesh.Boundary.size());
+          std::copy(b.Mesh.CapGroupEnd, b.Mesh.CapGroupEnd + 6, groupEnd + 1);
+        }
+        else
+        {
+          std::fill(groupEnd + 1, groupEnd + 7, groupEnd[0]);
+        }
+        ok = ok && hv::UploadEntries(b, window, b.Mesh.Triangles, entries, groupEnd);
       }
       else
       {
@@ -632,8 +642,9 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
         hv::ExtractBoundaryShell(b.Mesh, shell);
         ok = b.Points.Upload(window, shell.Points, 4, VTK_FLOAT, GL_RGBA32F);
         ok = ok && b.Triangles.Upload(window, shell.Triangles, 4, VTK_INT, GL_RGBA32I);
-        ok = ok && b.Boundary.Upload(window, shell.Boundary, 1, VTK_INT, GL_R32I);
-        b.NumberOfEntries = static_cast<int>(shell.Boundary.size());
+        int groupEnd[7];
+        std::fill(groupEnd, groupEnd + 7, static_cast<int>(shell.Boundary.size()));
+        ok = ok && hv::UploadEntries(b, window, shell.Triangles, shell.Boundary, groupEnd);
         b.TriangleCells.Release(window);
       }
       if (!ok)
@@ -1041,7 +1052,7 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->StructuredTextureBytes = 0;
   for (auto& b : in.Bricks)
   {
-    vtkIdType bytes = static_cast<vtkIdType>(b->VolumeBytes);
+    vtkIdType bytes = static_cast<vtkIdType>(b->VolumeBytes + b->EntryCornerBytes);
     for (TextureBuffer* t : b->Buffers())
     {
       bytes += static_cast<vtkIdType>(t->Bytes);

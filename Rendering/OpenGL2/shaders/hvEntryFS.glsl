@@ -4,7 +4,11 @@
 // this pixel enters through (outward normal against the ray) that lie behind the
 // exit of the previous depth peel; the depth test then keeps the nearest one, whose
 // index the walk pass reads.
-flat in int ip_triangle;
+// The triangle of this fragment: primitive gl_PrimitiveID of a draw that starts at
+// entry in_firstEntry of the brick's entry list.
+uniform isamplerBuffer in_boundary;
+uniform int in_firstEntry;
+int ip_triangle;
 
 uniform isamplerBuffer in_triangles;
 uniform samplerBuffer in_points;
@@ -23,6 +27,7 @@ layout(location = 0) out int fragOutput0;
 
 void main()
 {
+  ip_triangle = texelFetch(in_boundary, gl_PrimitiveID + in_firstEntry).x;
   // Rays that are done (opaque, or past the brick box) skip everything else.
   ivec2 previous = texelFetch(in_exit, ivec2(gl_FragCoord.xy), 0).xy;
   float tExit = intBitsToFloat(previous.x);

@@ -3,7 +3,11 @@
 // triangles the ray of this pixel leaves through (outward normal along the ray) that
 // lie behind this peel's entry; the depth test then keeps the nearest one, where the
 // ray leaves the brick's cells (the ray-march pass reads its index).
-flat in int ip_triangle;
+// The triangle of this fragment: primitive gl_PrimitiveID of a draw that starts at
+// entry in_firstEntry of the brick's entry list.
+uniform isamplerBuffer in_boundary;
+uniform int in_firstEntry;
+int ip_triangle;
 
 uniform isamplerBuffer in_triangles;
 uniform samplerBuffer in_points;
@@ -30,6 +34,7 @@ float PlaneT(int tri, vec3 dir, out float nd)
 
 void main()
 {
+  ip_triangle = texelFetch(in_boundary, gl_PrimitiveID + in_firstEntry).x;
   int entry = texelFetch(in_entry, ivec2(gl_FragCoord.xy), 0).x;
   if (entry < 0 || entry == ip_triangle)
   {

@@ -269,11 +269,15 @@ vec2 WithCellValues(vec2 v, int cell)
   return v;
 }
 
-// (scalar, doi) on triangle tri at barycentrics b.
+// (scalar, doi) on the triangle with corners t.xyz at barycentrics b.
+vec2 FaceValuesAt(ivec4 t, int cell, vec3 b)
+{
+  return WithCellValues(b.x * PointValue(t.x) + b.y * PointValue(t.y) + b.z * PointValue(t.z), cell);
+}
+
 vec2 FaceValues(int tri, int cell, vec3 b)
 {
-  ivec4 t = texelFetch(in_triangles, tri);
-  return WithCellValues(b.x * PointValue(t.x) + b.y * PointValue(t.y) + b.z * PointValue(t.z), cell);
+  return FaceValuesAt(texelFetch(in_triangles, tri), cell, b);
 }
 
 #if HV_INTERIOR
@@ -685,12 +689,16 @@ vec3 TriangleNormal(int tri)
   return normalize(cross(b - a, c - a));
 }
 
-// The ray against face triangle t of the mesh (IntersectRS).
-bool IntersectTriangle(int t, out float T, out vec3 B, out float det)
+// The ray against the face triangle with corners ti.xyz (IntersectRS).
+bool IntersectCorners(ivec4 ti, out float T, out vec3 B, out float det)
 {
-  ivec4 ti = texelFetch(in_triangles, t);
   return IntersectRS(RaySpace(texelFetch(in_points, ti.x).xyz),
     RaySpace(texelFetch(in_points, ti.y).xyz), RaySpace(texelFetch(in_points, ti.z).xyz), T, B, det);
+}
+
+bool IntersectTriangle(int t, out float T, out vec3 B, out float det)
+{
+  return IntersectCorners(texelFetch(in_triangles, t), T, B, det);
 }
 
 // Barycentrics of a plane hit outside its triangle, moved onto the triangle.
@@ -702,13 +710,16 @@ vec3 ClampBarycentric(vec3 b)
 
 // The exit of the ray from `cell`, entered through triangle `tri` at tIn: the nearest
 // face triangle with an outward normal along the ray (hvRayCaster.cxx). Returns the
-// exit triangle, -1 if the walk is lost.
-int FindExit(int tri, int cell, ivec4 header, float tIn, out float tOut, out vec3 bOut)
+// exit triangle, -1 if the walk is lost, and its corners and neighbour (exit4, as
+// in_triangles holds them: the walk reads them once).
+int FindExit(int tri, int cell, ivec4 header, float tIn, out float tOut, out vec3 bOut,
+  out ivec4 exit4)
 {
   float tolerance = 1e-5 * texelFetch(in_cellValues, cell).z;
   int exitTri = -1;
   float bestT = 1e30;
   vec3 bestB = vec3(0.0);
+  ivec4 best4 = ivec4(0), near4 = ivec4(0);
   // Float cracks or rays in the plane of faces: no triangle reports a hit. Then the
   // convex-cell rule takes over: the ray leaves through the nearest leaving plane.
   int nearTri = -1;
@@ -722,7 +733,8 @@ int FindExit(int tri, int cell, ivec4 header, float tIn, out float tOut, out vec
     }
     float T, det;
     vec3 B;
-    bool hit = IntersectTriangle(t, T, B, det);
+    ivec4 t4 = texelFetch(in_triangles, t);
+    bool hit = IntersectCorners(t4, T, B, det);
     if (!(det < 0.0) || !(T >= tIn - tolerance))
     {
       continue; // only faces the ray leaves through, ahead of the entry
@@ -732,12 +744,14 @@ int FindExit(int tri, int cell, ivec4 header, float tIn, out float tOut, out vec
       bestT = T;
       bestB = B;
       exitTri = t;
+      best4 = t4;
     }
     if (!hit && T < nearT)
     {
       nearTri = t;
       nearT = T;
       nearB = B;
+      near4 = t4;
     }
   }
   if (exitTri < 0 && nearTri >= 0)
@@ -745,9 +759,11 @@ int FindExit(int tri, int cell, ivec4 header, float tIn, out float tOut, out vec
     exitTri = nearTri;
     bestT = nearT;
     bestB = ClampBarycentric(nearB);
+    best4 = near4;
   }
   tOut = max(bestT, tIn);
   bOut = bestB;
+  exit4 = best4;
   return exitTri;
 }
 
@@ -903,6 +919,7 @@ void main()
   float tOut = tIn, k = 0.0;
   vec2 vOut = vIn;
   int exitTri = -1;
+  ivec4 exit4 = ivec4(0);
   int steps = 0;
   float ll = in_ll;
   for (int it = 0; it < 4 * in_maxSteps; ++it)
@@ -917,12 +934,12 @@ void main()
       {
         header = texelFetch(in_cells, cell);
         vec3 bOut;
-        exitTri = FindExit(tri, cell, header, tIn, tOut, bOut);
+        exitTri = FindExit(tri, cell, header, tIn, tOut, bOut, exit4);
         if (exitTri < 0)
         {
           break; // lost: end this peel here
         }
-        vOut = FaceValues(exitTri, cell, bOut);
+        vOut = FaceValuesAt(exit4, cell, bOut);
         haveExit = true;
 #if HV_INTERIOR
         k = floor(tIn / ll) + 1.0;
@@ -942,7 +959,7 @@ void main()
         Segment(tIn, vIn, tOut, vOut);
         exitT = tOut;
         ++steps;
-        int neighbour = texelFetch(in_triangles, exitTri).w;
+        int neighbour = exit4.w;
         if (tOut >= g_tb1)
         {
           beyond = true; // past the box (which the ray never re-enters): done here
