@@ -188,8 +188,11 @@ public:
   /**
    * Texture budget in bytes for every brick texture (default 128 MiB). With bricking
    * (MaxCellsPerBrick) and point fields, the bricks are classified: a brick whose
-   * maximum DOI is 0 is EMPTY (boundary samples only; vtkHybridVolumeBrickClassifier);
-   * every other brick holds at least its STRUCTURED form, an RGBA16 3D texture
+   * maximum DOI is 0 is EMPTY (boundary samples only; vtkHybridVolumeBrickClassifier).
+   * The budget goes to the bricks in view: a brick outside the view frustum holds
+   * nothing on the GPU (it is evicted when it leaves the view), and the classes are
+   * assigned again when the bricks in view change. Every other brick in view holds
+   * at least its STRUCTURED form, an RGBA16 3D texture
    * (scalar over the brick's range, DOI, validity mask; trilinear, normalized by the
    * mask) resampled by vtkHybridVolumeBrickResampler (EXACT, the scheme's
    * interpolant) plus its boundary shell; the most important bricks (the classifier's
@@ -297,7 +300,11 @@ public:
    * but on its faces) and the eye outside it.
    */
   vtkGetMacro(LastNumberOfBoxMarchedBricks, int);
-  /** Bricks of the prepared mesh by class (empty, unstructured, structured). */
+  /**
+   * Bricks of the prepared mesh by class (empty, unstructured, structured) for the
+   * last view: the texture budget goes to the bricks in view (see TextureBudget), and
+   * a brick out of view counts as structured.
+   */
   vtkGetMacro(NumberOfEmptyBricks, int);
   vtkGetMacro(NumberOfUnstructuredBricks, int);
   vtkGetMacro(NumberOfStructuredBricks, int);
@@ -307,6 +314,13 @@ public:
    * resampling and no texture.
    */
   vtkGetMacro(NumberOfResampledBricks, int);
+  /**
+   * The texture memory manager: bricks the GPU holds for the last view (those in the
+   * view frustum), and how many times a brick was evicted (its textures released)
+   * because it left the view, since the mapper was made.
+   */
+  vtkGetMacro(NumberOfResidentBricks, int);
+  vtkGetMacro(NumberOfEvictedBricks, int);
   /**
    * Texture bytes held by the unstructured bricks (their cell, face, vertex and value
    * buffers; at most TextureBudget when classified) and by the structured and empty
@@ -387,6 +401,8 @@ protected:
   int NumberOfUnstructuredBricks = 0;
   int NumberOfStructuredBricks = 0;
   int NumberOfResampledBricks = 0;
+  int NumberOfResidentBricks = 0;
+  int NumberOfEvictedBricks = 0;
   vtkIdType UnstructuredTextureBytes = 0;
   vtkIdType StructuredTextureBytes = 0;
   unsigned int LastOpenGLError = 0;

@@ -4,14 +4,17 @@
 set(classes
   vtkOpenGLHybridVolumeMapper)
 
-# The brick meshes as the shaders read them (hvGPUMesh: plain C++), a brick's view
-# of the camera, and the passes that draw a brick.
+# The brick meshes as the shaders read them (hvGPUMesh: plain C++), the texture
+# budget's rule (hvBrickBudget: plain C++), a brick's view of the camera, and the
+# passes that draw a brick.
 set(private_sources
+  hvBrickBudget.cxx
   hvBrickPasses.cxx
   hvBrickView.cxx
   hvGPUBrick.cxx
   hvGPUMesh.cxx)
 set(private_headers
+  hvBrickBudget.h
   hvBrickPasses.h
   hvBrickView.h
   hvGPUBrick.h

@@ -96,6 +96,12 @@ struct GPUBrick
   vtkIdType ShellBytes = -1; // texture bytes of its boundary shell, once computed
   bool UploadedCells = false; // the walk's cell sets (unstructured bricks only)
   std::string FieldKey;
+  // The texture memory manager's choice for this view (AssignResidency): whether the
+  // GPU holds the brick. A brick that is not resident holds nothing there.
+  bool Resident = false;
+  // The range of its finite scalars, for the fields RangeKey (kept while evicted).
+  std::string RangeKey;
+  double ValueRange[2] = { 0.0, 0.0 };
   // Classification (vtkHybridVolumeBrickClassifier): 0 empty, 1 unstructured (walk),
   // 2 structured (ray-march of Volume, the resampled brick).
   int Class = 1;

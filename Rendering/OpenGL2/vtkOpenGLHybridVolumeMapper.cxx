@@ -1,5 +1,6 @@
 #include "vtkOpenGLHybridVolumeMapper.h"
 
+#include "hvBrickBudget.h"
 #include "hvBrickPasses.h"
 #include "hvBrickView.h"
 #include "hvGPUBrick.h"
@@ -209,6 +210,13 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
   vtkNew<vtkHybridVolumeBrickClassifier> Classifier;
   vtkNew<vtkHybridVolumeBrickResampler> Resampler;
   std::string ClassKey;
+  // The texture memory manager (hvBrickBudget.h): the bricks' bytes and importance
+  // order from the classification (Budgeted: the budget applies), and the view and
+  // classification the current residency was assigned for.
+  hv::BrickBudget Budget;
+  bool Budgeted = false;
+  vtkIdType BudgetBytes = 0;
+  std::string ResidencyKey;
   double MaxCellDiameter = 0.0;
   vtkIdType MeshCellsPerBrick = 0;
   bool MeshValid = false;
@@ -236,9 +244,64 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
   std::string ProgressKey;
   std::size_t ProgressNext = 0;
 
+  // The field values of brick b as the walk reads them (when pointValues is given):
+  // (scalar, doi) per point, (scalar, doi, diameter, 0) per cell; and the range of its
+  // finite scalars.
+  static void BrickValues(const Brick& b, const FieldArrays& fields, int component,
+    std::vector<float>* pointValues, std::vector<float>* cellValues, double range[2])
+  {
+    vtkDataArray* scalars = fields.Scalars;
+    vtkDataArray* pointDOI = fields.PointDOI;
+    const bool scalarsOnCells = fields.ScalarsOnCells, doiOnCells = fields.DOIOnCells;
+    const vtkIdType np = static_cast<vtkIdType>(b.Mesh.NumberOfPoints);
+    const int nc = static_cast<int>(b.Mesh.CellSizes.size());
+    if (pointValues)
+    {
+      pointValues->assign(2 * static_cast<std::size_t>(np), 0.0f);
+      cellValues->assign(4 * static_cast<std::size_t>(nc), 0.0f);
+    }
+    range[0] = VTK_DOUBLE_MAX;
+    range[1] = -VTK_DOUBLE_MAX;
+    auto scalarValue = [&](vtkIdType i)
+    {
+      double v = hv::TupleValue(scalars, i, component);
+      if (std::isnan(v) || std::isinf(v))
+      {
+        return std::nanf("");
+      }
+      range[0] = std::min(range[0], v);
+      range[1] = std::max(range[1], v);
+      return static_cast<float>(v);
+    };
+    for (vtkIdType p = 0; p < np; ++p)
+    {
+      const vtkIdType ip = b.InputPoint(p);
+      const float v = scalarsOnCells ? 0.0f : scalarValue(ip);
+      if (pointValues)
+      {
+        (*pointValues)[2 * p] = v;
+        (*pointValues)[2 * p + 1] =
+          pointDOI ? static_cast<float>(pointDOI->GetComponent(ip, 0)) : 1.0f;
+      }
+    }
+    for (int c = 0; c < nc; ++c)
+    {
+      const vtkIdType ic = b.InputCell(b.Mesh.InputCells[c]);
+      const float v = scalarsOnCells ? scalarValue(ic) : 0.0f;
+      if (cellValues)
+      {
+        (*cellValues)[4 * c] = v;
+        (*cellValues)[4 * c + 1] =
+          doiOnCells ? static_cast<float>(fields.DOI->GetComponent(ic, 0)) : 1.0f;
+        (*cellValues)[4 * c + 2] = b.Mesh.CellSizes[c];
+      }
+    }
+  }
+
   void ReleaseGL(vtkWindow* window)
   {
     this->ClassKey.clear(); // the structured bricks' 3D textures go with the context
+    this->ResidencyKey.clear();
     this->ProgressKey.clear(); // and the accumulation buffer
     for (auto& b : this->Bricks)
     {
@@ -446,47 +509,36 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
     {
       in.Bricks[p]->Class = in.Classifier->GetBrickClass(p);
     }
-    // The budget covers every texture the bricks hold. Each non-empty brick holds at
-    // least its structured form (boundary shell and 3D texture); the most important
-    // bricks, in the classifier's order, are then promoted to cell-by-cell while the
-    // difference fits. (The classifier's own choice sizes texture sets from topology
-    // counts, about half of what this mapper uploads, and leaves the structured
-    // bricks out: it decides which bricks are empty, this loop the rest.)
-    std::vector<int> byImportance;
-    std::vector<vtkIdType> structuredBytes(nb, 0);
-    vtkIdType used = 0;
+    // The budget covers every texture the bricks hold (AssignResidency, per view:
+    // hvBrickBudget.h). Each visible non-empty brick holds at least its structured
+    // form; the most important ones, in the classifier's order, are promoted to cell
+    // by cell while the difference fits. (The classifier's own choice sizes texture
+    // sets from topology counts, about half of what this mapper uploads, and leaves
+    // the structured bricks out: it decides which bricks are empty, the budget the
+    // rest.)
+    hv::BrickBudget& bb = in.Budget;
+    bb.BaseClass.assign(nb, 0);
+    bb.StructuredBytes.assign(nb, 0);
+    bb.UnstructuredBytes.assign(nb, 0);
+    bb.ByImportance.clear();
     for (int p = 0; p < nb; ++p)
     {
-      if (in.Bricks[p]->Class != 0)
+      Brick& b = *in.Bricks[p];
+      bb.BaseClass[p] = b.Class;
+      if (b.Class != 0)
       {
-        byImportance.push_back(p);
-        structuredBytes[p] = StructuredBrickBytes(*in.Bricks[p], this->ResampleResolutionScale);
-        used += structuredBytes[p];
+        bb.ByImportance.push_back(p);
+        bb.StructuredBytes[p] = StructuredBrickBytes(b, this->ResampleResolutionScale);
+        bb.UnstructuredBytes[p] = UnstructuredBrickBytes(b.Mesh);
       }
     }
-    std::stable_sort(byImportance.begin(), byImportance.end(),
+    std::stable_sort(bb.ByImportance.begin(), bb.ByImportance.end(),
       [&](int x, int y)
       { return in.Classifier->GetBrickImportance(x) > in.Classifier->GetBrickImportance(y); });
-    this->TextureBudgetExceeded = used > budget && budget > 0;
-    if (this->TextureBudgetExceeded)
-    {
-      vtkWarningMacro("the texture budget (" << budget / 1048576.0
-                                             << " MiB) is below what the structured bricks need ("
-                                             << used / 1048576.0
-                                             << " MiB): every brick is structured; lower "
-                                                "ResampleResolutionScale to fit it");
-    }
-    for (int p : byImportance)
-    {
-      Brick& b = *in.Bricks[p];
-      const vtkIdType extra = UnstructuredBrickBytes(b.Mesh) - structuredBytes[p];
-      const bool fits = used <= budget && extra <= budget - used;
-      b.Class = fits ? 1 : 2;
-      used += fits ? extra : 0;
-    }
   }
-  this->NumberOfEmptyBricks = this->NumberOfUnstructuredBricks = this->NumberOfStructuredBricks = 0;
-  this->NumberOfResampledBricks = 0;
+  in.Budgeted = classify;
+  in.BudgetBytes = budget;
+  in.ResidencyKey.clear();
   for (int p = 0; p < nb; ++p)
   {
     Brick& b = *in.Bricks[p];
@@ -496,6 +548,55 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
       b.Volume = nullptr;
       b.VolumeBytes = 0;
     }
+  }
+  this->NumberOfResampledBricks = 0;
+  // Structured bricks are resampled when first drawn (UploadBrickVolume).
+  this->LastResampleSeconds = vtkTimerLog::GetUniversalTime() - resampleStart;
+  return true;
+}
+
+// The texture memory manager: which bricks the GPU holds for this view, in which
+// form (hvBrickBudget.h), reassigned when the visible bricks or the classification
+// change. Without classification every visible brick is cell by cell.
+void vtkOpenGLHybridVolumeMapper::AssignResidency(const std::vector<char>& visible)
+{
+  vtkInternals& in = *this->Internals;
+  std::string key(visible.begin(), visible.end());
+  key += in.ClassKey;
+  if (key == in.ResidencyKey)
+  {
+    return;
+  }
+  in.ResidencyKey = key;
+  const int nb = static_cast<int>(in.Bricks.size());
+  hv::Residency r;
+  if (in.Budgeted)
+  {
+    r = hv::AssignResidency(in.Budget, visible, in.BudgetBytes);
+  }
+  else
+  {
+    r.Class.assign(nb, 1);
+    r.Resident = visible;
+  }
+  this->TextureBudgetExceeded = r.Exceeded;
+  if (r.Exceeded)
+  {
+    vtkWarningMacro("the texture budget (" << in.BudgetBytes / 1048576.0
+                                           << " MiB) is below what the visible structured bricks "
+                                              "need ("
+                                           << r.StructuredBytes / 1048576.0
+                                           << " MiB): every brick is structured; lower "
+                                              "ResampleResolutionScale to fit it");
+  }
+  this->NumberOfEmptyBricks = this->NumberOfUnstructuredBricks = this->NumberOfStructuredBricks = 0;
+  this->NumberOfResidentBricks = 0;
+  for (int p = 0; p < nb; ++p)
+  {
+    Brick& b = *in.Bricks[p];
+    b.Class = r.Class[p];
+    b.Resident = r.Resident[p] != 0;
+    this->NumberOfResidentBricks += b.Resident ? 1 : 0;
     if (b.Grid->GetNumberOfCells() > 0)
     {
       ++(b.Class == 0
@@ -503,9 +604,6 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
           : (b.Class == 1 ? this->NumberOfUnstructuredBricks : this->NumberOfStructuredBricks));
     }
   }
-  // Structured bricks are resampled when first drawn (UploadBrickVolume).
-  this->LastResampleSeconds = vtkTimerLog::GetUniversalTime() - resampleStart;
-  return true;
 }
 
 // On demand: the resampled 3D texture of structured brick p, made the first time
@@ -598,19 +696,37 @@ bool vtkOpenGLHybridVolumeMapper::UploadBrickVolume(int p)
   return true;
 }
 
-// Uploads what each brick's class needs: geometry (walk mesh or boundary shell), the
-// walk's cell sets, and the field values (cached by the fields' key).
+// Uploads what each resident brick's class needs: geometry (walk mesh or boundary
+// shell), the walk's cell sets, and the field values (cached by the fields' key);
+// evicts the bricks that are not resident (AssignResidency). The scalar range covers
+// every brick, resident or not.
 bool vtkOpenGLHybridVolumeMapper::UploadBricks(
   vtkOpenGLRenderWindow* window, const FieldArrays& fields, const std::string& key)
 {
   vtkInternals& in = *this->Internals;
-  vtkDataArray* scalars = fields.Scalars;
-  vtkDataArray* doiArray = fields.DOI;
-  vtkDataArray* pointDOI = fields.PointDOI;
-  const bool scalarsOnCells = fields.ScalarsOnCells, doiOnCells = fields.DOIOnCells;
   for (auto& brick : in.Bricks)
   {
     Brick& b = *brick;
+    if (!b.Resident)
+    {
+      if (b.Uploaded != 0 || b.Volume)
+      {
+        b.Release(window); // out of view: the GPU holds nothing of it
+        ++this->NumberOfEvictedBricks;
+      }
+      if (b.RangeKey != key)
+      {
+        vtkInternals::BrickValues(b, fields, this->ScalarComponent, nullptr, nullptr, b.ValueRange);
+        b.RangeKey = key;
+      }
+      continue;
+    }
+    if (b.Class != 2 && b.Volume)
+    {
+      b.Volume->ReleaseGraphicsResources(window); // promoted: no 3D texture
+      b.Volume = nullptr;
+      b.VolumeBytes = 0;
+    }
     // Geometry: unstructured bricks walk through every face triangle; structured and
     // empty bricks only peel through their boundary, so they hold just the boundary
     // triangles and their points (a 64K-cell brick: ~10x fewer triangles).
@@ -678,39 +794,14 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
       }
       b.UploadedCells = false;
     }
-    if (b.FieldKey == FieldKey(key, b))
+    if (b.FieldKey == FieldKey(key, b) && b.RangeKey == key)
     {
       continue;
     }
-    const vtkIdType np = static_cast<vtkIdType>(b.Mesh.NumberOfPoints);
-    const int nc = static_cast<int>(b.Mesh.CellSizes.size());
-    std::vector<float> pointValues(2 * static_cast<std::size_t>(np), 0.0f);
-    std::vector<float> cellValues(4 * static_cast<std::size_t>(nc), 0.0f);
-    double range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-    auto scalarValue = [&](vtkIdType i)
-    {
-      double v = hv::TupleValue(scalars, i, this->ScalarComponent);
-      if (std::isnan(v) || std::isinf(v))
-      {
-        return std::nanf("");
-      }
-      range[0] = std::min(range[0], v);
-      range[1] = std::max(range[1], v);
-      return static_cast<float>(v);
-    };
-    for (vtkIdType p = 0; p < np; ++p)
-    {
-      const vtkIdType ip = b.InputPoint(p);
-      pointValues[2 * p] = scalarsOnCells ? 0.0f : scalarValue(ip);
-      pointValues[2 * p + 1] = pointDOI ? static_cast<float>(pointDOI->GetComponent(ip, 0)) : 1.0f;
-    }
-    for (int c = 0; c < nc; ++c)
-    {
-      const vtkIdType ic = b.InputCell(b.Mesh.InputCells[c]);
-      cellValues[4 * c] = scalarsOnCells ? scalarValue(ic) : 0.0f;
-      cellValues[4 * c + 1] = doiOnCells ? static_cast<float>(doiArray->GetComponent(ic, 0)) : 1.0f;
-      cellValues[4 * c + 2] = b.Mesh.CellSizes[c];
-    }
+    std::vector<float> pointValues, cellValues;
+    vtkInternals::BrickValues(
+      b, fields, this->ScalarComponent, &pointValues, &cellValues, b.ValueRange);
+    b.RangeKey = key;
     if (b.Class == 1 &&
       (!b.PointValues.Upload(window, pointValues, 2, VTK_FLOAT, GL_RG32F) ||
         !b.CellValues.Upload(window, cellValues, 4, VTK_FLOAT, GL_RGBA32F)))
@@ -718,21 +809,21 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
       vtkErrorMacro("cannot upload the field values");
       return false;
     }
-    if (&b == in.Bricks.front().get())
-    {
-      in.ScalarRange[0] = VTK_DOUBLE_MAX;
-      in.ScalarRange[1] = -VTK_DOUBLE_MAX;
-    }
-    in.ScalarRange[0] = std::min(in.ScalarRange[0], range[0]);
-    in.ScalarRange[1] = std::max(in.ScalarRange[1], range[1]);
     b.FieldKey = FieldKey(key, b);
+  }
+  in.ScalarRange[0] = VTK_DOUBLE_MAX;
+  in.ScalarRange[1] = -VTK_DOUBLE_MAX;
+  for (auto& b : in.Bricks)
+  {
+    in.ScalarRange[0] = std::min(in.ScalarRange[0], b->ValueRange[0]);
+    in.ScalarRange[1] = std::max(in.ScalarRange[1], b->ValueRange[1]);
   }
   if (!(in.ScalarRange[0] <= in.ScalarRange[1]))
   {
     in.ScalarRange[0] = in.ScalarRange[1] = 0.0;
   }
-  in.ScalarOnCells = scalarsOnCells;
-  in.DOIMode = doiOnCells ? 2 : ((doiArray || this->DOIFilter) ? 1 : 0);
+  in.ScalarOnCells = fields.ScalarsOnCells;
+  in.DOIMode = fields.DOIOnCells ? 2 : ((fields.DOI || this->DOIFilter) ? 1 : 0);
 
   return true;
 }
@@ -862,8 +953,7 @@ bool vtkOpenGLHybridVolumeMapper::EnsureMesh(
 // The fields on the bricks: classification (and resampling) when the fields, the
 // budget or the scheme change, the DOI of brushes, and the value uploads; `key` gets
 // the fields' identity. False on error.
-bool vtkOpenGLHybridVolumeMapper::EnsureFields(vtkUnstructuredGrid* input,
-  vtkOpenGLRenderWindow* window, FieldArrays& fields, int preset, int scheme,
+bool vtkOpenGLHybridVolumeMapper::EnsureFields(vtkUnstructuredGrid* input, FieldArrays& fields, int preset, int scheme,
   vtkMTimeType meshTime, std::string& key)
 {
   vtkInternals& in = *this->Internals;
@@ -921,13 +1011,7 @@ bool vtkOpenGLHybridVolumeMapper::EnsureFields(vtkUnstructuredGrid* input,
     return false;
   }
   in.ClassKey = classKey.str();
-  const double uploadStart = vtkTimerLog::GetUniversalTime();
   fields.PointDOI = pointDOI;
-  if (!this->UploadBricks(window, fields, fieldKey.str()))
-  {
-    return false;
-  }
-  this->LastUploadSeconds = vtkTimerLog::GetUniversalTime() - uploadStart;
   key = fieldKey.str();
   return true;
 }
@@ -1032,10 +1116,48 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   in.Window = window;
 
   std::string key; // the fields' identity (names, arrays, modification times)
-  if (!this->EnsureFields(input, window, fields, preset, scheme, meshTime, key))
+  if (!this->EnsureFields(input, fields, preset, scheme, meshTime, key))
   {
     return;
   }
+
+  // Camera: the reference renderer's pinhole model, brick-local.
+  vtkCamera* camera = ren->GetActiveCamera();
+  if (camera->GetParallelProjection())
+  {
+    vtkWarningMacro("parallel projection is not supported; rendering as perspective");
+  }
+  const double* eye = camera->GetPosition();
+  const double* focal = camera->GetFocalPoint();
+  const double* up = camera->GetViewUp();
+  const glm::dvec3 E(eye[0], eye[1], eye[2]);
+  const glm::dvec3 F = glm::normalize(glm::dvec3(focal[0], focal[1], focal[2]) - E);
+  const glm::dvec3 R = glm::normalize(glm::cross(F, glm::dvec3(up[0], up[1], up[2])));
+  const glm::dvec3 U = glm::cross(R, F);
+  const double aspect = static_cast<double>(w) / h;
+  double tanY = std::tan(0.5 * camera->GetViewAngle() * 3.14159265358979323846 / 180.0);
+  double tanX = tanY * aspect;
+  if (camera->GetUseHorizontalViewAngle())
+  {
+    tanX = tanY;
+    tanY = tanX / aspect;
+  }
+  vtkMatrix4x4* wcdc = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
+  // Residency for this view: bricks outside the view frustum (or without boundary)
+  // hold nothing on the GPU; the budget goes to the visible ones.
+  std::vector<char> visible(in.Bricks.size(), 0);
+  for (std::size_t p = 0; p < in.Bricks.size(); ++p)
+  {
+    const Brick& b = *in.Bricks[p];
+    visible[p] = !b.Mesh.Boundary.empty() && !hv::OutsideFrustum(b, wcdc);
+  }
+  this->AssignResidency(visible);
+  const double uploadStart = vtkTimerLog::GetUniversalTime();
+  if (!this->UploadBricks(window, fields, key))
+  {
+    return;
+  }
+  this->LastUploadSeconds = vtkTimerLog::GetUniversalTime() - uploadStart;
 
   // Transfer function: the CTF's node range is the window.
   vtkVolumeProperty* property = vol->GetProperty();
@@ -1065,28 +1187,6 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   this->TextureBytes += static_cast<vtkIdType>(hv::PeelTargets::Bytes(rw, rh));
 
-  // Camera: the reference renderer's pinhole model, brick-local.
-  vtkCamera* camera = ren->GetActiveCamera();
-  if (camera->GetParallelProjection())
-  {
-    vtkWarningMacro("parallel projection is not supported; rendering as perspective");
-  }
-  const double* eye = camera->GetPosition();
-  const double* focal = camera->GetFocalPoint();
-  const double* up = camera->GetViewUp();
-  const glm::dvec3 E(eye[0], eye[1], eye[2]);
-  const glm::dvec3 F = glm::normalize(glm::dvec3(focal[0], focal[1], focal[2]) - E);
-  const glm::dvec3 R = glm::normalize(glm::cross(F, glm::dvec3(up[0], up[1], up[2])));
-  const glm::dvec3 U = glm::cross(R, F);
-  const double aspect = static_cast<double>(w) / h;
-  double tanY = std::tan(0.5 * camera->GetViewAngle() * 3.14159265358979323846 / 180.0);
-  double tanX = tanY * aspect;
-  if (camera->GetUseHorizontalViewAngle())
-  {
-    tanX = tanY;
-    tanY = tanX / aspect;
-  }
-  vtkMatrix4x4* wcdc = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
   // Front-to-back order of the bricks (the kD-tree's, from the eye).
   std::vector<int> order;
   if (in.Bricks.size() > 1 && in.Parts)
@@ -1214,9 +1314,9 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     const int brickIndex = order[position];
     Brick& br = *in.Bricks[brickIndex];
-    if (br.Mesh.Boundary.empty() || hv::OutsideFrustum(br, wcdc))
+    if (!br.Resident)
     {
-      continue;
+      continue; // outside the view
     }
     if (progressive && drawnThisRender == this->ProgressiveBricks)
     {

@@ -45,6 +45,7 @@
 
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
+#include <vector> // for std::vector
 
 class vtkDataArray;
 class vtkOpenGLRenderWindow;
@@ -94,11 +95,12 @@ private:
   bool FindFields(vtkUnstructuredGrid* input, FieldArrays& fields);
   /** Bricks and GPU meshes of the input, cached on its geometry; false on error. */
   bool EnsureMesh(vtkUnstructuredGrid* input, bool prepareInterior, vtkMTimeType& meshTime);
-  /** Classification, DOI and value uploads for the frame's fields; false on error. */
-  bool EnsureFields(vtkUnstructuredGrid* input, vtkOpenGLRenderWindow* window,
-    FieldArrays& fields, int preset, int scheme, vtkMTimeType meshTime, std::string& key);
-  /** Uploads each brick's buffers for its class and the field values; false on error. */
+  /** Classification and DOI for the frame's fields; false on error. */
+  bool EnsureFields(vtkUnstructuredGrid* input, FieldArrays& fields, int preset, int scheme, vtkMTimeType meshTime, std::string& key);
+  /** Uploads each resident brick's buffers and field values, evicts the others; false on error. */
   bool UploadBricks(vtkOpenGLRenderWindow* window, const FieldArrays& fields, const std::string& key);
+  /** The texture memory manager: classes and residency of the bricks for this view. */
+  void AssignResidency(const std::vector<char>& visible);
   /** The colour map for the shaders; `scalarWindow` gets the window. False on error. */
   bool UploadColorMap(
     vtkOpenGLRenderWindow* window, vtkVolumeProperty* property, double scalarWindow[2]);

@@ -5,6 +5,13 @@ set(brick_tests
   TestBrickPartition
   TestBrickClassifyResample)
 
+# The mapper's texture budget rule is plain C++: tested on its own source.
+add_executable(TestBrickBudget TestBrickBudget.cxx
+  ${CMAKE_SOURCE_DIR}/Rendering/OpenGL2/hvBrickBudget.cxx)
+target_include_directories(TestBrickBudget PRIVATE ${CMAKE_SOURCE_DIR}/Rendering/OpenGL2)
+target_compile_options(TestBrickBudget PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})
+add_test(NAME bricks.TestBrickBudget COMMAND TestBrickBudget)
+
 foreach (test IN LISTS brick_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE HybridVolume::Filters VTK::CommonCore VTK::CommonDataModel

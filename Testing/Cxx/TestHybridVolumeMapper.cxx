@@ -191,6 +191,52 @@ double MaxDifference(const std::vector<float>& a, const std::vector<float>& b)
   return m;
 }
 
+// The window's 8-bit RGBA (back buffer).
+std::vector<unsigned char> WindowPixels(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGBA();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkDataArray* px = grab->GetOutput()->GetPointData()->GetScalars();
+  std::vector<unsigned char> pixels(static_cast<std::size_t>(px->GetNumberOfTuples()) * 4);
+  for (vtkIdType i = 0; i < px->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      pixels[4 * i + c] = static_cast<unsigned char>(px->GetComponent(i, c));
+    }
+  }
+  return pixels;
+}
+
+// The CPU reference renderer's image of the scene at the spacings of `preset`.
+std::vector<float> ReferenceImage(
+  vtkDataSet* grid, const char* array, vtkHybridVolumeScene* scene, int scheme, int preset)
+{
+  vtkNew<vtkHybridVolumeReferenceRenderer> reference;
+  reference->SetScene(scene);
+  reference->SetScalarArrayName(array);
+  reference->SetInterpolationScheme(scheme);
+  reference->SetMeanValueSpacing(preset == vtkHybridVolumeMapper::REFERENCE ? 1.0 / 16 : 0.25);
+  reference->SetLinearSpacing(preset == vtkHybridVolumeMapper::REFERENCE
+      ? 1.0 / 64
+      : (preset == vtkHybridVolumeMapper::INTERACTIVE ? 1.0 / 8 : 1.0 / 16));
+  reference->SetInputData(grid);
+  reference->Update();
+  vtkDataArray* ref = reference->GetOutput()->GetPointData()->GetScalars();
+  std::vector<float> image(static_cast<std::size_t>(ref->GetNumberOfTuples()) * 4);
+  for (vtkIdType i = 0; i < ref->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      image[4 * i + c] = static_cast<float>(ref->GetComponent(i, c));
+    }
+  }
+  return image;
+}
+
 bool RenderBoth(vtkDataSet* grid, const char* array, const std::string& tf, const std::string& cam,
   int scheme, Images& out, int preset = vtkHybridVolumeMapper::STILL, vtkIdType cellsPerBrick = -1)
 {
@@ -242,41 +288,11 @@ bool RenderBoth(vtkDataSet* grid, const char* array, const std::string& tf, cons
   out.GLError = mapper->GetLastOpenGLError();
   out.Mapper = CapturedImage(mapper);
   out.Mapper.resize(static_cast<std::size_t>(Size) * Size * 4, 0.0f);
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGBA();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  vtkDataArray* px = grab->GetOutput()->GetPointData()->GetScalars();
-  out.Window.resize(static_cast<std::size_t>(px->GetNumberOfTuples()) * 4);
-  for (vtkIdType i = 0; i < px->GetNumberOfTuples(); ++i)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      out.Window[4 * i + c] = static_cast<unsigned char>(px->GetComponent(i, c));
-    }
-  }
+  out.Window = WindowPixels(window);
   scene->GetBackground(out.Background);
 
-  vtkNew<vtkHybridVolumeReferenceRenderer> reference;
-  reference->SetScene(scene);
-  reference->SetScalarArrayName(array);
-  reference->SetInterpolationScheme(scheme);
-  reference->SetMeanValueSpacing(preset == vtkHybridVolumeMapper::REFERENCE ? 1.0 / 16 : 0.25);
-  reference->SetLinearSpacing(preset == vtkHybridVolumeMapper::REFERENCE
-      ? 1.0 / 64
-      : (preset == vtkHybridVolumeMapper::INTERACTIVE ? 1.0 / 8 : 1.0 / 16));
-  reference->SetInputData(grid);
-  reference->Update();
-  vtkDataArray* ref = reference->GetOutput()->GetPointData()->GetScalars();
+  out.Reference = ReferenceImage(grid, array, scene, scheme, preset);
   out.Reference.resize(out.Mapper.size());
-  for (vtkIdType i = 0; i < ref->GetNumberOfTuples(); ++i)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      out.Reference[4 * i + c] = static_cast<float>(ref->GetComponent(i, c));
-    }
-  }
   return true;
 }
 
@@ -1076,6 +1092,107 @@ void TestProgressive()
     "progressive: a camera change starts over (max difference " + std::to_string(maxDiff) + ")");
 }
 
+// The texture memory manager: the budget goes to the bricks in view. Zoomed in, the
+// bricks out of view are evicted (they hold no textures), the brick textures stay
+// within the budget and more of the visible bricks are cell by cell than in the full
+// view; back in the full view, the classes and the image are the first render's.
+void TestResidency()
+{
+  vtkSmartPointer<vtkUnstructuredGrid> demo = ReadDemoMesh();
+  if (!demo)
+  {
+    return;
+  }
+  const std::string tf = "{\"colormap\": [[0.0, 0.23, 0.30, 0.75], [1.0, 0.71, 0.02, 0.15]], "
+                         "\"window\": [300.0, 400.0], \"boundary\": \"surface\", "
+                         "\"unit_distance\": 0.5, \"background\": [0.1, 0.1, 0.15]}";
+  const double fullEye[3] = { -0.1, -6.7, 4.1 }, fullFocal[3] = { 1.95, 0.5, 0.35 };
+  const double zoomEye[3] = { 0.3, -1.2, 0.6 }, zoomFocal[3] = { 0.3, 0.5, 0.45 };
+  const double up[3] = { 0, 0, 1 };
+  vtkNew<vtkHybridVolumeScene> scene;
+  scene->ParseTransferFunction(tf.c_str());
+  scene->ParseCamera(Camera(fullEye, fullFocal, up).c_str());
+  vtkNew<vtkHybridVolumeMapper> mapper;
+  mapper->SetInputData(demo);
+  mapper->SetScalarArrayName("Temperature");
+  mapper->SetMaxCellsPerBrick(4000);
+  mapper->CaptureImageOn();
+  vtkNew<vtkVolumeProperty> property;
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(volume);
+  auto window = hvtest::NewWindow(Size, Size);
+  window->AddRenderer(renderer);
+  if (!mapper->ApplyScene(scene, property, renderer))
+  {
+    hvtest::Check(false, "residency: scene applied");
+    return;
+  }
+  vtkCamera* camera = renderer->GetActiveCamera();
+  auto view = [&](const double eye[3], const double focal[3])
+  {
+    camera->SetPosition(eye[0], eye[1], eye[2]);
+    camera->SetFocalPoint(focal[0], focal[1], focal[2]);
+    camera->SetViewUp(up[0], up[1], up[2]);
+    renderer->ResetCameraClippingRange();
+    window->Render();
+  };
+  auto brickBytes = [&]()
+  { return mapper->GetUnstructuredTextureBytes() + mapper->GetStructuredTextureBytes(); };
+  // The budget: the full view's structured forms and a third of what promoting every
+  // brick would add.
+  mapper->SetTextureBudget(0);
+  view(fullEye, fullFocal);
+  const vtkIdType structured = brickBytes();
+  mapper->SetTextureBudget(VTK_ID_MAX);
+  view(fullEye, fullFocal);
+  const vtkIdType unstructured = brickBytes();
+  const vtkIdType budget = structured + (unstructured - structured) / 3;
+  mapper->SetTextureBudget(budget);
+  view(fullEye, fullFocal);
+  const int bricks = mapper->GetLastNumberOfBricks();
+  const int fullResident = mapper->GetNumberOfResidentBricks();
+  const int fullUnstructured = mapper->GetNumberOfUnstructuredBricks();
+  const std::vector<float> full = CapturedImage(mapper);
+  const int evictedBefore = mapper->GetNumberOfEvictedBricks();
+
+  view(zoomEye, zoomFocal);
+  const int zoomResident = mapper->GetNumberOfResidentBricks();
+  const int zoomUnstructured = mapper->GetNumberOfUnstructuredBricks();
+  const int evicted = mapper->GetNumberOfEvictedBricks() - evictedBefore;
+  const vtkIdType zoomBytes = brickBytes();
+  std::printf("  residency: %d bricks, budget %.2f MiB; full view %d resident, %d unstructured; "
+              "zoomed %d resident, %d unstructured, %d evicted, %.2f MiB\n",
+    bricks, budget / 1048576.0, fullResident, fullUnstructured, zoomResident, zoomUnstructured,
+    evicted, zoomBytes / 1048576.0);
+  hvtest::Check(fullUnstructured > 0 && fullUnstructured < fullResident,
+    "residency: the budget promotes some of the full view's bricks");
+  hvtest::Check(zoomResident < fullResident && evicted == fullResident - zoomResident,
+    "residency: zoomed in, the bricks out of view are evicted");
+  hvtest::Check(zoomBytes <= budget, "residency: the brick textures stay within the budget");
+  hvtest::Check(zoomUnstructured > 0 && zoomUnstructured <= zoomResident &&
+      zoomUnstructured >= std::min(zoomResident, fullUnstructured),
+    "residency: zoomed in, the budget goes to the visible bricks");
+  Images zoomed;
+  zoomed.Mapper = CapturedImage(mapper);
+  zoomed.Window = WindowPixels(window);
+  scene->ParseCamera(Camera(zoomEye, zoomFocal, up).c_str());
+  zoomed.Reference = ReferenceImage(
+    demo, "Temperature", scene, vtkHybridVolumeMapper::MEAN_VALUE, vtkHybridVolumeMapper::STILL);
+  scene->GetBackground(zoomed.Background);
+  Compare("residency: zoomed in, the visible bricks under the budget", zoomed, StructuredBound,
+    2.0 * StructuredBound);
+
+  view(fullEye, fullFocal);
+  const double back = MaxDifference(CapturedImage(mapper), full);
+  hvtest::Check(mapper->GetNumberOfResidentBricks() == fullResident &&
+      mapper->GetNumberOfUnstructuredBricks() == fullUnstructured && back < 1e-6,
+    "residency: back in the full view, the first render's classes and image (max difference " +
+      std::to_string(back) + ")");
+}
+
 int main()
 {
   TestFactory();
@@ -1090,6 +1207,7 @@ int main()
   TestStructured();
   TestOnDemandResampling();
   TestProgressive();
+  TestResidency();
   std::printf("%d failures\n", hvtest::Failures());
   return hvtest::Failures() == 0 ? 0 : 1;
 }

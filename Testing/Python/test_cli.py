@@ -144,6 +144,9 @@ if c1 == 0 and c2 == 0:
             "quality", "camera", "renderer", "version"}
     check(keys <= set(st) and "llvmpipe" in st["renderer"].lower() or "mesa" in st["renderer"].lower(),
           "stats file has the keys of scene-files.md and the GL renderer (%s)" % st.get("renderer"))
+    b = st.get("bricks", {})
+    check(b.get("resident", 0) >= 1 and b.get("evicted", -1) == 0,
+          "stats: the bricks in view are resident, none evicted in one view (%s)" % b)
 # Progressive rendering: partial images of 2 bricks each, the last one the full image.
 prog_png = os.path.join(tmp, "prog.png")
 c3, _, e3 = run("render", mesh, "--array", "Temperature", "--backend", "opengl", "--bricks", "4000",

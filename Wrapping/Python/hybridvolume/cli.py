@@ -163,7 +163,9 @@ def _render_opengl(args, grid, scene, t_read):
                    "empty": m.GetNumberOfEmptyBricks(),
                    "culled": m.GetLastNumberOfBricks() - m.GetLastNumberOfRenderedBricks(),
                    "box_marched": m.GetLastNumberOfBoxMarchedBricks(),
-                   "resampled": m.GetNumberOfResampledBricks()},
+                   "resampled": m.GetNumberOfResampledBricks(),
+                   # The texture memory manager: bricks in view on the GPU, evictions so far.
+                   "resident": m.GetNumberOfResidentBricks(), "evicted": m.GetNumberOfEvictedBricks()},
         # Brick textures (what the budget bounds); the screen targets and colour map apart.
         "texture_bytes": m.GetUnstructuredTextureBytes() + m.GetStructuredTextureBytes(),
         "screen_texture_bytes": m.GetTextureBytes() - m.GetUnstructuredTextureBytes() - m.GetStructuredTextureBytes(),

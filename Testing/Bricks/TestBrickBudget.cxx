@@ -1,0 +1,66 @@
+// The texture memory manager's rule (Rendering/OpenGL2/hvBrickBudget.h, plain C++):
+// bricks out of view hold nothing, the visible ones hold their structured form, and
+// promotions follow importance while the difference fits the budget.
+#include "hvBrickBudget.h"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace
+{
+int failures = 0;
+void Expect(bool ok, const std::string& what)
+{
+  std::printf("%s %s\n", ok ? "OK  " : "FAIL", what.c_str());
+  failures += ok ? 0 : 1;
+}
+
+// Four bricks: brick 1 empty; importance 3, 0, 2; structured 10 bytes each, cell by
+// cell 40 (so a promotion adds 30).
+hv::BrickBudget FourBricks()
+{
+  hv::BrickBudget b;
+  b.BaseClass = { 2, 0, 2, 2 };
+  b.StructuredBytes = { 10, 0, 10, 10 };
+  b.UnstructuredBytes = { 40, 0, 40, 40 };
+  b.ByImportance = { 3, 0, 2 };
+  return b;
+}
+}
+
+int main()
+{
+  const hv::BrickBudget b = FourBricks();
+  const std::vector<char> all = { 1, 1, 1, 1 };
+
+  hv::Residency r = hv::AssignResidency(b, all, 30 + 30);
+  Expect(r.StructuredBytes == 30 && !r.Exceeded, "all in view: the structured forms need 30 bytes");
+  Expect(r.Class == std::vector<int>({ 2, 0, 2, 1 }),
+    "budget 60: the most important brick (3) is promoted, the next (0) does not fit");
+
+  r = hv::AssignResidency(b, all, 30 + 60);
+  Expect(r.Class == std::vector<int>({ 1, 0, 2, 1 }),
+    "budget 90 (exactly two promotions): bricks 3 and 0 are promoted, in importance order");
+
+  r = hv::AssignResidency(b, { 0, 1, 1, 0 }, 30 + 30);
+  Expect(r.Resident == std::vector<char>({ 0, 1, 1, 0 }), "out of view: not resident");
+  Expect(r.StructuredBytes == 10 && r.Class == std::vector<int>({ 2, 0, 1, 2 }),
+    "bricks 0 and 3 out of view: the budget goes to brick 2, the only visible candidate");
+
+  r = hv::AssignResidency(b, all, 0);
+  Expect(!r.Exceeded && r.Class == std::vector<int>({ 2, 0, 2, 2 }),
+    "budget 0: every brick structured, no excess reported");
+
+  r = hv::AssignResidency(b, all, 20);
+  Expect(r.Exceeded && r.Class == std::vector<int>({ 2, 0, 2, 2 }),
+    "budget 20 < 30: every brick structured and the excess reported");
+
+  r = hv::AssignResidency(b, { 0, 0, 0, 0 }, 1000);
+  Expect(r.StructuredBytes == 0 && r.Class == std::vector<int>({ 2, 0, 2, 2 }) &&
+      r.Resident == std::vector<char>({ 0, 0, 0, 0 }),
+    "nothing in view: nothing resident, nothing promoted");
+
+  std::printf("%d failures\n", failures);
+  return failures == 0 ? 0 : 1;
+}
