@@ -29,15 +29,14 @@
  * INTERACTIVE (linear scheme: face samples only, lc = 1/8), STILL (the paper's
  * static settings, ll = 1/4, lc = 1/16), PRESENTATION (1/8, 1/32), REFERENCE
  * (1/16, 1/64), CUSTOM (MeanValueSpacing / LinearSpacing as set). INTERACTIVE also
- * renders at reduced resolution (InteractiveSubsampling). With AutoInteractive, an
+ * renders at reduced resolution (InteractiveSubsampling) and, with
+ * InteractiveSinglePeel, in one depth peel per brick. With AutoInteractive, an
  * interactive render (render window DesiredUpdateRate above InteractiveUpdateRate)
  * uses INTERACTIVE.
  *
- * Caveats: perspective cameras only (no parallel projection); a camera inside the
- * mesh sees it from its first boundary crossing on; opaque geometry does not
+ * Caveats: perspective cameras only (no parallel projection); opaque geometry does not
  * occlude the volume (no depth test against the scene); structured bricks only with
- * bricking and point fields (see TextureBudget); the budget is applied when the
- * fields or the budget change (no per-frame eviction); a mesh boundary face lying
+ * bricking and point fields (see TextureBudget); a mesh boundary face lying
  * exactly on a kD split plane is composited by whichever brick the float test
  * t < t_box_exit gives it to (or, if its cell is only in the other brick, may be missed); requires
  * OpenGL 3.3 (with GL_ARB_shader_group_vote the scheme samples of a SIMD group are
@@ -169,6 +168,16 @@ public:
    */
   vtkSetClampMacro(InteractiveSubsampling, int, 1, 8);
   vtkGetMacro(InteractiveSubsampling, int);
+  /**
+   * The paper's interactive mode: one depth peel per brick, without occlusion
+   * queries (off by default). Faster on non-convex meshes, but what lies behind a
+   * brick's first mesh exit is missing (on meshes with holes or several bodies an
+   * RMSE of 0.05-0.1 against the still image). Off, the INTERACTIVE preset peels
+   * as the others do.
+   */
+  vtkSetMacro(InteractiveSinglePeel, bool);
+  vtkGetMacro(InteractiveSinglePeel, bool);
+  vtkBooleanMacro(InteractiveSinglePeel, bool);
   ///@}
 
   ///@{
@@ -372,6 +381,7 @@ protected:
   bool AutoInteractive = false;
   double InteractiveUpdateRate = 1.0;
   int InteractiveSubsampling = 2;
+  bool InteractiveSinglePeel = false;
   int MaximumNumberOfPeels = 256;
   bool CaptureImage = false;
 

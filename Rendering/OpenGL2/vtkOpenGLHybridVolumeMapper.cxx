@@ -72,6 +72,13 @@ std::string PrepareSource(const char* source, const std::string& defines = std::
   return s;
 }
 
+// A DOI value as optical-model.md defines it: the data are clamped to [0,1] (before
+// any interpolation); NaN stays NaN (transparent).
+float ClampedDOI(double d)
+{
+  return std::isnan(d) ? std::nanf("") : static_cast<float>(std::min(1.0, std::max(0.0, d)));
+}
+
 // Bytes of the texture buffers an unstructured brick uploads (as TextureBuffer::Upload
 // does: an empty buffer holds one texel).
 template <typename T>
@@ -281,7 +288,7 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
       {
         (*pointValues)[2 * p] = v;
         (*pointValues)[2 * p + 1] =
-          pointDOI ? static_cast<float>(pointDOI->GetComponent(ip, 0)) : 1.0f;
+          pointDOI ? ClampedDOI(pointDOI->GetComponent(ip, 0)) : 1.0f;
       }
     }
     for (int c = 0; c < nc; ++c)
@@ -292,7 +299,7 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
       {
         (*cellValues)[4 * c] = v;
         (*cellValues)[4 * c + 1] =
-          doiOnCells ? static_cast<float>(fields.DOI->GetComponent(ic, 0)) : 1.0f;
+          doiOnCells ? ClampedDOI(fields.DOI->GetComponent(ic, 0)) : 1.0f;
         (*cellValues)[4 * c + 2] = b.Mesh.CellSizes[c];
       }
     }
@@ -482,7 +489,7 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
       {
         const vtkIdType ip = b.InputPoint(i);
         s->SetValue(i, static_cast<float>(hv::TupleValue(scalars, ip, this->ScalarComponent)));
-        d->SetValue(i, pointDOI ? static_cast<float>(pointDOI->GetComponent(ip, 0)) : 1.0f);
+        d->SetValue(i, pointDOI ? ClampedDOI(pointDOI->GetComponent(ip, 0)) : 1.0f);
       }
       g->GetPointData()->AddArray(s);
       g->GetPointData()->AddArray(d);
@@ -1352,7 +1359,8 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     int peels = 0;
     const bool drawn = boxMarch
       ? passes.BoxMarch(br, view)
-      : passes.Peel(br, view, preset == INTERACTIVE, this->MaximumNumberOfPeels, peels);
+      : passes.Peel(br, view, preset == INTERACTIVE && this->InteractiveSinglePeel,
+          this->MaximumNumberOfPeels, peels);
     if (!drawn)
     {
       vtkErrorMacro(<< passes.GetError());

@@ -434,6 +434,35 @@ void TestNonConvex()
     hvtest::Check(im.Peels >= 2, "non-convex: at least two depth peels (" + std::to_string(im.Peels) + ")");
     Compare("non-convex U block, 4 boundary crossings", im, 1.0 / 255.0, 2.0 / 255.0);
   }
+  // The interactive preset peels on behind the first exit too (with one peel per
+  // brick the far arm is missing: RMSE 0.044 here). At full resolution (no
+  // magnification error) it is held to the still bound.
+  Configure = [](vtkHybridVolumeMapper* m) { m->SetInteractiveSubsampling(1); };
+  Images fast;
+  if (RenderBoth(g, "s", TF(", \"doi\": \"doi\", \"unit_distance\": 0.5"), Camera(eye, focal, up),
+        vtkHybridVolumeMapper::LINEAR, fast, vtkHybridVolumeMapper::INTERACTIVE))
+  {
+    Compare("non-convex U block, interactive at full resolution", fast, 1.0 / 255.0, 2.0 / 255.0);
+  }
+  Configure = nullptr;
+  // DOI data outside [0,1] are clamped before interpolation (optical-model.md), as the
+  // reference does: a DOI of 2.4 d - 0.7 (range -0.7..1.7).
+  {
+    vtkDataArray* doi = g->GetPointData()->GetArray("doi");
+    vtkNew<vtkDoubleArray> wide;
+    wide->SetName("doiWide");
+    for (vtkIdType p = 0; p < doi->GetNumberOfTuples(); ++p)
+    {
+      wide->InsertNextValue(2.4 * doi->GetComponent(p, 0) - 0.7);
+    }
+    g->GetPointData()->AddArray(wide);
+    Images clamped;
+    if (RenderBoth(g, "s", TF(", \"doi\": \"doiWide\", \"unit_distance\": 0.5"),
+          Camera(eye, focal, up), vtkHybridVolumeMapper::MEAN_VALUE, clamped))
+    {
+      Compare("non-convex U block, DOI data outside [0,1] clamped", clamped, 1.0 / 255.0, 2.0 / 255.0);
+    }
+  }
   // Every brick structured (budget 0, bricks of at most 4 cells, resampled finely: a
   // brick of 4 cells gets 2 voxels per axis at scale 1).
   Configure = [](vtkHybridVolumeMapper* m)
