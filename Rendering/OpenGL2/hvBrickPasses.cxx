@@ -248,8 +248,8 @@ void BrickPasses::DrawEntries(
 
 // The ray pass: one full-screen triangle (scissored), the walk or the march from
 // this peel's entries, or the box march from the brick's CellBox.
-bool BrickPasses::DrawRays(
-  const std::string& fs, bool fromEntries, GPUBrick& br, const BrickView& view)
+bool BrickPasses::DrawRays(const std::string& fs, bool fromEntries, GPUBrick& br,
+  const BrickView& view, const std::vector<int>& eyeCells)
 {
   PeelTargets& t = this->Targets;
   vtkOpenGLState* state = this->Window->GetState();
@@ -303,6 +303,11 @@ bool BrickPasses::DrawRays(
   walk->SetUniformi("in_maxSteps", u.MaxSteps);
   walk->SetUniformi("in_one", 1);
   walk->SetUniformi("in_insideMesh", br.Clip && br.Contact.Inside ? 1 : 0);
+  walk->SetUniformi("in_eyeCellCount", static_cast<int>(eyeCells.size()));
+  if (!eyeCells.empty())
+  {
+    walk->SetUniform1iv("in_eyeCells", static_cast<int>(eyeCells.size()), eyeCells.data());
+  }
   glDrawArrays(GL_TRIANGLES, 0, 3);
   if (fromEntries)
   {
@@ -327,7 +332,8 @@ bool BrickPasses::BoxMarch(GPUBrick& br, const BrickView& view)
   return this->DrawRays(fs, false, br, view);
 }
 
-bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int maxPeels, int& peels)
+bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int maxPeels,
+  int& peels, const std::vector<int>& eyeCells)
 {
   PeelTargets& t = this->Targets;
   const PassSources& src = this->Sources;
@@ -345,41 +351,52 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
   const GLfloat one = 1.0f;
   for (int peel = 0; peel < maxPeels; ++peel)
   {
-    // Entry: the nearest entering boundary triangle behind the previous exit.
-    t.EntryFBO->Bind();
-    t.EntryFBO->ActivateDrawBuffers(1);
-    state->vtkglDepthMask(GL_TRUE);
-    glClearBufferiv(GL_COLOR, 0, none);
-    glClearBufferfv(GL_DEPTH, 0, &one);
-    state->vtkglEnable(GL_DEPTH_TEST);
-    state->vtkglDepthFunc(GL_LESS);
-    state->vtkglDisable(GL_BLEND);
-    vtkShaderProgram* entry = this->Ready(src.EntryVS, entryFS, "entry");
-    if (!entry)
+    // Entry: the nearest entering boundary triangle behind the previous exit; none
+    // in the first peel from the eye (every ray starts in the eye's cell).
+    const bool fromEye = peel == 0 && !eyeCells.empty();
+    if (fromEye)
     {
-      return false;
+      t.EntryFBO->Bind();
+      t.EntryFBO->ActivateDrawBuffers(1);
+      glClearBufferiv(GL_COLOR, 0, none);
     }
-    this->BindMesh(entry, br, view);
-    entry->SetUniformMatrix4x4("in_mcdc", const_cast<float*>(view.MCDC));
-    t.ExitTexture->Activate();
-    entry->SetUniformi("in_exit", t.ExitTexture->GetTextureUnit());
-    // One peel (the interactive preset, the paper's): no query, no wait; the parts of
-    // a brick behind its first mesh exit are skipped.
-    if (!onePeel)
+    else
     {
-      glBeginQuery(GL_ANY_SAMPLES_PASSED, t.Query);
-    }
-    this->DrawEntries(entry, br, view, false);
-    t.ExitTexture->Deactivate();
-    this->UnbindMesh(br);
-    if (!onePeel)
-    {
-      glEndQuery(GL_ANY_SAMPLES_PASSED);
-      GLuint any = 0;
-      glGetQueryObjectuiv(t.Query, GL_QUERY_RESULT, &any);
-      if (!any)
+      t.EntryFBO->Bind();
+      t.EntryFBO->ActivateDrawBuffers(1);
+      state->vtkglDepthMask(GL_TRUE);
+      glClearBufferiv(GL_COLOR, 0, none);
+      glClearBufferfv(GL_DEPTH, 0, &one);
+      state->vtkglEnable(GL_DEPTH_TEST);
+      state->vtkglDepthFunc(GL_LESS);
+      state->vtkglDisable(GL_BLEND);
+      vtkShaderProgram* entry = this->Ready(src.EntryVS, entryFS, "entry");
+      if (!entry)
       {
-        break;
+        return false;
+      }
+      this->BindMesh(entry, br, view);
+      entry->SetUniformMatrix4x4("in_mcdc", const_cast<float*>(view.MCDC));
+      t.ExitTexture->Activate();
+      entry->SetUniformi("in_exit", t.ExitTexture->GetTextureUnit());
+      // One peel (the interactive preset, the paper's): no query, no wait; the parts of
+      // a brick behind its first mesh exit are skipped.
+      if (!onePeel)
+      {
+        glBeginQuery(GL_ANY_SAMPLES_PASSED, t.Query);
+      }
+      this->DrawEntries(entry, br, view, false);
+      t.ExitTexture->Deactivate();
+      this->UnbindMesh(br);
+      if (!onePeel)
+      {
+        glEndQuery(GL_ANY_SAMPLES_PASSED);
+        GLuint any = 0;
+        glGetQueryObjectuiv(t.Query, GL_QUERY_RESULT, &any);
+        if (!any)
+        {
+          break;
+        }
       }
     }
 
@@ -407,7 +424,7 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
 
     // Walk (or march): one ray per pixel from its entry triangle, blended under the
     // peels before.
-    if (!this->DrawRays(raysFS, true, br, view))
+    if (!this->DrawRays(raysFS, true, br, view, fromEye ? eyeCells : std::vector<int>()))
     {
       return false;
     }
@@ -431,6 +448,7 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
     t.ExitTexture->Activate();
     pending->SetUniformi("in_entry", t.EntryTexture->GetTextureUnit());
     pending->SetUniformi("in_exit", t.ExitTexture->GetTextureUnit());
+    pending->SetUniformi("in_fromEye", fromEye ? 1 : 0);
     glBeginQuery(GL_ANY_SAMPLES_PASSED, t.Query);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glEndQuery(GL_ANY_SAMPLES_PASSED);

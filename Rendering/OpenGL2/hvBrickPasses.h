@@ -14,12 +14,16 @@
 #include "vtkTextureObject.h"
 
 #include <string>
+#include <vector>
 
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
 
 namespace hv
 {
+// The most cells an eye can lie in (on a shared vertex) that the walk tries.
+constexpr std::size_t MaxEyeCells = 64;
+
 // The screen-sized targets of the peels, recreated when the size changes. Entry:
 // the nearest entry triangle per pixel (with depth); exit triangle; walk: the
 // accumulation (float RGBA, premultiplied) and each ray's exit (t, entry triangle).
@@ -90,9 +94,12 @@ public:
   /**
    * Brick br in depth peels until no ray of it goes on (occlusion queries), at most
    * maxPeels, or one peel without queries (onePeel); `peels` counts them. False with
-   * Error set if a shader fails.
+   * Error set if a shader fails. eyeCells: the cells of the (unstructured) brick
+   * around an eye inside it (GPUMesh::CellsAround), where the first peel starts
+   * every ray.
    */
-  bool Peel(GPUBrick& br, const BrickView& view, bool onePeel, int maxPeels, int& peels);
+  bool Peel(GPUBrick& br, const BrickView& view, bool onePeel, int maxPeels, int& peels,
+    const std::vector<int>& eyeCells = std::vector<int>());
   const std::string& GetError() const { return this->Error; }
 
 private:
@@ -101,7 +108,8 @@ private:
   void UnbindMesh(GPUBrick& br);
   /** The brick's entry triangles (front faces; back faces: `exits`), indexed. */
   void DrawEntries(vtkShaderProgram* program, GPUBrick& br, const BrickView& view, bool exits);
-  bool DrawRays(const std::string& fs, bool fromEntries, GPUBrick& br, const BrickView& view);
+  bool DrawRays(const std::string& fs, bool fromEntries, GPUBrick& br, const BrickView& view,
+    const std::vector<int>& eyeCells = std::vector<int>());
 
   vtkOpenGLRenderWindow* Window;
   PeelTargets& Targets;

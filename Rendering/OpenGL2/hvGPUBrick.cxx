@@ -53,6 +53,11 @@ bool BuildBrickMesh(
       " points: at most 64 points per cell are supported";
     return false;
   }
+  for (int k = 0; k < 3; ++k)
+  {
+    b.CellBox[2 * k] = std::max(b.Box[2 * k], bounds[2 * k]);
+    b.CellBox[2 * k + 1] = std::min(b.Box[2 * k + 1], bounds[2 * k + 1]);
+  }
   if (!b.Clip)
   {
     return true;
@@ -75,11 +80,6 @@ bool BuildBrickMesh(
     {
       tr[3] = -2;
     }
-  }
-  for (int k = 0; k < 3; ++k)
-  {
-    b.CellBox[2 * k] = std::max(b.Box[2 * k], bounds[2 * k]);
-    b.CellBox[2 * k + 1] = std::min(b.Box[2 * k + 1], bounds[2 * k + 1]);
   }
   b.Contact = BoxMeetsBoundary(b.Mesh, b.CellBox);
   AddCaps(b);

@@ -126,6 +126,78 @@ void GPUMesh::Build(const RayMesh& mesh, std::size_t numberOfPoints, const glm::
   this->Boundary = mesh.BoundaryTriangles();
 }
 
+std::vector<int> GPUMesh::CellsAround(const glm::dvec3& x, std::size_t maxCells) const
+{
+  const glm::dvec3 local = x - this->Origin;
+  auto point = [&](int p)
+  {
+    const float* q = &this->Points[4 * static_cast<std::size_t>(p)];
+    return glm::dvec3(q[0], q[1], q[2]) - local;
+  };
+  std::vector<std::pair<double, int>> around; // (winding, cell)
+  double bestWinding = 0.0;
+  const std::size_t cells = this->Cells.size() / 4;
+  for (std::size_t c = 0; c < cells; ++c)
+  {
+    const int first = this->Cells[4 * c], count = this->Cells[4 * c + 1];
+    glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+    for (int t = first; t < first + count; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const glm::dvec3 p = point(this->Triangles[4 * static_cast<std::size_t>(t) + k]);
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+      }
+    }
+    // Bounds with float slack (the points are floats): x on a face still counts.
+    const glm::dvec3 slack = 1e-6 * (hi - lo) + 1e-30;
+    if (glm::any(glm::greaterThan(lo - slack, glm::dvec3(0.0))) ||
+      glm::any(glm::lessThan(hi + slack, glm::dvec3(0.0))))
+    {
+      continue;
+    }
+    // Winding number: the solid angles of the outward triangles (Van Oosterom and
+    // Strackee) sum to 4 pi inside, 0 outside.
+    double solidAngle = 0.0;
+    for (int t = first; t < first + count; ++t)
+    {
+      const int* tr = &this->Triangles[4 * static_cast<std::size_t>(t)];
+      const glm::dvec3 a = point(tr[0]), b = point(tr[1]), d = point(tr[2]);
+      const double la = glm::length(a), lb = glm::length(b), ld = glm::length(d);
+      const double numerator = glm::dot(a, glm::cross(b, d));
+      const double denominator =
+        la * lb * ld + glm::dot(a, b) * ld + glm::dot(a, d) * lb + glm::dot(b, d) * la;
+      solidAngle += 2.0 * std::atan2(numerator, denominator);
+    }
+    const double winding = solidAngle / (4.0 * 3.14159265358979323846);
+    bestWinding = std::max(bestWinding, winding);
+    around.emplace_back(winding, static_cast<int>(c));
+  }
+  std::vector<int> result;
+  if (bestWinding < 0.5)
+  {
+    // Not inside any cell: x lies outside the mesh, or on its boundary, where the
+    // cells around it are still where inward rays start.
+    bool onBoundary = false;
+    for (const auto& w : around)
+    {
+      onBoundary = onBoundary || w.first > 1e-3;
+    }
+    if (!onBoundary)
+    {
+      return result;
+    }
+  }
+  std::stable_sort(around.begin(), around.end(),
+    [](const std::pair<double, int>& l, const std::pair<double, int>& r) { return l.first > r.first; });
+  for (std::size_t i = 0; i < around.size() && result.size() < maxCells; ++i)
+  {
+    result.push_back(around[i].second);
+  }
+  return result;
+}
+
 std::size_t GPUMesh::Bytes() const
 {
   return sizeof(float) * (this->Points.size() + this->CellPoints.size() + this->CellSizes.size()) +

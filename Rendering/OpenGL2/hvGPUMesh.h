@@ -61,6 +61,14 @@ struct GPUMesh
    *  scheme samples inside cells (mean value / isoparametric). */
   void Build(const RayMesh& mesh, std::size_t numberOfPoints, const glm::dvec3& origin, bool interior);
   std::size_t Bytes() const;
+  /**
+   * The cells whose bounds hold world point x, the cell whose face triangles enclose
+   * it first (by winding number: the walk's own faces, warped cells included), at
+   * most maxCells: where rays from an eye inside the mesh may start (the walk tests
+   * which one each ray starts in; several when x lies on a face, edge or vertex).
+   * Empty when x lies in no cell.
+   */
+  std::vector<int> CellsAround(const glm::dvec3& x, std::size_t maxCells) const;
 };
 
 // What a brick drawn without its cells (structured, empty) keeps on the GPU: its

@@ -224,6 +224,11 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
   bool Budgeted = false;
   vtkIdType BudgetBytes = 0;
   std::string ResidencyKey;
+  // An eye inside the mesh: the brick and cell around it (-1: none), found for the
+  // eye position EyeAt of mesh build EyeBuild.
+  int EyeBrick = -1, EyeBuild = -1;
+  std::vector<int> EyeCells; // GPUMesh::CellsAround (at most hv::MaxEyeCells)
+  glm::dvec3 EyeAt{ 0.0 };
   double MaxCellDiameter = 0.0;
   vtkIdType MeshCellsPerBrick = 0;
   bool MeshValid = false;
@@ -569,7 +574,7 @@ void vtkOpenGLHybridVolumeMapper::AssignResidency(const std::vector<char>& visib
 {
   vtkInternals& in = *this->Internals;
   std::string key(visible.begin(), visible.end());
-  key += in.ClassKey;
+  key += in.ClassKey + ':' + std::to_string(in.EyeBrick);
   if (key == in.ResidencyKey)
   {
     return;
@@ -585,6 +590,13 @@ void vtkOpenGLHybridVolumeMapper::AssignResidency(const std::vector<char>& visib
   {
     r.Class.assign(nb, 1);
     r.Resident = visible;
+  }
+  if (in.EyeBrick >= 0)
+  {
+    // Rays from an eye inside the mesh start in its cell: only the walk can (its
+    // brick is cell by cell whatever the budget; the budget may be exceeded by it).
+    r.Class[in.EyeBrick] = 1;
+    r.Resident[in.EyeBrick] = 1;
   }
   this->TextureBudgetExceeded = r.Exceeded;
   if (r.Exceeded)
@@ -1150,6 +1162,30 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     tanY = tanX / aspect;
   }
   vtkMatrix4x4* wcdc = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
+  // An eye inside the mesh: the cell around it, in the brick whose box holds it.
+  if (in.EyeBuild != this->NumberOfMeshBuilds || in.EyeAt != E)
+  {
+    in.EyeBuild = this->NumberOfMeshBuilds;
+    in.EyeAt = E;
+    in.EyeBrick = -1;
+    in.EyeCells.clear();
+    for (std::size_t p = 0; p < in.Bricks.size() && in.EyeBrick < 0; ++p)
+    {
+      const Brick& b = *in.Bricks[p];
+      bool inBox = true;
+      for (int k = 0; k < 3; ++k)
+      {
+        inBox = inBox && E[k] >= b.CellBox[2 * k] && E[k] <= b.CellBox[2 * k + 1] &&
+          (!b.Clip || (E[k] >= b.Box[2 * k] && E[k] < b.Box[2 * k + 1]));
+      }
+      if (inBox)
+      {
+        in.EyeCells = b.Mesh.CellsAround(E, hv::MaxEyeCells);
+        in.EyeBrick = in.EyeCells.empty() ? -1 : static_cast<int>(p);
+      }
+    }
+  }
+
   // Residency for this view: bricks outside the view frustum (or without boundary)
   // hold nothing on the GPU; the budget goes to the visible ones.
   std::vector<char> visible(in.Bricks.size(), 0);
@@ -1360,7 +1396,8 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     const bool drawn = boxMarch
       ? passes.BoxMarch(br, view)
       : passes.Peel(br, view, preset == INTERACTIVE && this->InteractiveSinglePeel,
-          this->MaximumNumberOfPeels, peels);
+          this->MaximumNumberOfPeels, peels,
+          brickIndex == in.EyeBrick ? in.EyeCells : std::vector<int>());
     if (!drawn)
     {
       vtkErrorMacro(<< passes.GetError());

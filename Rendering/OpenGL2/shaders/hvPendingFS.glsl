@@ -6,13 +6,15 @@
 // would raster every boundary triangle to find nothing.
 uniform isampler2D in_entry; // this peel's entry triangle, -1 none
 uniform isampler2D in_exit;  // this peel's (floatBitsToInt(exit t), entry triangle)
+uniform int in_fromEye;      // this peel started every ray at the eye (no entries)
 
 layout(location = 0) out int fragOutput0;
 
 void main()
 {
   ivec2 px = ivec2(gl_FragCoord.xy);
-  if (texelFetch(in_entry, px, 0).x < 0 || intBitsToFloat(texelFetch(in_exit, px, 0).x) >= 3.0e38)
+  if ((in_fromEye == 0 && texelFetch(in_entry, px, 0).x < 0) ||
+    intBitsToFloat(texelFetch(in_exit, px, 0).x) >= 3.0e38)
   {
     discard;
   }

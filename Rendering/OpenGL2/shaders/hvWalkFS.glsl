@@ -150,7 +150,9 @@ void SetupBox(out vec3 lo, out vec3 hi)
   vec3 ta = (in_boxMin - in_eye) * inv, tb = (in_boxMax - in_eye) * inv;
   lo = min(ta, tb);
   hi = max(ta, tb);
-  g_tb0 = max(lo.x, max(lo.y, lo.z));
+  // Nothing behind the eye shows (an eye inside the mesh: the walk starts where the
+  // ray entered the eye's cell, behind it).
+  g_tb0 = max(0.0, max(lo.x, max(lo.y, lo.z)));
   g_tb1 = min(hi.x, min(hi.y, hi.z));
 }
 
@@ -846,40 +848,92 @@ bool GroupReady(bool pending)
 
 #if HV_STRUCTURED == 0
 uniform int in_insideMesh; // the brick lies inside the mesh (hv::BoxContact::Inside)
+// The eye lies in the brick's cells (in_eyeCellCount > 0): in the brick's first peel
+// every ray starts in the cell around the eye that it leaves the eye into (several
+// candidates when the eye lies on a face, edge or vertex; the enclosing one first),
+// at the face it entered that cell by (behind the eye; SetupBox clips the walk to
+// t >= 0), instead of at an entry.
+uniform int in_eyeCells[64]; // hv::MaxEyeCells
+uniform int in_eyeCellCount;
+
+// The start of this ray in the cells around the eye: the cell, the face the ray
+// enters it by at t <= 0 (tIn, bIn), with an exit ahead of the eye; -1 if none
+// (the ray leaves the mesh at the eye).
+int EyeStart(out int cell, out float tIn, out vec3 bIn)
+{
+  for (int i = 0; i < in_eyeCellCount; ++i)
+  {
+    int c = in_eyeCells[i];
+    ivec4 header = texelFetch(in_cells, c);
+    float tC, tO;
+    vec3 bC, bO;
+    ivec4 exit4;
+    int tri = FindEntry(c, header, 0.0, tC, bC);
+    if (tri < 0 || tC > 1e-5 * texelFetch(in_cellValues, c).z ||
+      FindExit(tri, c, header, tC, tO, bO, exit4) < 0 || !(tO > 0.0))
+    {
+      continue;
+    }
+    cell = c;
+    tIn = tC;
+    bIn = bC;
+    return tri;
+  }
+  return -1;
+}
 
 void main()
 {
-  int entry = texelFetch(in_entry, ivec2(gl_FragCoord.xy), 0).x;
-  if (entry < 0)
+  bool fromEye = in_eyeCellCount > 0;
+  int entry = fromEye ? -1 : texelFetch(in_entry, ivec2(gl_FragCoord.xy), 0).x;
+  if (entry < 0 && !fromEye)
   {
     discard;
   }
   vec2 ndc = gl_FragCoord.xy / in_size * 2.0 - 1.0;
   g_dir = normalize(in_forward + ndc.x * in_tan.x * in_right + ndc.y * in_tan.y * in_up);
   SetupRay(in_eye, g_dir);
-
-  int tri = entry;
-  int cell = texelFetch(in_triangleCell, tri).x;
-  ivec4 t4 = texelFetch(in_triangles, tri);
-  vec3 pa = texelFetch(in_points, t4.x).xyz;
-  vec3 pb = texelFetch(in_points, t4.y).xyz;
-  vec3 pc = texelFetch(in_points, t4.z).xyz;
-  float tIn;
-  vec3 bIn;
-  if (!Intersect(pa, pb, pc, tIn, bIn))
-  {
-    // The rasterizer (fixed-point, snapped) gave this pixel to a triangle its ray
-    // just misses (within ~1/256 pixel of an edge): aim the ray at the nearest point
-    // slightly inside the triangle, so that the walk starts in the right cell.
-    vec3 b = max(bIn, vec3(1e-4));
-    b /= b.x + b.y + b.z;
-    g_dir = normalize(b.x * pa + b.y * pb + b.z * pc - in_eye);
-    SetupRay(in_eye, g_dir);
-    Intersect(pa, pb, pc, tIn, bIn);
-  }
   vec3 lo, hi;
   SetupBox(lo, hi);
-  float tEntry = tIn;
+
+  int tri = entry;
+  int cell = -1;
+  ivec4 t4;
+  float tIn = 0.0;
+  vec3 bIn = vec3(1.0 / 3.0);
+  if (fromEye)
+  {
+    tri = EyeStart(cell, tIn, bIn);
+    if (tri < 0)
+    {
+      // Out of the mesh at once: the next peel enters where the ray meets it.
+      fragOutput0 = vec4(0.0);
+      fragOutput1 = ivec2(floatBitsToInt(0.0), -1);
+      return;
+    }
+    t4 = texelFetch(in_triangles, tri);
+  }
+  else
+  {
+    cell = texelFetch(in_triangleCell, tri).x;
+    t4 = texelFetch(in_triangles, tri);
+    vec3 pa = texelFetch(in_points, t4.x).xyz;
+    vec3 pb = texelFetch(in_points, t4.y).xyz;
+    vec3 pc = texelFetch(in_points, t4.z).xyz;
+    if (!Intersect(pa, pb, pc, tIn, bIn))
+    {
+      // The rasterizer (fixed-point, snapped) gave this pixel to a triangle its ray
+      // just misses (within ~1/256 pixel of an edge): aim the ray at the nearest
+      // point slightly inside the triangle, so that the walk starts in the right cell.
+      vec3 b = max(bIn, vec3(1e-4));
+      b /= b.x + b.y + b.z;
+      g_dir = normalize(b.x * pa + b.y * pb + b.z * pc - in_eye);
+      SetupRay(in_eye, g_dir);
+      Intersect(pa, pb, pc, tIn, bIn);
+      SetupBox(lo, hi);
+    }
+  }
+  float tEntry = fromEye ? 0.0 : tIn;
   if (t4.w == -4)
   {
     // A cap: the ray enters the box inside `cell`. The walk starts where the ray
