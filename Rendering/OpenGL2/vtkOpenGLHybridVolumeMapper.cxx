@@ -79,6 +79,38 @@ float ClampedDOI(double d)
   return std::isnan(d) ? std::nanf("") : static_cast<float>(std::min(1.0, std::max(0.0, d)));
 }
 
+// The frame's shader sources: hvWalkFS.glsl with the defines of the paths the scene
+// needs (optical model, boundary mode, scheme, where the fields live, interior
+// samples, the largest cell) for each brick kind, and the passes' other shaders.
+hv::PassSources MakeSources(int model, int boundary, int scheme, bool scalarOnCells, int doiMode,
+  bool interior, int maxCellPoints, int maxCellEdges)
+{
+  std::ostringstream defines;
+  defines << "#define HV_MODEL " << model << "\n"
+          << "#define HV_BOUNDARY " << boundary << "\n"
+          << "#define HV_SCHEME " << scheme << "\n"
+          << "#define HV_SCALAR_ON_CELLS " << (scalarOnCells ? 1 : 0) << "\n"
+          << "#define HV_DOI_MODE " << doiMode << "\n"
+          << "#define HV_INTERIOR " << (interior ? 1 : 0) << "\n"
+          << "#define HV_MAX_POINTS " << maxCellPoints << "\n"
+          << "#define HV_MAX_EDGES " << maxCellEdges << "\n";
+  hv::PassSources sources;
+  sources.EntryVS = PrepareSource(hvEntryVS);
+  sources.EntryPlainFS = PrepareSource(hvEntryFS, "#define HV_RANK_BY_BOX 0\n");
+  sources.EntryRankedFS = PrepareSource(hvEntryFS, "#define HV_RANK_BY_BOX 1\n");
+  sources.ExitFS = PrepareSource(hvExitFS);
+  sources.QuadVS = PrepareSource(hvQuadVS);
+  sources.PendingFS = PrepareSource(hvPendingFS);
+  sources.WalkFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 0\n");
+  sources.MarchFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 1\n");
+  sources.EmptyFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 2\n");
+  sources.BoxMarchFS =
+    PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 1\n#define HV_BOX_MARCH 1\n");
+  sources.EmptyBoxFS =
+    PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 2\n#define HV_BOX_MARCH 1\n");
+  return sources;
+}
+
 // Bytes of the texture buffers an unstructured brick uploads (as TextureBuffer::Upload
 // does: an empty buffer holds one texel).
 template <typename T>
@@ -565,6 +597,36 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
   // Structured bricks are resampled when first drawn (UploadBrickVolume).
   this->LastResampleSeconds = vtkTimerLog::GetUniversalTime() - resampleStart;
   return true;
+}
+
+// An eye inside the mesh: the cells around it (GPUMesh::CellsAround) in the brick
+// whose box holds it; searched again when the eye or the mesh changes.
+void vtkOpenGLHybridVolumeMapper::FindEye(const double eye[3])
+{
+  vtkInternals& in = *this->Internals;
+  const glm::dvec3 E(eye[0], eye[1], eye[2]);
+  if (in.EyeBuild != this->NumberOfMeshBuilds || in.EyeAt != E)
+  {
+    in.EyeBuild = this->NumberOfMeshBuilds;
+    in.EyeAt = E;
+    in.EyeBrick = -1;
+    in.EyeCells.clear();
+    for (std::size_t p = 0; p < in.Bricks.size() && in.EyeBrick < 0; ++p)
+    {
+      const Brick& b = *in.Bricks[p];
+      bool inBox = true;
+      for (int k = 0; k < 3; ++k)
+      {
+        inBox = inBox && E[k] >= b.CellBox[2 * k] && E[k] <= b.CellBox[2 * k + 1] &&
+          (!b.Clip || (E[k] >= b.Box[2 * k] && E[k] < b.Box[2 * k + 1]));
+      }
+      if (inBox)
+      {
+        in.EyeCells = b.Mesh.CellsAround(E, hv::MaxEyeCells);
+        in.EyeBrick = in.EyeCells.empty() ? -1 : static_cast<int>(p);
+      }
+    }
+  }
 }
 
 // The texture memory manager: which bricks the GPU holds for this view, in which
@@ -1162,29 +1224,7 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     tanY = tanX / aspect;
   }
   vtkMatrix4x4* wcdc = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
-  // An eye inside the mesh: the cell around it, in the brick whose box holds it.
-  if (in.EyeBuild != this->NumberOfMeshBuilds || in.EyeAt != E)
-  {
-    in.EyeBuild = this->NumberOfMeshBuilds;
-    in.EyeAt = E;
-    in.EyeBrick = -1;
-    in.EyeCells.clear();
-    for (std::size_t p = 0; p < in.Bricks.size() && in.EyeBrick < 0; ++p)
-    {
-      const Brick& b = *in.Bricks[p];
-      bool inBox = true;
-      for (int k = 0; k < 3; ++k)
-      {
-        inBox = inBox && E[k] >= b.CellBox[2 * k] && E[k] <= b.CellBox[2 * k + 1] &&
-          (!b.Clip || (E[k] >= b.Box[2 * k] && E[k] < b.Box[2 * k + 1]));
-      }
-      if (inBox)
-      {
-        in.EyeCells = b.Mesh.CellsAround(E, hv::MaxEyeCells);
-        in.EyeBrick = in.EyeCells.empty() ? -1 : static_cast<int>(p);
-      }
-    }
-  }
+  this->FindEye(eye);
 
   // Residency for this view: bricks outside the view frustum (or without boundary)
   // hold nothing on the GPU; the budget goes to the visible ones.
@@ -1269,30 +1309,9 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   uniforms.ColorMapNodes = in.ColorMapNodes;
 
   // Programs: only the paths this scene needs (cached by the window's shader cache).
-  std::ostringstream defines;
-  defines << "#define HV_MODEL " << this->OpticalModel << "\n"
-          << "#define HV_BOUNDARY " << this->BoundaryMode << "\n"
-          << "#define HV_SCHEME " << scheme << "\n"
-          << "#define HV_SCALAR_ON_CELLS " << (in.ScalarOnCells ? 1 : 0) << "\n"
-          << "#define HV_DOI_MODE " << in.DOIMode << "\n"
-          << "#define HV_INTERIOR " << (in.MeshInterior && wantInterior && nonTetrahedra ? 1 : 0)
-          << "\n"
-          << "#define HV_MAX_POINTS " << maxCellPoints << "\n"
-          << "#define HV_MAX_EDGES " << maxCellEdges << "\n";
-  hv::PassSources sources;
-  sources.EntryVS = PrepareSource(hvEntryVS);
-  sources.EntryPlainFS = PrepareSource(hvEntryFS, "#define HV_RANK_BY_BOX 0\n");
-  sources.EntryRankedFS = PrepareSource(hvEntryFS, "#define HV_RANK_BY_BOX 1\n");
-  sources.ExitFS = PrepareSource(hvExitFS);
-  sources.QuadVS = PrepareSource(hvQuadVS);
-  sources.PendingFS = PrepareSource(hvPendingFS);
-  sources.WalkFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 0\n");
-  sources.MarchFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 1\n");
-  sources.EmptyFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 2\n");
-  sources.BoxMarchFS =
-    PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 1\n#define HV_BOX_MARCH 1\n");
-  sources.EmptyBoxFS =
-    PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 2\n#define HV_BOX_MARCH 1\n");
+  const hv::PassSources sources = MakeSources(this->OpticalModel, this->BoundaryMode, scheme,
+    in.ScalarOnCells, in.DOIMode, in.MeshInterior && wantInterior && nonTetrahedra,
+    maxCellPoints, maxCellEdges);
   const std::string compositeFS = PrepareSource(hvCompositeFS);
 
   hv::PeelTargets& targets = in.Targets;

@@ -99,6 +99,8 @@ private:
   bool EnsureFields(vtkUnstructuredGrid* input, FieldArrays& fields, int preset, int scheme, vtkMTimeType meshTime, std::string& key);
   /** Uploads each resident brick's buffers and field values, evicts the others; false on error. */
   bool UploadBricks(vtkOpenGLRenderWindow* window, const FieldArrays& fields, const std::string& key);
+  /** The bricks' cells around an eye (world coordinates) inside the mesh. */
+  void FindEye(const double eye[3]);
   /** The texture memory manager: classes and residency of the bricks for this view. */
   void AssignResidency(const std::vector<char>& visible);
   /** The colour map for the shaders; `scalarWindow` gets the window. False on error. */
