@@ -56,6 +56,20 @@ errors = [
      "doi"),
     ("time on static data", ["render", mesh, "--array", "Temperature", "--time", "1", "-o", png], "no time steps"),
     ("bad size", ["render", mesh, "--array", "Temperature", "--size", "0", "10", "-o", png], "size"),
+    ("negative size", ["render", mesh, "--array", "Temperature", "--size", "-5", "5", "-o", png], "size"),
+    # Numeric options out of range: one line, not a traceback or a silent default.
+    ("budget nan", ["render", mesh, "--array", "Temperature", "--backend", "opengl", "--budget", "nan", "-o", png], "--budget"),
+    ("budget inf", ["render", mesh, "--array", "Temperature", "--backend", "opengl", "--budget", "inf", "-o", png], "--budget"),
+    ("budget too large", ["render", mesh, "--array", "Temperature", "--backend", "opengl", "--budget", "1e30", "-o", png], "--budget"),
+    ("negative budget", ["render", mesh, "--array", "Temperature", "--backend", "opengl", "--budget", "-1", "-o", png], "--budget"),
+    ("negative bricks", ["render", mesh, "--array", "Temperature", "--backend", "opengl", "--bricks", "-5", "-o", png], "--bricks"),
+    ("too many bricks", ["render", mesh, "--array", "Temperature", "--backend", "opengl", "--bricks", "1" + "0" * 25, "-o", png],
+     "--bricks"),
+    ("negative frames", ["render", mesh, "--array", "Temperature", "--backend", "opengl", "--frames", "-1", "-o", png], "--frames"),
+    ("bench zero frames", ["bench", mesh, "--array", "Temperature", "--doi", "none", "--no-vtk", "--frames", "0"], "--frames"),
+    ("time nan", ["render", mesh, "--array", "Temperature", "--time", "nan", "-o", png], "finite"),
+    ("progressive interactive", ["render", mesh, "--array", "Temperature", "--backend", "opengl", "--progressive", "2",
+                                 "--quality", "interactive", "-o", png], "interactive"),
 ]
 for label, args, text in errors:
     code, out, err = run(*args)

@@ -6,6 +6,7 @@ print one line and exit with status 2.
 
 import argparse
 import json
+import math
 import os
 import sys
 import time
@@ -68,11 +69,34 @@ def _stats(args, scene, renderer, t_read, t_render, ll, lc, converge):
     }
 
 
+# vtkIdType's largest value: --bricks and --budget (in bytes) must fit in it.
+ID_MAX = 2 ** 63 - 1
+
+
+def _check_numbers(args):
+    """The numeric options' ranges (argparse checks only their types): one-line errors."""
+    # render --frames 0 still times one frame (max(1, frames)); bench needs one.
+    least = 1 if args.command == "bench" else 0
+    if getattr(args, "frames", None) is not None and args.frames < least:
+        raise UserError("--frames must be at least %d, got %d" % (least, args.frames))
+    if getattr(args, "bricks", None) is not None and not 0 <= args.bricks <= ID_MAX:
+        raise UserError("--bricks must be a number of cells of at least 0 (0: one brick), got %d" % args.bricks)
+    budget = getattr(args, "budget", None)
+    if budget is not None and not (math.isfinite(budget) and 0 <= budget * 1024 * 1024 <= ID_MAX):
+        raise UserError("--budget must be a finite number of MiB of at least 0, got %s" % args.budget)
+    if getattr(args, "time", None) is not None and not math.isfinite(args.time):
+        raise UserError("--time must be a finite number, got %s" % args.time)
+
+
 def cmd_render(args):
     if args.doi and args.brush:
         raise UserError("give either --doi or --brush, not both")
+    _check_numbers(args)
     if args.progressive is not None and (args.progressive < 1 or args.backend != "opengl"):
         raise UserError("--progressive needs a brick count of at least 1 and --backend opengl")
+    if args.progressive is not None and args.quality == "interactive":
+        raise UserError("--progressive is not for --quality interactive (which draws every brick in "
+                        "each render): use still, presentation or reference")
     t0 = time.perf_counter()
     grid, _ = read_mesh(args.mesh, args.time, Progress("reading", args.quiet))
     t_read = time.perf_counter() - t0
@@ -183,6 +207,7 @@ def _render_opengl(args, grid, scene, t_read):
 def cmd_info(args):
     from vtkmodules.vtkCommonDataModel import vtkCellTypes
 
+    _check_numbers(args)
     grid, steps = read_mesh(args.mesh, args.time, Progress("reading", args.quiet))
     counts = {}
     for c in range(grid.GetNumberOfCells()):
@@ -232,6 +257,7 @@ def _partition_summary(grid):
 def cmd_bench(args):
     from . import bench
 
+    _check_numbers(args)
     grid, _ = read_mesh(args.mesh, args.time, Progress("reading", args.quiet))
     scene = load_scene(args.tf, args.camera, args.doi, args.brush, args.size)
     if args.array not in array_names(grid):
