@@ -174,6 +174,67 @@ else:
     check(False, "--progressive 2 writes partial images (%d, %s)" % (len(parts), e3.strip()))
 code, _, err = run("render", mesh, "--array", "Temperature", "--progressive", "2", "-o", png, *small)
 check(code == 2 and "--backend opengl" in err, "--progressive with the reference backend: exit 2 (%s)" % err.strip())
+
+# Bad input that renders, with a warning where the reference renderer gives one: both
+# backends exit 0 and draw the same image.
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter  # noqa: E402
+import hvtest  # noqa: E402
+
+
+def write_grid(name, grid):
+    path = os.path.join(tmp, name)
+    wr = vtkXMLUnstructuredGridWriter()
+    wr.SetFileName(path)
+    wr.SetInputData(grid)
+    wr.Write()
+    return path
+
+
+def both_backends(path, *extra, label):
+    """Renders with both backends; returns ((rc, stderr, image) reference, (...) OpenGL)."""
+    out = []
+    for backend in ("reference", "opengl"):
+        o = os.path.join(tmp, "%s_%s.png" % (label, backend))
+        code, _, err = run("render", path, "--array", "s", "--doi", "none", "--backend", backend, "--size", "32", "32",
+                           "-o", o, *extra)
+        out.append((code, err, load(o) / 255.0 if code == 0 else None))
+    return out
+
+
+def rmse(a, b):
+    return float(np.sqrt(((a - b) ** 2).mean())) if a is not None and b is not None else float("inf")
+
+
+box_pts, box_cells = hvtest.box_grid((0, 0, 0), (1, 1, 1), (4, 4, 4))
+ramp = [(x + y + z) / 3.0 for x, y, z in box_pts]
+NAN_WARNING = "NaN or Inf values of 's' are rendered transparent"
+
+# One Inf value: the default window is the finite values' range (not up to Inf, which
+# made the OpenGL image one colour), and both backends warn.
+inf_vals = list(ramp)
+inf_vals[len(ramp) // 2] = float("inf")
+(rc_r, err_r, img_r), (rc_g, err_g, img_g) = both_backends(
+    write_grid("inf.vtu", hvtest.grid_from(box_pts, box_cells, point_arrays={"s": inf_vals})), label="inf")
+check(rc_r == 0 and rc_g == 0 and rmse(img_r, img_g) < 0.02,
+      "one Inf scalar: the OpenGL image is the reference's (RMSE %.4f; %s)" % (rmse(img_r, img_g), err_g.strip()))
+check("1 " + NAN_WARNING in err_r and "1 " + NAN_WARNING in err_g,
+      "one Inf scalar: both backends warn (%r / %r)" % (err_r.strip(), err_g.strip()))
+# NaN values: the same warning from both backends.
+nan_vals = [float("nan") if i % 7 == 0 else v for i, v in enumerate(ramp)]
+n_nan = sum(1 for v in nan_vals if v != v)
+(rc_r, err_r, img_r), (rc_g, err_g, img_g) = both_backends(
+    write_grid("nan.vtu", hvtest.grid_from(box_pts, box_cells, point_arrays={"s": nan_vals})), label="nan")
+check(rc_r == 0 and rc_g == 0 and ("%d %s" % (n_nan, NAN_WARNING)) in err_g and ("%d %s" % (n_nan, NAN_WARNING)) in err_r,
+      "NaN scalars: both backends warn (%r / %r)" % (err_r.strip(), err_g.strip()))
+# No finite value at all: no window from the data (the reference's dummy window), exit 0,
+# the reference's image (the boundary only) and the warning; no internal sentinel.
+(rc_r, err_r, img_r), (rc_g, err_g, img_g) = both_backends(
+    write_grid("allnan.vtu", hvtest.grid_from(box_pts, box_cells, point_arrays={"s": [float("nan")] * len(ramp)})),
+    label="allnan")
+check(rc_r == 0 and rc_g == 0 and rmse(img_r, img_g) < 0.02 and ("%d %s" % (len(ramp), NAN_WARNING)) in err_g,
+      "all scalars NaN: OpenGL exit 0, the reference image (RMSE %.4f), the warning (%r)"
+      % (rmse(img_r, img_g), err_g.strip()))
+
 # Without OpenGL 3.3 (Mesa told to offer 3.1) the OpenGL backend says so and exits 2:
 # vtkHybridVolumeMapper::IsSupported is false with its message.
 env = dict(os.environ, MESA_GL_VERSION_OVERRIDE="3.1", MESA_GLSL_VERSION_OVERRIDE="140")

@@ -9,6 +9,37 @@ from .errors import UserError, ErrorCollector, first_line
 QUALITY_PRESETS = {"interactive": 0, "still": 1, "presentation": 2, "reference": 3}
 
 
+def scalar_values(grid, array, component=-1):
+    """The values the renderers map of a point (else cell) array, as a float64 numpy
+    array: one component, or the magnitude for component -1 (hv::TupleValue)."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    a = grid.GetPointData().GetArray(array) or grid.GetCellData().GetArray(array)
+    if a is None or a.GetNumberOfTuples() == 0:
+        return np.zeros(0)
+    v = vtk_to_numpy(a).astype(float).reshape(a.GetNumberOfTuples(), -1)
+    if component >= 0:
+        return v[:, min(component, v.shape[1] - 1)]
+    if v.shape[1] == 1:
+        return v[:, 0]
+    with np.errstate(all="ignore"):
+        return np.sqrt((v * v).sum(axis=1))
+
+
+def finite_range(values):
+    """(lo, hi, count of NaN or Inf values): the range of the finite values, (0, 0) when
+    there is none, as the reference renderer's."""
+    import numpy as np
+
+    finite = np.isfinite(values)
+    bad = int(values.size - np.count_nonzero(finite))
+    if bad == values.size:
+        return 0.0, 0.0, bad
+    good = values[finite] if bad else values
+    return float(good.min()), float(good.max()), bad
+
+
 class GLRenderer:
     """An off-screen window with one vtkVolume drawn by vtkHybridVolumeMapper."""
 
@@ -51,7 +82,26 @@ class GLRenderer:
         self.volume.SetMapper(self.mapper)
         self.volume.SetProperty(self.property)
         self.renderer.AddVolume(self.volume)
-        if not self.mapper.ApplyScene(scene, self.property, self.renderer):
+        # The window from the finite values, as the reference renderer's: NaN and Inf
+        # values are rendered transparent (vtkDataArray::GetRange keeps Inf, so the
+        # mapper's own default window would span it, and has none without finite values).
+        lo, hi, self.nan_scalars = finite_range(scalar_values(grid, array, self.mapper.GetScalarComponent()))
+        if self.nan_scalars:
+            self.errors.warnings.append("%d NaN or Inf values of '%s' are rendered transparent"
+                                        % (self.nan_scalars, array))
+        window_set, saved = scene.GetWindowSet(), scene.GetWindow()
+        if not window_set:
+            window = [0.0, 1.0]
+            scene.GetEffectiveWindow([lo, hi], window)
+            scene.SetWindow(window)
+            scene.SetWindowSet(True)
+        try:
+            applied = self.mapper.ApplyScene(scene, self.property, self.renderer)
+        finally:
+            if not window_set:  # the caller's scene as it was
+                scene.SetWindow(saved)
+                scene.SetWindowSet(False)
+        if not applied:
             raise UserError(first_line(self.errors.errors[-1]) if self.errors.errors else "cannot apply the scene")
         self.renderer.ResetCameraClippingRange()
 
