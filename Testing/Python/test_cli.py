@@ -235,6 +235,24 @@ check(rc_r == 0 and rc_g == 0 and rmse(img_r, img_g) < 0.02 and ("%d %s" % (len(
       "all scalars NaN: OpenGL exit 0, the reference image (RMSE %.4f), the warning (%r)"
       % (rmse(img_r, img_g), err_g.strip()))
 
+# The mesh behind the camera: VTK culls the volume; still a background image (exit 0),
+# the EXR and a valid stats file, as the reference backend; bench too.
+box = write_grid("box.vtu", hvtest.grid_from(box_pts, box_cells, point_arrays={"s": ramp}))
+away = write("away.json", json.dumps({"position": [0.5, 0.5, 3.0], "focal_point": [0.5, 0.5, 6.0],
+                                      "view_up": [0, 1, 0], "view_angle": 30.0}))
+away_stats, away_exr = os.path.join(tmp, "away.json.stats"), os.path.join(tmp, "away.exr")
+(rc_r, err_r, img_r), (rc_g, err_g, img_g) = both_backends(box, "--camera", away, "--stats", away_stats,
+                                                           "--exr", away_exr, label="away")
+try:
+    away_ok = json.load(open(away_stats))["backend"] == "opengl"
+except (OSError, ValueError, KeyError):
+    away_ok = False
+check(rc_r == 0 and rc_g == 0 and img_r.max() == 0 and img_g.max() == 0 and away_ok and os.path.getsize(away_exr) > 0,
+      "mesh behind the camera: OpenGL background image, EXR, stats (%d, %s)" % (rc_g, err_g.strip()[-200:]))
+code, _, err = run("bench", box, "--array", "s", "--doi", "none", "--camera", away, "--size", "16", "16", "--frames", "1",
+                   "--no-vtk", "--quiet")
+check(code == 0 and "Traceback" not in err, "bench with the mesh behind the camera: exit %d (%s)" % (code, err.strip()[-200:]))
+
 # Without OpenGL 3.3 (Mesa told to offer 3.1) the OpenGL backend says so and exits 2:
 # vtkHybridVolumeMapper::IsSupported is false with its message.
 env = dict(os.environ, MESA_GL_VERSION_OVERRIDE="3.1", MESA_GLSL_VERSION_OVERRIDE="140")

@@ -58,7 +58,7 @@ class GLRenderer:
             # The reference renderer's view of the bounds, so both backends agree.
             scene.ResetCamera(grid.GetBounds())
             scene.SetCameraSet(True)
-        w, h = scene.GetSize()
+        w, h = self.size = scene.GetSize()
         self.window = new_render_window(w, h)
         self.renderer = vtkRenderer()
         self.window.AddRenderer(self.renderer)
@@ -82,6 +82,10 @@ class GLRenderer:
         self.volume.SetMapper(self.mapper)
         self.volume.SetProperty(self.property)
         self.renderer.AddVolume(self.volume)
+        # VTK's frustum culler skips the mapper's Render for a volume out of view, which
+        # then leaves no image: the mapper culls its bricks itself and draws a
+        # transparent image.
+        self.renderer.GetCullers().RemoveAllItems()
         # The window from the finite values, as the reference renderer's: NaN and Inf
         # values are rendered transparent (vtkDataArray::GetRange keeps Inf, so the
         # mapper's own default window would span it, and has none without finite values).
@@ -131,8 +135,22 @@ class GLRenderer:
                                   m.GetLastResampleSeconds(), m.GetLastUploadSeconds())
 
     def image(self):
-        """The last frame as a vtkImageData of premultiplied float RGBA."""
-        return self.mapper.GetLastImage()
+        """The last frame as a vtkImageData of premultiplied float RGBA (transparent when
+        the mapper drew nothing, e.g. a grid without cells)."""
+        image = self.mapper.GetLastImage()
+        w, h = self.size
+        if image is not None and image.GetPointData().GetScalars() is not None:
+            return image
+        import numpy as np
+        from vtkmodules.util.numpy_support import numpy_to_vtk
+        from vtkmodules.vtkCommonDataModel import vtkImageData
+
+        empty = vtkImageData()
+        empty.SetDimensions(w, h, 1)
+        rgba = numpy_to_vtk(np.zeros((w * h, 4), np.float32), deep=1)
+        rgba.SetName("RGBA")
+        empty.GetPointData().SetScalars(rgba)
+        return empty
 
     def renderer_string(self):
         caps = self.window.ReportCapabilities() or ""
