@@ -235,6 +235,13 @@ check(rc_r == 0 and rc_g == 0 and rmse(img_r, img_g) < 0.02 and ("%d %s" % (len(
       "all scalars NaN: OpenGL exit 0, the reference image (RMSE %.4f), the warning (%r)"
       % (rmse(img_r, img_g), err_g.strip()))
 
+# Points without cells: a background image, exit 0, and a warning (both backends).
+(rc_r, err_r, img_r), (rc_g, err_g, img_g) = both_backends(
+    write_grid("points.vtu", hvtest.grid_from(box_pts, [], point_arrays={"s": ramp})), label="points")
+check(rc_r == 0 and rc_g == 0 and img_r.max() == 0 and img_g.max() == 0 and
+      all("warning: the mesh has no cells: nothing to render" in e for e in (err_r, err_g)),
+      "points without cells: background image, exit 0, a warning (%r / %r)" % (err_r.strip(), err_g.strip()))
+
 # The mesh behind the camera: VTK culls the volume; still a background image (exit 0),
 # the EXR and a valid stats file, as the reference backend; bench too.
 box = write_grid("box.vtu", hvtest.grid_from(box_pts, box_cells, point_arrays={"s": ramp}))

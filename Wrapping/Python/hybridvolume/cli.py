@@ -88,6 +88,12 @@ def _check_numbers(args):
         raise UserError("--time must be a finite number, got %s" % args.time)
 
 
+def _warn_no_cells(grid, quiet):
+    """A mesh of points without cells renders a transparent image (exit 0), with a warning."""
+    if grid.GetNumberOfCells() == 0 and not quiet:
+        print("warning: the mesh has no cells: nothing to render", file=sys.stderr)
+
+
 def cmd_render(args):
     if args.doi and args.brush:
         raise UserError("give either --doi or --brush, not both")
@@ -100,6 +106,7 @@ def cmd_render(args):
     t0 = time.perf_counter()
     grid, _ = read_mesh(args.mesh, args.time, Progress("reading", args.quiet))
     t_read = time.perf_counter() - t0
+    _warn_no_cells(grid, args.quiet)
     scene = load_scene(args.tf, args.camera, args.doi, args.brush, args.size)
     if args.doi and args.doi != "none" and args.doi not in array_names(grid):
         raise UserError("unknown DOI array '%s' (arrays: %s)" % (args.doi, ", ".join(array_names(grid))))
@@ -259,6 +266,7 @@ def cmd_bench(args):
 
     _check_numbers(args)
     grid, _ = read_mesh(args.mesh, args.time, Progress("reading", args.quiet))
+    _warn_no_cells(grid, args.quiet)
     scene = load_scene(args.tf, args.camera, args.doi, args.brush, args.size)
     if args.array not in array_names(grid):
         raise UserError("unknown array '%s' (arrays: %s)" % (args.array, ", ".join(array_names(grid))))
