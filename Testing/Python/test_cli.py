@@ -163,13 +163,23 @@ if c1 == 0 and c2 == 0:
           "stats: the bricks in view are resident, none evicted in one view (%s)" % b)
 # Progressive rendering: partial images of 2 bricks each, the last one the full image.
 prog_png = os.path.join(tmp, "prog.png")
+prog_stats, single_stats = os.path.join(tmp, "prog.json"), os.path.join(tmp, "single.json")
 c3, _, e3 = run("render", mesh, "--array", "Temperature", "--backend", "opengl", "--bricks", "4000",
-                "--progressive", "2", "-o", prog_png, *scene_args)
+                "--progressive", "2", "-o", prog_png, "--stats", prog_stats, *scene_args)
 parts = sorted(f for f in os.listdir(tmp) if f.startswith("prog.part"))
 if c3 == 0 and len(parts) > 1:
     last, full, first = (load(os.path.join(tmp, n)) for n in (parts[-1], "prog.png", parts[0]))
     check(np.abs(last - full).max() == 0 and np.abs(first - full).max() > 0,
           "--progressive 2: %d partial images, the first partial, the last the full image" % len(parts))
+    # The stats' culled bricks are those outside the view, as without --progressive (not
+    # the bricks left out of the last batch).
+    c4, _, e4 = run("render", mesh, "--array", "Temperature", "--backend", "opengl", "--bricks", "4000",
+                    "-o", os.path.join(tmp, "single.png"), "--stats", single_stats, *scene_args)
+    bp = json.load(open(prog_stats))["bricks"]
+    bs = json.load(open(single_stats))["bricks"] if c4 == 0 else {}
+    total = bs.get("unstructured", 0) + bs.get("structured", 0) + bs.get("empty", 0)
+    check(c4 == 0 and bp["culled"] == bs["culled"] and bs["culled"] + bs["resident"] == total,
+          "--progressive: culled bricks as a single render's (%s vs %s)" % (bp, bs))
 else:
     check(False, "--progressive 2 writes partial images (%d, %s)" % (len(parts), e3.strip()))
 code, _, err = run("render", mesh, "--array", "Temperature", "--progressive", "2", "-o", png, *small)

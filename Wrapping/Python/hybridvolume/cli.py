@@ -192,7 +192,9 @@ def _render_opengl(args, grid, scene, t_read):
                     "resample": gl.first_prepare[3] * 1000.0, "upload": gl.first_prepare[4] * 1000.0},
         "bricks": {"unstructured": m.GetNumberOfUnstructuredBricks(), "structured": m.GetNumberOfStructuredBricks(),
                    "empty": m.GetNumberOfEmptyBricks(),
-                   "culled": m.GetLastNumberOfBricks() - m.GetLastNumberOfRenderedBricks(),
+                   # Outside the view: not resident (under --progressive the last render
+                   # draws only the last batch, so the rendered count says nothing of culling).
+                   "culled": m.GetLastNumberOfBricks() - m.GetNumberOfResidentBricks(),
                    "box_marched": m.GetLastNumberOfBoxMarchedBricks(),
                    "resampled": m.GetNumberOfResampledBricks(),
                    # The texture memory manager: bricks in view on the GPU, evictions so far.
