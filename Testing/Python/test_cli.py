@@ -270,6 +270,18 @@ code, _, err = run("bench", box, "--array", "s", "--doi", "none", "--camera", aw
                    "--no-vtk", "--quiet")
 check(code == 0 and "Traceback" not in err, "bench with the mesh behind the camera: exit %d (%s)" % (code, err.strip()[-200:]))
 
+# bench's VTK resample-gpu row on polyhedra with threads: VTK 9.2's vtkPolyhedron::IsInside
+# is not thread safe (vtkMath::Random) and aborted; the bench resamples polyhedra on one thread.
+faces = [[0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [1, 2, 6, 5], [2, 3, 7, 6], [3, 0, 4, 7]]
+p_pts, p_cells = hvtest.box_grid((0, 0, 0), (1, 1, 1), (8, 8, 8))
+p_cells = [(42, [[c[i] for i in f] for f in faces]) if k % 16 == 0 else (t, c) for k, (t, c) in enumerate(p_cells)]
+poly = write_grid("poly.vtu", hvtest.grid_from(p_pts, p_cells, point_arrays={"s": [x for x, _, _ in p_pts]}))
+p = subprocess.run([sys.executable, "-m", "hybridvolume", "bench", poly, "--array", "s", "--doi", "none", "--size", "16", "16",
+                    "--frames", "1", "--quiet"], capture_output=True, text=True,
+                   env=dict(os.environ, VTK_SMP_BACKEND_IN_USE="STDThread"))
+check(p.returncode == 0 and "VTK resample-gpu" in p.stdout,
+      "bench on polyhedra with threads: exit 0, a resample-gpu row (%d, %s)" % (p.returncode, p.stderr.strip()[-200:]))
+
 # Without OpenGL 3.3 (Mesa told to offer 3.1) the OpenGL backend says so and exits 2:
 # vtkHybridVolumeMapper::IsSupported is false with its message.
 env = dict(os.environ, MESA_GL_VERSION_OVERRIDE="3.1", MESA_GLSL_VERSION_OVERRIDE="140")

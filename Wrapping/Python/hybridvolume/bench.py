@@ -40,6 +40,14 @@ def _reference_image(grid, array, scene, quality, scheme="mvc"):
     return img, dt
 
 
+def _has_polyhedra(grid):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonDataModel import VTK_POLYHEDRON
+
+    types = grid.GetCellTypesArray()
+    return types is not None and bool((vtk_to_numpy(types) == VTK_POLYHEDRON).any())
+
+
 def _vtk_mapper_frames(grid, array, scene, method, frames):
     """Renders with one of VTK's mappers; returns (RGB image, frame times, prep seconds)."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -69,10 +77,23 @@ def _vtk_mapper_frames(grid, array, scene, method, frames):
         from vtkmodules.vtkFiltersCore import vtkResampleToImage
         from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkSmartVolumeMapper
 
+        from vtkmodules.vtkCommonCore import vtkSMPTools
+
         resample = vtkResampleToImage()
         resample.SetInputDataObject(grid)
         resample.SetSamplingDimensions(128, 128, 128)
-        resample.Update()
+        # vtkPolyhedron::IsInside draws from vtkMath::Random, which is not thread safe:
+        # probing polyhedra on several threads aborts on VTK's assertion (VTK 9.2).
+        # Resample such grids on one thread.
+        backend = vtkSMPTools.GetBackend()
+        polyhedra = _has_polyhedra(grid)
+        if polyhedra:
+            vtkSMPTools.SetBackend("Sequential")
+        try:
+            resample.Update()
+        finally:
+            if polyhedra:
+                vtkSMPTools.SetBackend(backend)
         source = resample.GetOutput()
         source.GetPointData().SetActiveScalars(array)
         mapper = vtkSmartVolumeMapper()
