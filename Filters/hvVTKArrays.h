@@ -8,6 +8,7 @@
 #include "vtkDataSet.h"
 #include "vtkPointData.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -30,6 +31,27 @@ inline double TupleValue(vtkDataArray* a, vtkIdType i, int component = -1)
   }
   return std::sqrt(s);
 }
+// The range of the finite values of a (TupleValue of `component`): NaN and Inf are
+// left out, as the renderers draw them transparent; [0, 0] when no value is finite.
+inline void FiniteRange(vtkDataArray* a, int component, double range[2])
+{
+  range[0] = VTK_DOUBLE_MAX;
+  range[1] = -VTK_DOUBLE_MAX;
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    const double v = TupleValue(a, i, component);
+    if (!std::isnan(v) && !std::isinf(v))
+    {
+      range[0] = std::min(range[0], v);
+      range[1] = std::max(range[1], v);
+    }
+  }
+  if (range[0] > range[1])
+  {
+    range[0] = range[1] = 0.0;
+  }
+}
+
 
 /**
  * The array `name` of ds's point data, else of its cell data (onCells says which);

@@ -123,7 +123,7 @@ bool vtkHybridVolumeMapper::ApplyScene(
         return false;
       }
       double range[2];
-      a->GetRange(range, this->ScalarComponent);
+      hv::FiniteRange(a, this->ScalarComponent, range); // as the reference renderer's
       scene->GetEffectiveWindow(range, window);
     }
     if (!(window[1] > window[0]))

@@ -45,17 +45,16 @@ BrickView MakeBrickView(const GPUBrick& b, const glm::dvec3& eye, vtkMatrix4x4* 
 
 bool OutsideFrustum(const GPUBrick& b, vtkMatrix4x4* wcdc)
 {
-  if (!b.Clip)
-  {
-    return false;
-  }
+  // The brick's cells lie in its CellBox (its box cut to their bounds; without a box,
+  // their bounds).
+  const double* box = b.CellBox;
   for (int plane = 0; plane < 6; ++plane)
   {
     bool allOutside = true;
     for (int corner = 0; corner < 8 && allOutside; ++corner)
     {
-      const double x[4] = { b.Box[corner & 1], b.Box[2 + ((corner >> 1) & 1)],
-        b.Box[4 + ((corner >> 2) & 1)], 1.0 };
+      const double x[4] = { box[corner & 1], box[2 + ((corner >> 1) & 1)],
+        box[4 + ((corner >> 2) & 1)], 1.0 };
       double c[4];
       wcdc->MultiplyPoint(x, c);
       const double d = (plane & 1) ? c[3] - c[plane / 2] : c[3] + c[plane / 2];

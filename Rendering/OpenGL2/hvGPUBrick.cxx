@@ -23,6 +23,19 @@ std::string MeshWarning(const MeshReport& report)
   {
     w << report.SkippedCells << " cells are not linear 3D cells (or are empty) and were ignored. ";
   }
+  if (report.InvertedCells > 0)
+  {
+    w << report.InvertedCells << " inverted cells were reoriented. ";
+  }
+  if (report.DegenerateCells > 0)
+  {
+    w << report.DegenerateCells
+      << " degenerate (near zero volume) cells use the fallback interpolation. ";
+  }
+  if (report.NonClosedCells > 0)
+  {
+    w << report.NonClosedCells << " polyhedra are not closed surfaces and were ignored. ";
+  }
   if (report.NonManifoldTriangles > 0)
   {
     w << report.NonManifoldTriangles

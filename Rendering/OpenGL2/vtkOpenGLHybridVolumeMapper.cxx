@@ -483,7 +483,11 @@ bool vtkOpenGLHybridVolumeMapper::PrepareBricks(vtkUnstructuredGrid* input, bool
       vtkErrorMacro(<< errors[p]);
       return false;
     }
+    // (A cell straddling several bricks counts in each.)
     total.SkippedCells += reports[p].SkippedCells;
+    total.InvertedCells += reports[p].InvertedCells;
+    total.DegenerateCells += reports[p].DegenerateCells;
+    total.NonClosedCells += reports[p].NonClosedCells;
     total.NonManifoldTriangles += reports[p].NonManifoldTriangles;
     in.MaxCellDiameter = std::max(in.MaxCellDiameter, in.Bricks[p]->Mesh.MaxCellDiameter);
   }

@@ -9,6 +9,7 @@
 #include "hvTestUtilities.h"
 
 #include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
@@ -32,6 +33,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -606,6 +608,38 @@ void TestErrors()
     maxValue = std::max(maxValue, std::fabs(rgba->GetVariantValue(i).ToDouble()));
   }
   hvtest::Check(rgba && maxValue == 0.0, "empty grid: the volume image is empty");
+
+  // A scene without a window takes the range of the finite values (an Inf value is
+  // left out, as the reference renderer leaves it out).
+  {
+    auto inf = NewGrid();
+    const double lo[3] = { 0, 0, 0 }, hi[3] = { 1, 1, 1 };
+    const int n[3] = { 2, 2, 2 };
+    AddBox(inf, lo, hi, n, [](int, int, int) -> std::string { return "hex"; });
+    AddFields(inf, 1.0);
+    vtkDataArray* s = inf->GetPointData()->GetArray("s");
+    double finite[2];
+    s->GetRange(finite);
+    s->SetComponent(0, 0, std::numeric_limits<double>::infinity());
+    vtkNew<vtkHybridVolumeMapper> m;
+    m->SetInputData(inf);
+    m->SetScalarArrayName("s");
+    vtkNew<vtkVolumeProperty> p;
+    vtkNew<vtkHybridVolumeScene> scene;
+    scene->ParseTransferFunction(
+      "{\"colormap\": [[0.0, 0.0, 0.0, 1.0], [1.0, 1.0, 0.0, 0.0]], \"background\": [0, 0, 0]}");
+    vtkNew<vtkRenderer> r;
+    const bool applied = m->ApplyScene(scene, p, r);
+    double range[2] = { 0.0, 0.0 };
+    if (applied)
+    {
+      p->GetRGBTransferFunction(0)->GetRange(range);
+    }
+    std::printf("  no window, one Inf value: window [%g, %g], finite values up to %g\n", range[0],
+      range[1], finite[1]);
+    hvtest::Check(applied && std::isfinite(range[1]) && range[1] <= finite[1] && range[0] >= finite[0],
+      "no window, one Inf value: the window is the finite values' range");
+  }
 
   // A missing array is a clear error naming the array and the arrays there are.
   auto g = NewGrid();
