@@ -214,7 +214,7 @@ void BrickPasses::UnbindMesh(GPUBrick& br)
 }
 
 void BrickPasses::DrawEntries(
-  vtkShaderProgram* program, GPUBrick& br, const BrickView& view, bool exits)
+  vtkShaderProgram* program, GPUBrick& br, const BrickView& view, bool exits, bool caps)
 {
   // Rays enter through triangles facing the eye (outward normal against the ray) and
   // leave through the others: the rasterizer culls the rest, as the shaders would.
@@ -224,12 +224,12 @@ void BrickPasses::DrawEntries(
   br.EntryCorners->Bind();
   // Group 0 (the boundary triangles) always, the caps of box face f (group f + 1)
   // only where the eye lies in front of it; each run of drawn groups in one draw
-  // (group 7 ends the last run).
+  // (group 7 ends the last run). (A shell, drawn for exits, has group 0 only.)
   int first = 0;
   for (int g = 0; g <= 7; ++g)
   {
     const int begin = g == 0 ? 0 : br.EntryGroupEnd[g - 1];
-    const bool drawn = g < 7 && (g == 0 || exits || (view.CapFaces >> (g - 1) & 1));
+    const bool drawn = g < 7 && (g == 0 || exits || (caps && (view.CapFaces >> (g - 1) & 1)));
     if (drawn)
     {
       continue;
@@ -385,7 +385,11 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
       {
         glBeginQuery(GL_ANY_SAMPLES_PASSED, t.Query);
       }
-      this->DrawEntries(entry, br, view, false);
+      // Rays enter the box once: at the caps only in the first peel. Later peels go on
+      // inside the box (caps lie behind them or face away); a ray that left the mesh
+      // before reaching the box re-enters at the boundary of a straddling cell (in
+      // group 0), from where the walk is clipped to the box as from a cap.
+      this->DrawEntries(entry, br, view, false, peel == 0);
       t.ExitTexture->Deactivate();
       this->UnbindMesh(br);
       if (!onePeel)
@@ -417,7 +421,7 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
       exitProgram->SetUniformMatrix4x4("in_mcdc", const_cast<float*>(view.MCDC));
       t.EntryTexture->Activate();
       exitProgram->SetUniformi("in_entry", t.EntryTexture->GetTextureUnit());
-      this->DrawEntries(exitProgram, br, view, true);
+      this->DrawEntries(exitProgram, br, view, true, false);
       t.EntryTexture->Deactivate();
       this->UnbindMesh(br);
     }

@@ -106,8 +106,12 @@ private:
   vtkShaderProgram* Ready(const std::string& vs, const std::string& fs, const char* what);
   void BindMesh(vtkShaderProgram* program, GPUBrick& br, const BrickView& view);
   void UnbindMesh(GPUBrick& br);
-  /** The brick's entry triangles (front faces; back faces: `exits`), indexed. */
-  void DrawEntries(vtkShaderProgram* program, GPUBrick& br, const BrickView& view, bool exits);
+  /**
+   * The brick's entry triangles (front faces; back faces: `exits`), indexed; the caps
+   * only with `caps` (of the box faces the eye lies in front of).
+   */
+  void DrawEntries(
+    vtkShaderProgram* program, GPUBrick& br, const BrickView& view, bool exits, bool caps);
   bool DrawRays(const std::string& fs, bool fromEntries, GPUBrick& br, const BrickView& view,
     const std::vector<int>& eyeCells = std::vector<int>());
 
