@@ -504,6 +504,16 @@ void TestTouching()
     hvtest::Check(im.Peels >= 2, "touching: at least two depth peels (" + std::to_string(im.Peels) + ")");
     Compare("two touching meshes, surface boundary", im, 1.0 / 255.0, 2.0 / 255.0);
   }
+  // Interactive (at full resolution: no magnification error) goes on into the second
+  // body too.
+  Configure = [](vtkHybridVolumeMapper* m) { m->SetInteractiveSubsampling(1); };
+  Images fast;
+  if (RenderBoth(g, "s", TF(", \"doi\": \"doi\", \"boundary\": \"surface\", \"context_opacity\": 0.2"),
+        Camera(eye, focal, up), vtkHybridVolumeMapper::LINEAR, fast, vtkHybridVolumeMapper::INTERACTIVE))
+  {
+    Compare("two touching meshes, interactive at full resolution", fast, 1.0 / 255.0, 2.0 / 255.0);
+  }
+  Configure = nullptr;
 }
 
 // Cell data scalars, linear scheme, no DOI, far from the origin (offset 1e6).
