@@ -34,7 +34,9 @@
  * interactive render (render window DesiredUpdateRate above InteractiveUpdateRate)
  * uses INTERACTIVE.
  *
- * Caveats: perspective cameras only (no parallel projection); opaque geometry does not
+ * Caveats: perspective cameras only (no parallel projection); the entry triangles are
+ * rasterized within the camera's clipping range, so it must hold the mesh (as
+ * ResetCameraClippingRange sets it); opaque geometry does not
  * occlude the volume (no depth test against the scene); structured bricks only with
  * bricking and point fields (see TextureBudget); a mesh boundary face lying
  * exactly on a kD split plane is composited by whichever brick the float test

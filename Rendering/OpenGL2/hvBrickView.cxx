@@ -48,7 +48,10 @@ bool OutsideFrustum(const GPUBrick& b, vtkMatrix4x4* wcdc)
   // The brick's cells lie in its CellBox (its box cut to their bounds; without a box,
   // their bounds).
   const double* box = b.CellBox;
-  for (int plane = 0; plane < 6; ++plane)
+  // The side planes only (through the eye): rays start at the eye and are not
+  // clipped by the near and far planes, so a brick between the eye and the near plane
+  // still shows.
+  for (int plane = 0; plane < 4; ++plane)
   {
     bool allOutside = true;
     for (int corner = 0; corner < 8 && allOutside; ++corner)

@@ -29,7 +29,7 @@ struct BrickView
 /** The view of brick b from eye (world) with world-to-clip matrix wcdc. */
 BrickView MakeBrickView(const GPUBrick& b, const glm::dvec3& eye, vtkMatrix4x4* wcdc);
 
-/** Whether b's cells (its CellBox) lie beyond one of the view frustum's planes. */
+/** Whether b's cells (its CellBox) lie beyond one of the view frustum's side planes. */
 bool OutsideFrustum(const GPUBrick& b, vtkMatrix4x4* wcdc);
 
 /**

@@ -1079,6 +1079,39 @@ void TestOnDemandResampling()
     2.0 * StructuredBound);
 }
 
+// A mapper kept across renders (the tests of what one mapper does from frame to
+// frame): the demo mesh in bricks of 4000 cells with `tf` and `camera`, its window and
+// renderer. False (with a failed check named `what`) if the scene does not apply.
+struct KeptMapper
+{
+  vtkNew<vtkHybridVolumeScene> Scene;
+  vtkNew<vtkHybridVolumeMapper> Mapper;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkRenderWindow> Window;
+
+  bool Setup(vtkUnstructuredGrid* grid, const std::string& tf, const std::string& camera,
+    const std::string& what)
+  {
+    this->Scene->ParseTransferFunction(tf.c_str());
+    this->Scene->ParseCamera(camera.c_str());
+    this->Mapper->SetInputData(grid);
+    this->Mapper->SetScalarArrayName("Temperature");
+    this->Mapper->SetMaxCellsPerBrick(4000);
+    this->Mapper->CaptureImageOn();
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(this->Volume);
+    this->Window = hvtest::NewWindow(Size, Size);
+    this->Window->AddRenderer(this->Renderer);
+    const bool applied = this->Mapper->ApplyScene(this->Scene, this->Property, this->Renderer);
+    hvtest::Check(applied, what + ": scene applied");
+    this->Renderer->ResetCameraClippingRange();
+    return applied;
+  }
+};
+
 // Progressive still rendering: renders of an unchanged view go on brick by brick,
 // the accumulation only grows, and the last one is the image of a single render;
 // a camera change starts over.
@@ -1093,28 +1126,14 @@ void TestProgressive()
                          "\"window\": [300.0, 400.0], \"boundary\": \"silhouette\", "
                          "\"unit_distance\": 0.5, \"background\": [0.1, 0.1, 0.15]}";
   const double eye[3] = { -0.1, -6.7, 4.1 }, focal[3] = { 1.95, 0.5, 0.35 }, up[3] = { 0, 0, 1 };
-  vtkNew<vtkHybridVolumeScene> scene;
-  scene->ParseTransferFunction(tf.c_str());
-  scene->ParseCamera(Camera(eye, focal, up).c_str());
-  vtkNew<vtkHybridVolumeMapper> mapper;
-  mapper->SetInputData(demo);
-  mapper->SetScalarArrayName("Temperature");
-  mapper->SetMaxCellsPerBrick(4000);
-  mapper->CaptureImageOn();
-  vtkNew<vtkVolumeProperty> property;
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddVolume(volume);
-  auto window = hvtest::NewWindow(Size, Size);
-  window->AddRenderer(renderer);
-  if (!mapper->ApplyScene(scene, property, renderer))
+  KeptMapper kept;
+  if (!kept.Setup(demo, tf, Camera(eye, focal, up), "progressive"))
   {
-    hvtest::Check(false, "progressive: scene applied");
     return;
   }
-  renderer->ResetCameraClippingRange();
+  vtkHybridVolumeMapper* mapper = kept.Mapper;
+  vtkRenderer* renderer = kept.Renderer;
+  vtkRenderWindow* window = kept.Window;
   auto grab = [&]() { return CapturedImage(mapper); };
   window->Render();
   const std::vector<float> single = grab();
@@ -1240,27 +1259,15 @@ void TestResidency()
   const double fullEye[3] = { -0.1, -6.7, 4.1 }, fullFocal[3] = { 1.95, 0.5, 0.35 };
   const double zoomEye[3] = { 0.3, -1.2, 0.6 }, zoomFocal[3] = { 0.3, 0.5, 0.45 };
   const double up[3] = { 0, 0, 1 };
-  vtkNew<vtkHybridVolumeScene> scene;
-  scene->ParseTransferFunction(tf.c_str());
-  scene->ParseCamera(Camera(fullEye, fullFocal, up).c_str());
-  vtkNew<vtkHybridVolumeMapper> mapper;
-  mapper->SetInputData(demo);
-  mapper->SetScalarArrayName("Temperature");
-  mapper->SetMaxCellsPerBrick(4000);
-  mapper->CaptureImageOn();
-  vtkNew<vtkVolumeProperty> property;
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddVolume(volume);
-  auto window = hvtest::NewWindow(Size, Size);
-  window->AddRenderer(renderer);
-  if (!mapper->ApplyScene(scene, property, renderer))
+  KeptMapper kept;
+  if (!kept.Setup(demo, tf, Camera(fullEye, fullFocal, up), "residency"))
   {
-    hvtest::Check(false, "residency: scene applied");
     return;
   }
+  vtkHybridVolumeMapper* mapper = kept.Mapper;
+  vtkRenderer* renderer = kept.Renderer;
+  vtkRenderWindow* window = kept.Window;
+  vtkHybridVolumeScene* scene = kept.Scene;
   vtkCamera* camera = renderer->GetActiveCamera();
   auto view = [&](const double eye[3], const double focal[3])
   {
