@@ -196,6 +196,12 @@
         <Documentation>Quality of still renders; interaction always uses the interactive
           preset.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="InteractiveSinglePeel" command="SetInteractiveSinglePeel"
+        default_values="0" number_of_elements="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>During interaction, one depth peel per brick (the paper's mode):
+          faster, but what lies behind a brick's first mesh exit is missing.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="MaxCellsPerBrick" command="SetMaxCellsPerBrick" default_values="65536"
         number_of_elements="1" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="65536"/>
@@ -232,6 +238,7 @@
             <Property name="OpticalModel"/>
             <Property name="InterpolationScheme"/>
             <Property name="Quality"/>
+            <Property name="InteractiveSinglePeel"/>
             <Property name="MaxCellsPerBrick"/>
             <Property name="TextureBudget"/>
             <Hints>

@@ -185,6 +185,11 @@ void vtkHybridVolumeRepresentation::SetQualityPreset(int preset)
   this->Mapper->SetQualityPreset(preset);
 }
 
+void vtkHybridVolumeRepresentation::SetInteractiveSinglePeel(int single)
+{
+  this->Mapper->SetInteractiveSinglePeel(single != 0);
+}
+
 void vtkHybridVolumeRepresentation::SetMaxCellsPerBrick(int cells)
 {
   this->Mapper->SetMaxCellsPerBrick(cells);

@@ -52,6 +52,7 @@ public:
   void SetOpticalModel(int model);
   void SetInterpolationScheme(int scheme);
   void SetQualityPreset(int preset);
+  void SetInteractiveSinglePeel(int single);
   void SetMaxCellsPerBrick(int cells);
   /** Texture memory budget in MiB (the mapper takes bytes). */
   void SetTextureBudgetMiB(double mib);

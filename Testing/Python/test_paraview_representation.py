@@ -99,6 +99,12 @@ interactive = mapper.GetLastQualityPreset()
 view.StillRender()
 still = mapper.GetLastQualityPreset()
 check(interactive == 0 and still == 1, "interactive render -> preset %d (0), still render -> preset %d (1)" % (interactive, still))
+# Interaction peels as still renders do unless the panel asks for the paper's single peel.
+check(not mapper.GetInteractiveSinglePeel(), "InteractiveSinglePeel is off by default")
+display.InteractiveSinglePeel = 1
+view.InteractiveRender()
+check(mapper.GetInteractiveSinglePeel(), "the panel's InteractiveSinglePeel reaches the mapper")
+display.InteractiveSinglePeel = 0
 # The panel's bricking and texture budget reach the mapper: the defaults are the
 # mapper's (64K-cell bricks, 128 MiB); 10,000-cell bricks under budget 0 make every
 # brick structured, with the image within the structured bound of the still one
