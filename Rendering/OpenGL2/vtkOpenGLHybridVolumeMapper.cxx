@@ -633,6 +633,27 @@ void vtkOpenGLHybridVolumeMapper::FindEye(const double eye[3])
   }
 }
 
+// The texture bytes the GPU holds: each brick's buffers and 3D texture (by class),
+// the colour map and the rw x rh screen targets.
+void vtkOpenGLHybridVolumeMapper::CountTextureBytes(int rw, int rh)
+{
+  vtkInternals& in = *this->Internals;
+  this->TextureBytes = static_cast<vtkIdType>(in.ColorMap.Bytes);
+  this->UnstructuredTextureBytes = 0;
+  this->StructuredTextureBytes = 0;
+  for (auto& b : in.Bricks)
+  {
+    vtkIdType bytes = static_cast<vtkIdType>(b->VolumeBytes + b->EntryCornerBytes);
+    for (TextureBuffer* t : b->Buffers())
+    {
+      bytes += static_cast<vtkIdType>(t->Bytes);
+    }
+    (b->Class == 1 ? this->UnstructuredTextureBytes : this->StructuredTextureBytes) += bytes;
+    this->TextureBytes += bytes;
+  }
+  this->TextureBytes += static_cast<vtkIdType>(hv::PeelTargets::Bytes(rw, rh));
+}
+
 // The texture memory manager: which bricks the GPU holds for this view, in which
 // form (hvBrickBudget.h), reassigned when the visible bricks or the classification
 // change. Without classification every visible brick is cell by cell.
@@ -1254,25 +1275,16 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   const double unitDistance = property ? property->GetScalarOpacityUnitDistance(0) : 1.0;
-  this->TextureBytes = static_cast<vtkIdType>(in.ColorMap.Bytes);
+  this->CountTextureBytes(rw, rh);
+  // The largest cells and whether any is not a tetrahedron (the shaders' paths).
   int maxCellPoints = 4, maxCellEdges = 6;
   bool nonTetrahedra = false;
-  this->UnstructuredTextureBytes = 0;
-  this->StructuredTextureBytes = 0;
   for (auto& b : in.Bricks)
   {
-    vtkIdType bytes = static_cast<vtkIdType>(b->VolumeBytes + b->EntryCornerBytes);
-    for (TextureBuffer* t : b->Buffers())
-    {
-      bytes += static_cast<vtkIdType>(t->Bytes);
-    }
-    (b->Class == 1 ? this->UnstructuredTextureBytes : this->StructuredTextureBytes) += bytes;
-    this->TextureBytes += bytes;
     maxCellPoints = std::max(maxCellPoints, b->Mesh.MaxCellPoints);
     maxCellEdges = std::max(maxCellEdges, b->Mesh.MaxCellEdges);
     nonTetrahedra = nonTetrahedra || b->Mesh.HasNonTetrahedra;
   }
-  this->TextureBytes += static_cast<vtkIdType>(hv::PeelTargets::Bytes(rw, rh));
 
   // Front-to-back order of the bricks (the kD-tree's, from the eye).
   std::vector<int> order;

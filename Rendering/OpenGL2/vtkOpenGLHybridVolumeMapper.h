@@ -101,6 +101,8 @@ private:
   bool UploadBricks(vtkOpenGLRenderWindow* window, const FieldArrays& fields, const std::string& key);
   /** The bricks' cells around an eye (world coordinates) inside the mesh. */
   void FindEye(const double eye[3]);
+  /** TextureBytes and its parts for what the GPU holds, with rw x rh screen targets. */
+  void CountTextureBytes(int rw, int rh);
   /** The texture memory manager: classes and residency of the bricks for this view. */
   void AssignResidency(const std::vector<char>& visible);
   /** The colour map for the shaders; `scalarWindow` gets the window. False on error. */
