@@ -222,26 +222,29 @@ void BrickPasses::DrawEntries(
   state->vtkglEnable(GL_CULL_FACE);
   state->vtkglCullFace(exits ? GL_FRONT : GL_BACK);
   br.EntryCorners->Bind();
-  // Group 0 (the boundary triangles) always, the caps of box face f (group f + 1)
-  // only where the eye lies in front of it; each run of drawn groups in one draw
-  // (group 7 ends the last run). (A shell, drawn for exits, has group 0 only.)
-  int first = 0;
-  for (int g = 0; g <= 7; ++g)
+  // Group 0 (the boundary triangles) always, the caps of box face f (group f + 1,
+  // [end[f], end[f + 1])) only where the eye lies in front of it; each run of drawn
+  // groups in one draw. (A shell, drawn for exits, has group 0 only.)
+  const int* end = br.EntryGroupEnd;
+  auto draw = [&](int first, int last)
   {
-    const int begin = g == 0 ? 0 : br.EntryGroupEnd[g - 1];
-    const bool drawn = g < 7 && (g == 0 || exits || (caps && (view.CapFaces >> (g - 1) & 1)));
-    if (drawn)
-    {
-      continue;
-    }
-    if (begin > first)
+    if (last > first)
     {
       program->SetUniformi("in_firstEntry", first);
-      glDrawElements(GL_TRIANGLES, 3 * (begin - first), GL_UNSIGNED_INT,
+      glDrawElements(GL_TRIANGLES, 3 * (last - first), GL_UNSIGNED_INT,
         reinterpret_cast<const void*>(3 * sizeof(unsigned int) * static_cast<std::size_t>(first)));
     }
-    first = g < 7 ? br.EntryGroupEnd[g] : begin;
+  };
+  int runBegin = 0;
+  for (int f = 0; f < 6; ++f)
+  {
+    if (!exits && !(caps && (view.CapFaces >> f & 1)))
+    {
+      draw(runBegin, end[f]);
+      runBegin = end[f + 1];
+    }
   }
+  draw(runBegin, end[6]);
   br.EntryCorners->Release();
   state->vtkglDisable(GL_CULL_FACE);
 }

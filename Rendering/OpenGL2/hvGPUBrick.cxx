@@ -125,7 +125,6 @@ bool UploadEntries(GPUBrick& b, vtkOpenGLRenderWindow* window, const std::vector
     return false;
   }
   b.EntryCornerBytes = corners.size() * sizeof(unsigned int);
-  b.NumberOfEntries = static_cast<int>(entries.size());
   std::copy(groupEnd, groupEnd + 7, b.EntryGroupEnd);
   return true;
 }

@@ -84,9 +84,9 @@ struct GPUBrick
   hv::BoxContact Contact;
   hv::GPUMesh Mesh;
   int Uploaded = 0; // geometry on the GPU: 0 none, 1 the walk mesh, 2 the boundary shell
-  int NumberOfEntries = 0; // triangles in the uploaded Boundary buffer (the peels raster them)
   // The uploaded entries' groups (hvGPUMesh.h CapGroupEnd): where the boundary
-  // triangles (0) and the caps of box face f (f + 1) end; a shell has only group 0.
+  // triangles (0) and the caps of box face f (f + 1) end (EntryGroupEnd[6]: all the
+  // entries the peels raster); a shell has only group 0.
   int EntryGroupEnd[7] = { 0, 0, 0, 0, 0, 0, 0 };
   // The entries' corners (3 point ids per entry triangle, in the Boundary buffer's
   // order) as an element buffer: the entry pass draws them indexed, so that a corner

@@ -175,19 +175,12 @@ std::vector<int> GPUMesh::CellsAround(const glm::dvec3& x, std::size_t maxCells)
     around.emplace_back(winding, static_cast<int>(c));
   }
   std::vector<int> result;
-  if (bestWinding < 0.5)
+  // Inside a cell (winding 1), or on the boundary, where the cells around x (winding
+  // 1/2 on a face, less on an edge or corner) are still where inward rays start;
+  // none: outside the mesh.
+  if (!(bestWinding > 1e-3))
   {
-    // Not inside any cell: x lies outside the mesh, or on its boundary, where the
-    // cells around it are still where inward rays start.
-    bool onBoundary = false;
-    for (const auto& w : around)
-    {
-      onBoundary = onBoundary || w.first > 1e-3;
-    }
-    if (!onBoundary)
-    {
-      return result;
-    }
+    return result;
   }
   std::stable_sort(around.begin(), around.end(),
     [](const std::pair<double, int>& l, const std::pair<double, int>& r) { return l.first > r.first; });

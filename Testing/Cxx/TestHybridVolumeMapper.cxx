@@ -412,9 +412,9 @@ void TestDemo()
   }
 }
 
-// A U-shaped block (hexahedra, tetrahedra and wedges): rays through both arms cross
-// the boundary four times.
-void TestNonConvex()
+// A U-shaped block of 3 x 3 x 1 cubes without the notch x in [1, 2], y >= 1
+// (hexahedra, tetrahedra and wedges), with the analytic fields.
+vtkSmartPointer<vtkUnstructuredGrid> NewUBlock()
 {
   auto g = NewGrid();
   const double lo[3] = { 0, 0, 0 }, hi[3] = { 3, 3, 1 };
@@ -427,6 +427,14 @@ void TestNonConvex()
     return (i + j) % 3 == 0 ? "hex" : ((i + j) % 3 == 1 ? "tet" : "wedge");
   });
   AddFields(g, 3.0);
+  return g;
+}
+
+// A U-shaped block (hexahedra, tetrahedra and wedges): rays through both arms cross
+// the boundary four times.
+void TestNonConvex()
+{
+  auto g = NewUBlock();
   // Looking along +x through both arms (slightly from above and the side).
   const double eye[3] = { -6.0, 2.4, 1.4 }, focal[3] = { 1.5, 1.6, 0.5 }, up[3] = { 0, 0, 1 };
   Images im;
@@ -1190,17 +1198,7 @@ void TestProgressive()
 // walk can start in.
 void TestEyeInside()
 {
-  auto g = NewGrid();
-  const double lo[3] = { 0, 0, 0 }, hi[3] = { 3, 3, 1 };
-  const int n[3] = { 3, 3, 1 };
-  AddBox(g, lo, hi, n, [](int i, int j, int) -> std::string {
-    if (i == 1 && j >= 1)
-    {
-      return ""; // the notch
-    }
-    return (i + j) % 3 == 0 ? "hex" : ((i + j) % 3 == 1 ? "tet" : "wedge");
-  });
-  AddFields(g, 3.0);
+  auto g = NewUBlock();
   const double eye[3] = { 0.45, 2.35, 0.55 }, focal[3] = { 2.6, 2.0, 0.45 }, up[3] = { 0, 0, 1 };
   Images im;
   if (RenderBoth(g, "s", TF(", \"doi\": \"doi\", \"boundary\": \"surface\", \"unit_distance\": 0.5"),

@@ -27,7 +27,6 @@ layout(location = 0) out int fragOutput0;
 
 void main()
 {
-  ip_triangle = texelFetch(in_boundary, gl_PrimitiveID + in_firstEntry).x;
   // Rays that are done (opaque, or past the brick box) skip everything else.
   ivec2 previous = texelFetch(in_exit, ivec2(gl_FragCoord.xy), 0).xy;
   float tExit = intBitsToFloat(previous.x);
@@ -35,6 +34,7 @@ void main()
   {
     discard;
   }
+  ip_triangle = texelFetch(in_boundary, gl_PrimitiveID + in_firstEntry).x;
   vec2 ndc = gl_FragCoord.xy / in_size * 2.0 - 1.0;
   vec3 dir = normalize(in_forward + ndc.x * in_tan.x * in_right + ndc.y * in_tan.y * in_up);
   ivec4 t = texelFetch(in_triangles, ip_triangle);
