@@ -125,7 +125,10 @@ bool UploadEntries(GPUBrick& b, vtkOpenGLRenderWindow* window, const std::vector
     return false;
   }
   b.EntryCornerBytes = corners.size() * sizeof(unsigned int);
-  std::copy(groupEnd, groupEnd + 7, b.EntryGroupEnd);
+  for (int g = 0; g < 7; ++g)
+  {
+    b.EntryGroupEnd[g] = groupEnd ? groupEnd[g] : static_cast<int>(entries.size());
+  }
   return true;
 }
 
@@ -166,7 +169,7 @@ void AddCaps(GPUBrick& b)
   // those outside the box rank behind the caps and catch rays through cracks).
   std::vector<int>& boundary = m.Entries;
   boundary = m.Boundary;
-  std::fill(m.CapGroupEnd, m.CapGroupEnd + 6, static_cast<int>(boundary.size()));
+  std::fill(m.EntryGroupEnd, m.EntryGroupEnd + 7, static_cast<int>(boundary.size()));
   if (!capCell || !capOffsets || !capPoints || capOffsets->GetNumberOfTuples() < 1)
   {
     return;
@@ -254,7 +257,7 @@ void AddCaps(GPUBrick& b)
   for (int f = 0; f < 6; ++f)
   {
     boundary.insert(boundary.end(), faceCaps[f].begin(), faceCaps[f].end());
-    m.CapGroupEnd[f] = static_cast<int>(boundary.size());
+    m.EntryGroupEnd[f + 1] = static_cast<int>(boundary.size());
   }
 }
 }

@@ -84,7 +84,7 @@ struct GPUBrick
   hv::BoxContact Contact;
   hv::GPUMesh Mesh;
   int Uploaded = 0; // geometry on the GPU: 0 none, 1 the walk mesh, 2 the boundary shell
-  // The uploaded entries' groups (hvGPUMesh.h CapGroupEnd): where the boundary
+  // The uploaded entries' groups (hvGPUMesh.h EntryGroupEnd): where the boundary
   // triangles (0) and the caps of box face f (f + 1) end (EntryGroupEnd[6]: all the
   // entries the peels raster); a shell has only group 0.
   int EntryGroupEnd[7] = { 0, 0, 0, 0, 0, 0, 0 };
@@ -168,7 +168,8 @@ void AddCaps(GPUBrick& b);
 /**
  * Uploads the entries of b (indices into `triangles`, 4 ints per triangle: corners
  * and neighbour) with their groups: the Boundary texture buffer (the entry pass's
- * triangle per primitive) and the EntryCorners element buffer. False on failure.
+ * triangle per primitive) and the EntryCorners element buffer; groupEnd nullptr:
+ * one group (a shell). False on failure.
  */
 bool UploadEntries(GPUBrick& b, vtkOpenGLRenderWindow* window, const std::vector<int>& triangles,
   const std::vector<int>& entries, const int groupEnd[7]);

@@ -124,6 +124,7 @@ void GPUMesh::Build(const RayMesh& mesh, std::size_t numberOfPoints, const glm::
     }
   }
   this->Boundary = mesh.BoundaryTriangles();
+  std::fill(this->EntryGroupEnd, this->EntryGroupEnd + 7, static_cast<int>(this->Boundary.size()));
 }
 
 std::vector<int> GPUMesh::CellsAround(const glm::dvec3& x, std::size_t maxCells) const

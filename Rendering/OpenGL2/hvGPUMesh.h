@@ -45,10 +45,11 @@ struct GPUMesh
   // Where the walk of a kD brick's rays begins: Boundary plus the caps
   // (hvGPUBrick.h AddCaps); empty without a box (then Boundary). Entries are grouped:
   // Boundary first, then the caps on each box face (-x, +x, -y, +y, -z, +z), so
-  // that the entry pass skips the faces the eye lies behind; CapGroupEnd[f] is
-  // where face f's caps end in Entries (face f - 1's end, or Boundary's, is its start).
+  // that the entry pass skips the faces the eye lies behind. EntryGroupEnd[0] is
+  // where the boundary triangles end in EntryTriangles(), EntryGroupEnd[f + 1] where
+  // the caps of face f end (without caps, all are its size).
   std::vector<int> Entries;
-  int CapGroupEnd[6] = { 0, 0, 0, 0, 0, 0 };
+  int EntryGroupEnd[7] = { 0, 0, 0, 0, 0, 0, 0 };
   const std::vector<int>& EntryTriangles() const { return Entries.empty() ? Boundary : Entries; }
   std::vector<long long> InputCells; // input cell id per (compacted) cell
   int MaxCellPoints = 4;

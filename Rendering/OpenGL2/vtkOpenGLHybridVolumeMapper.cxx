@@ -845,18 +845,9 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
         ok = b.Points.Upload(window, b.Mesh.Points, 4, VTK_FLOAT, GL_RGBA32F);
         ok = ok && b.Triangles.Upload(window, b.Mesh.Triangles, 4, VTK_INT, GL_RGBA32I);
         ok = ok && b.TriangleCells.Upload(window, b.Mesh.TriangleCells, 2, VTK_INT, GL_RG32I);
-        const std::vector<int>& entries = b.Mesh.EntryTriangles();
-        int groupEnd[7] = { static_cast<int>(entries.size()) };
-        if (!b.Mesh.Entries.empty())
-        {
-          groupEnd[0] = static_cast<int>(b.Mesh.Boundary.size());
-          std::copy(b.Mesh.CapGroupEnd, b.Mesh.CapGroupEnd + 6, groupEnd + 1);
-        }
-        else
-        {
-          std::fill(groupEnd + 1, groupEnd + 7, groupEnd[0]);
-        }
-        ok = ok && hv::UploadEntries(b, window, b.Mesh.Triangles, entries, groupEnd);
+        ok = ok &&
+          hv::UploadEntries(
+            b, window, b.Mesh.Triangles, b.Mesh.EntryTriangles(), b.Mesh.EntryGroupEnd);
       }
       else
       {
@@ -864,9 +855,7 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
         hv::ExtractBoundaryShell(b.Mesh, shell);
         ok = b.Points.Upload(window, shell.Points, 4, VTK_FLOAT, GL_RGBA32F);
         ok = ok && b.Triangles.Upload(window, shell.Triangles, 4, VTK_INT, GL_RGBA32I);
-        int groupEnd[7];
-        std::fill(groupEnd, groupEnd + 7, static_cast<int>(shell.Boundary.size()));
-        ok = ok && hv::UploadEntries(b, window, shell.Triangles, shell.Boundary, groupEnd);
+        ok = ok && hv::UploadEntries(b, window, shell.Triangles, shell.Boundary, nullptr);
         b.TriangleCells.Release(window);
       }
       if (!ok)
