@@ -599,7 +599,11 @@ int vtkHybridVolumeBrickPartition::RequestData(
       const vtkIdType ncb = static_cast<vtkIdType>(list.size());
       auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
 
-      // Points: local order of first use.
+      // Points: in ascending input id, so that the rules that triangulate faces by
+      // point ids (a quad's diagonal through its smallest id) decide in the brick as in
+      // the whole mesh and in the caps below (which use input ids). Ordered by first
+      // use instead, a non-planar quad could be split along its other diagonal here:
+      // another boundary than the reference renderer's, and caps that do not fit it.
       auto origPts = NamedArray<vtkIdTypeArray>("vtkOriginalPointIds", 1, 0);
       auto offsets = vtkSmartPointer<vtkTypeInt32Array>::New();
       auto conn = vtkSmartPointer<vtkTypeInt32Array>::New();
@@ -611,7 +615,28 @@ int vtkHybridVolumeBrickPartition::RequestData(
         total += cells.Size(c);
       }
       conn->SetNumberOfTuples(total);
-      vtkIdType at = 0, npl = 0;
+      std::vector<vtkIdType> used;
+      for (uint32_t c : list)
+      {
+        for (vtkIdType j = 0, m = cells.Size(c); j < m; ++j)
+        {
+          const vtkIdType g = cells.Point(c, j);
+          if (map[g] < 0)
+          {
+            map[g] = 0;
+            used.push_back(g);
+          }
+        }
+      }
+      std::sort(used.begin(), used.end());
+      const vtkIdType npl = static_cast<vtkIdType>(used.size());
+      origPts->SetNumberOfTuples(npl);
+      for (vtkIdType i = 0; i < npl; ++i)
+      {
+        map[used[i]] = static_cast<vtkTypeInt32>(i);
+        origPts->SetValue(i, used[i]);
+      }
+      vtkIdType at = 0;
       bool polyhedra = false;
       for (vtkIdType k = 0; k < ncb; ++k)
       {
@@ -621,13 +646,7 @@ int vtkHybridVolumeBrickPartition::RequestData(
         polyhedra = polyhedra || cells.Types[c] == VTK_POLYHEDRON;
         for (vtkIdType j = 0, m = cells.Size(c); j < m; ++j)
         {
-          const vtkIdType g = cells.Point(c, j);
-          if (map[g] < 0)
-          {
-            map[g] = static_cast<vtkTypeInt32>(npl++);
-            origPts->InsertNextValue(g);
-          }
-          conn->SetValue(at++, static_cast<vtkTypeInt32>(map[g]));
+          conn->SetValue(at++, static_cast<vtkTypeInt32>(map[cells.Point(c, j)]));
         }
       }
       offsets->SetValue(ncb, static_cast<vtkTypeInt32>(at));

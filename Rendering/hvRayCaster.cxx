@@ -163,7 +163,7 @@ glm::dvec4 RayCaster::CastPixel(int i, int j, RayStats& stats) const
           this->Mesh.Point(tri.P[0]), this->Mesh.Point(tri.P[1]), this->Mesh.Point(tri.P[2]), h) &&
       h.T > 0.0)
     {
-      hits.push_back({ h.T, b, glm::dot(tri.Normal, dir) < 0.0, { h.B[0], h.B[1], h.B[2] } });
+      hits.push_back({ h.T, b, h.Entering, { h.B[0], h.B[1], h.B[2] } });
     }
   }
   // Visibility order; at equal depth (touching meshes) leave one mesh before entering the next.
@@ -204,17 +204,15 @@ glm::dvec4 RayCaster::CastPixel(int i, int j, RayStats& stats) const
       return;
     }
     const double tolerance = 1e-9 * (1.0 + exitT);
-    bool exitSampled = false;
     for (std::size_t m = from; m < unique.size(); ++m)
     {
-      if (!exitSampled && unique[m].Triangle == exitTriangle)
+      // Inside the walked interval, or the exit itself: through an edge, the hit kept
+      // above may be the edge's other triangle.
+      if (unique[m].T < exitT - tolerance ||
+        (!unique[m].Entering && unique[m].T <= exitT + tolerance) ||
+        unique[m].Triangle == exitTriangle)
       {
         done[m] = 1;
-        exitSampled = true;
-      }
-      else if (unique[m].T < exitT - tolerance)
-      {
-        done[m] = 1; // inside the walked interval: the walk already crossed it
       }
     }
     if (!acc.Opaque())
@@ -275,23 +273,46 @@ int RayCaster::Walk(const WatertightRay& ray, int cell, int triangle, Knot in, A
     const int first = this->Mesh.FirstTriangle(cell);
     const int count = this->Mesh.TriangleCount(cell);
     const double tolerance = 1e-9 * this->Mesh.Cell(cell).size;
-    int exitTriangle = -1;
-    RayTriangleHit best{ 1e300, { 0, 0, 0 } };
+    const int back = triangle >= 0 ? this->Mesh.Triangle(triangle).Neighbour : -1;
+    const int fromCell = back >= 0 ? this->Mesh.Triangle(back).Cell : -1;
+    int exitTriangle = -1, behindTriangle = -1;
+    RayTriangleHit best{ 1e300, { 0, 0, 0 }, false }, behind{ -1e300, { 0, 0, 0 }, false };
     for (int t = first; t < first + count; ++t)
     {
       const MeshTriangle& tri = this->Mesh.Triangle(t);
-      if (t == triangle || glm::dot(tri.Normal, dir) <= 0.0)
+      // Only faces the ray leaves through. The normal rules out the clear entries
+      // cheaply; for faces (nearly) along the ray the hit test's sign decides.
+      if (t == triangle || glm::dot(tri.Normal, dir) < -1e-9)
       {
-        continue; // only faces the ray leaves through
+        continue;
       }
       RayTriangleHit h;
-      if (ray.Intersect(this->Mesh.Point(tri.P[0]), this->Mesh.Point(tri.P[1]),
-            this->Mesh.Point(tri.P[2]), h) &&
-        h.T >= in.T - tolerance && h.T < best.T)
+      if (!ray.Intersect(this->Mesh.Point(tri.P[0]), this->Mesh.Point(tri.P[1]),
+            this->Mesh.Point(tri.P[2]), h) ||
+        h.Entering)
+      {
+        continue;
+      }
+      if (h.T >= in.T - tolerance && h.T < best.T)
       {
         best = h;
         exitTriangle = t;
       }
+      else if (h.T < in.T - tolerance && h.T > behind.T &&
+        (tri.Neighbour < 0 || this->Mesh.Triangle(tri.Neighbour).Cell != fromCell))
+      {
+        behind = h;
+        behindTriangle = t;
+      }
+    }
+    if (exitTriangle < 0 && behindTriangle >= 0)
+    {
+      // A ray in or at a grazing angle to the plane of a face (a lattice seen along a
+      // diagonal plane) crosses it where round-off says, possibly behind the entry:
+      // it leaves there, at once. Not back into the cell it came from, though: through
+      // the other half of a shared quad, that would start a cycle of the two cells.
+      exitTriangle = behindTriangle;
+      best = behind;
     }
     if (exitTriangle < 0)
     {

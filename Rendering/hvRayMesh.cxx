@@ -339,6 +339,8 @@ bool WatertightRay::Intersect(
   hit.B[0] = U / det;
   hit.B[1] = V / det;
   hit.B[2] = W / det;
+  // U, V and W share det's sign here, so it is exact even where det is round-off.
+  hit.Entering = det > 0.0;
   return true;
 }
 }

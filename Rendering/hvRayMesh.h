@@ -86,6 +86,10 @@ struct RayTriangleHit
 {
   double T;
   double B[3]; // barycentrics of the triangle's three points
+  // From the sign of the edge functions, not the stored normal: the two agree except
+  // for rays (nearly) in the triangle's plane, where only this one is consistent with
+  // the hit test (a cell then still has a face to leave by).
+  bool Entering;
 };
 class WatertightRay
 {

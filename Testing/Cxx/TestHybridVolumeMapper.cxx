@@ -1329,6 +1329,128 @@ void TestResidency()
       std::to_string(back) + ")");
 }
 
+// A camera along a lattice axis puts whole rows of rays in the planes of faces (the
+// diagonal faces of wedges and Kuhn tetrahedra, seen edge-on along the image
+// diagonals): such a ray crosses them at a grazing angle or not at all, where
+// round-off says, and its walk must go on all the same. Both backends against the
+// reference renderer of the view turned by 1e-4 rad, where no ray lies in a face.
+void TestAxisAlignedLattice()
+{
+  auto g = NewGrid();
+  const double lo[3] = { -1, -1, -1 }, hi[3] = { 1, 1, 1 };
+  const int n[3] = { 24, 24, 24 };
+  AddBox(g, lo, hi, n,
+    [](int i, int j, int k)
+    {
+      const char* kinds[3] = { "wedge", "tet", "hex" };
+      return std::string(kinds[(i + 2 * j + k) % 3]);
+    });
+  AddFields(g, 1.0);
+  const std::string tf =
+    TF(", \"doi\": \"doi\", \"boundary\": \"silhouette\", \"unit_distance\": 0.5");
+  const double eye[3] = { 0, 0, 5 }, focal[3] = { 0, 0, 0 }, up[3] = { 0, 1, 0 };
+  Images axis;
+  if (!RenderBoth(g, "s", tf, Camera(eye, focal, up), vtkHybridVolumeMapper::MEAN_VALUE, axis))
+  {
+    hvtest::Check(false, "axis-aligned lattice: rendered");
+    return;
+  }
+  const double turn = 1e-4;
+  const double turnedEye[3] = { 5 * std::sin(turn), 5 * std::sin(0.7 * turn), 5 * std::cos(turn) };
+  vtkNew<vtkHybridVolumeScene> turnedScene;
+  turnedScene->ParseTransferFunction(tf.c_str());
+  turnedScene->ParseCamera(Camera(turnedEye, focal, up).c_str());
+  const std::vector<float> turned =
+    ReferenceImage(g, "s", turnedScene, vtkHybridVolumeMapper::MEAN_VALUE, vtkHybridVolumeMapper::STILL);
+  auto report = [&](const char* what, const std::vector<float>& image)
+  {
+    double sum = 0.0;
+    int off = 0;
+    for (std::size_t p = 0; p < turned.size() / 4; ++p)
+    {
+      double worst = 0.0;
+      for (int c = 0; c < 4; ++c)
+      {
+        const double d = image[4 * p + c] - turned[4 * p + c];
+        sum += d * d;
+        worst = std::max(worst, std::fabs(d));
+      }
+      off += worst > 0.05 ? 1 : 0;
+    }
+    const double rmse = std::sqrt(sum / turned.size());
+    std::printf("axis-aligned lattice, %s against the turned view: RMSE %.3g (bound %.3g), %d "
+                "pixels off by more than 0.05 (bound 0)\n",
+      what, rmse, 1.0 / 255.0, off);
+    hvtest::Check(rmse <= 1.0 / 255.0, std::string("axis-aligned lattice: ") + what + " RMSE");
+    hvtest::Check(off == 0, std::string("axis-aligned lattice: ") + what + " has no lost rays");
+  };
+  report("OpenGL", axis.Mapper);
+  report("reference", axis.Reference);
+  // Turned by 1e-7 rad, rays run at grazing angles to the face planes instead: their
+  // crossings fall behind the entry by more than the float tolerance.
+  const double nearly = 1e-7;
+  const double nearlyEye[3] = { 5 * std::sin(nearly), 5 * std::sin(0.7 * nearly),
+    5 * std::cos(nearly) };
+  Images grazing;
+  if (RenderBoth(g, "s", tf, Camera(nearlyEye, focal, up), vtkHybridVolumeMapper::MEAN_VALUE,
+        grazing))
+  {
+    report("OpenGL, turned by 1e-7,", grazing.Mapper);
+  }
+}
+
+// Warped hexahedra: jittered corners make every face non-planar, so the boundary and
+// the cells depend on how each quad is split into triangles (along its diagonal
+// through the smallest point id). Bricks must split them as the whole mesh does,
+// whatever order their points come in; a cap that did not fit its cell's triangles
+// or a boundary split along the other diagonal shows along the kD planes.
+void TestWarped()
+{
+  auto g = NewGrid();
+  const double lo[3] = { -1, -1, -1 }, hi[3] = { 1, 1, 1 };
+  const int n[3] = { 10, 10, 10 };
+  AddBox(g, lo, hi, n, [](int, int, int) { return std::string("hex"); });
+  vtkPoints* pts = g->GetPoints();
+  for (vtkIdType p = 0; p < pts->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    pts->GetPoint(p, x);
+    const double d = static_cast<double>(p);
+    for (int a = 0; a < 3; ++a)
+    {
+      // Deterministic jitter of up to a quarter of the spacing 0.2, then a twist.
+      x[a] += 0.05 * std::sin(12.9898 * d + 78.233 * a + 0.5 * a * d);
+    }
+    const double angle = 0.6 * (x[2] + 1.0);
+    const double rx = x[0] * std::cos(angle) - x[1] * std::sin(angle);
+    const double ry = x[0] * std::sin(angle) + x[1] * std::cos(angle);
+    pts->SetPoint(p, rx, ry, x[2] + 0.3 * x[0]);
+  }
+  AddFields(g, 1.0);
+  const double eye[3] = { -3.2, -3.6, 2.6 }, focal[3] = { 0, 0, 0 }, up[3] = { 0, 0, 1 };
+  for (const char* boundary : { "silhouette", "surface" })
+  {
+    const std::string tf = TF(std::string(", \"doi\": \"doi\", \"boundary\": \"") + boundary +
+      "\", \"context_opacity\": 0.25, \"unit_distance\": 0.5");
+    Images one, many;
+    if (RenderBoth(g, "s", tf, Camera(eye, focal, up), vtkHybridVolumeMapper::MEAN_VALUE, one,
+          vtkHybridVolumeMapper::STILL, 0) &&
+      RenderBoth(g, "s", tf, Camera(eye, focal, up), vtkHybridVolumeMapper::MEAN_VALUE, many,
+        vtkHybridVolumeMapper::STILL, 120))
+    {
+      std::printf("  warped hexahedra: %d bricks\n", many.Bricks);
+      hvtest::Check(many.Bricks >= 8, "warped hexahedra: many bricks");
+      Compare(std::string("warped hexahedra, one brick, ") + boundary, one, 1.0 / 255.0, 2.0 / 255.0);
+      Compare(std::string("warped hexahedra, 120 cells per brick, ") + boundary, many, 1.0 / 255.0,
+        2.0 / 255.0);
+      const double maxError = MaxDifference(many.Mapper, many.Reference);
+      std::printf("  warped hexahedra in bricks, %s: max difference %.3g (bound 0.1)\n", boundary,
+        maxError);
+      hvtest::Check(maxError < 0.1, std::string("warped hexahedra in bricks: no seam, ") + boundary);
+    }
+  }
+}
+
 int main()
 {
   TestFactory();
@@ -1345,6 +1467,8 @@ int main()
   TestProgressive();
   TestResidency();
   TestEyeInside();
+  TestAxisAlignedLattice();
+  TestWarped();
   std::printf("%d failures\n", hvtest::Failures());
   return hvtest::Failures() == 0 ? 0 : 1;
 }

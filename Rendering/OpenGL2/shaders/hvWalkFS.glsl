@@ -710,12 +710,14 @@ vec3 ClampBarycentric(vec3 b)
   return b / (b.x + b.y + b.z);
 }
 
-// The exit of the ray from `cell`, entered through triangle `tri` at tIn: the nearest
-// face triangle with an outward normal along the ray (hvRayCaster.cxx). Returns the
+// The exit of the ray from `cell`, entered through triangle `tri` at tIn (from
+// `fromCell`, -1 none): the nearest face triangle the ray leaves through, by the
+// sign of its hit test, at or after tIn; failing that, the nearest such hit behind
+// tIn, and failing that, the nearest leaving plane (hvRayCaster.cxx). Returns the
 // exit triangle, -1 if the walk is lost, and its corners and neighbour (exit4, as
 // in_triangles holds them: the walk reads them once).
-int FindExit(int tri, int cell, ivec4 header, float tIn, out float tOut, out vec3 bOut,
-  out ivec4 exit4)
+int FindExit(int tri, int cell, int fromCell, ivec4 header, float tIn, out float tOut,
+  out vec3 bOut, out ivec4 exit4)
 {
   float tolerance = 1e-5 * texelFetch(in_cellValues, cell).z;
   int exitTri = -1;
@@ -727,6 +729,12 @@ int FindExit(int tri, int cell, ivec4 header, float tIn, out float tOut, out vec
   int nearTri = -1;
   float nearT = 1e30;
   vec3 nearB = vec3(0.0);
+  // A ray at a grazing angle to a face crosses it where round-off says, possibly
+  // behind the entry; the hit test still names the face it leaves by.
+  int behindTri = -1;
+  float behindT = -1e30;
+  vec3 behindB = vec3(0.0);
+  ivec4 behind4 = ivec4(0);
   for (int t = header.x; t < header.x + header.y; ++t)
   {
     if (t == tri)
@@ -737,9 +745,22 @@ int FindExit(int tri, int cell, ivec4 header, float tIn, out float tOut, out vec
     vec3 B;
     ivec4 t4 = texelFetch(in_triangles, t);
     bool hit = IntersectCorners(t4, T, B, det);
-    if (!(det < 0.0) || !(T >= tIn - tolerance))
+    if (!(det < 0.0))
     {
-      continue; // only faces the ray leaves through, ahead of the entry
+      continue; // only faces the ray leaves through
+    }
+    if (!(T >= tIn - tolerance))
+    {
+      // Not back into the cell the ray came from: through the other half of a
+      // shared quad, that would start a cycle between the two cells.
+      if (hit && T > behindT && (t4.w < 0 || texelFetch(in_triangleCell, t4.w).x != fromCell))
+      {
+        behindTri = t;
+        behindT = T;
+        behindB = B;
+        behind4 = t4;
+      }
+      continue;
     }
     if (hit && T < bestT)
     {
@@ -755,6 +776,13 @@ int FindExit(int tri, int cell, ivec4 header, float tIn, out float tOut, out vec
       nearB = B;
       near4 = t4;
     }
+  }
+  if (exitTri < 0 && behindTri >= 0)
+  {
+    exitTri = behindTri;
+    bestT = behindT;
+    bestB = behindB;
+    best4 = behind4;
   }
   if (exitTri < 0 && nearTri >= 0)
   {
@@ -870,7 +898,7 @@ int EyeStart(out int cell, out float tIn, out vec3 bIn)
     ivec4 exit4;
     int tri = FindEntry(c, header, 0.0, tC, bC);
     if (tri < 0 || tC > 1e-5 * texelFetch(in_cellValues, c).z ||
-      FindExit(tri, c, header, tC, tO, bO, exit4) < 0 || !(tO > 0.0))
+      FindExit(tri, c, -1, header, tC, tO, bO, exit4) < 0 || !(tO > 0.0))
     {
       continue;
     }
@@ -975,6 +1003,7 @@ void main()
   int exitTri = -1;
   ivec4 exit4 = ivec4(0);
   int steps = 0;
+  int fromCell = -1;
   float ll = in_ll;
   for (int it = 0; it < 4 * in_maxSteps; ++it)
   {
@@ -988,7 +1017,7 @@ void main()
       {
         header = texelFetch(in_cells, cell);
         vec3 bOut;
-        exitTri = FindExit(tri, cell, header, tIn, tOut, bOut, exit4);
+        exitTri = FindExit(tri, cell, fromCell, header, tIn, tOut, bOut, exit4);
         if (exitTri < 0)
         {
           break; // lost: end this peel here
@@ -1034,6 +1063,7 @@ void main()
           break;
         }
         tri = neighbour;
+        fromCell = cell;
         cell = texelFetch(in_triangleCell, tri).x;
         tIn = tOut;
         vIn = vOut;
