@@ -23,8 +23,7 @@
  * (by edge, not by coordinates, so it is robust to vertices on the plane) and then
  * clipping each loop to the rectangle. For convex cells the cap is one convex
  * polygon; a non-convex cell (twisted quads) can give a non-convex loop or several
- * loops: rasterize them with a winding rule (or fan-triangulate and count signed
- * coverage), not as convex polygons.
+ * loops: triangulate them (hvPolygonTriangulation.h), not as fans.
  */
 #ifndef hvConvexClip_h
 #define hvConvexClip_h

@@ -1,5 +1,6 @@
 #include "hvGPUBrick.h"
 #include "hvOpenGL.h"
+#include "hvPolygonTriangulation.h"
 #include "hvVTKMesh.h"
 
 #include "vtkCellArray.h"
@@ -223,6 +224,8 @@ void AddCaps(GPUBrick& b)
   // The caps of each box face, apart: the entry pass draws only those of faces the
   // eye lies in front of (the others face away from every ray).
   std::vector<int> faceCaps[6];
+  std::vector<glm::dvec3> corners;
+  std::vector<std::array<int, 3>> fan;
   const vtkIdType polygons = capCell->GetNumberOfTuples();
   for (vtkIdType q = 0; q < polygons && q + 1 < capOffsets->GetNumberOfTuples(); ++q)
   {
@@ -235,6 +238,7 @@ void AddCaps(GPUBrick& b)
       continue; // a skipped cell, or a degenerate polygon
     }
     std::vector<int> ids;
+    corners.clear();
     glm::dvec3 centre(0.0);
     for (vtkIdType p = p0; p < p1; ++p)
     {
@@ -242,14 +246,17 @@ void AddCaps(GPUBrick& b)
         capPoints->GetComponent(p, 0), capPoints->GetComponent(p, 1), capPoints->GetComponent(p, 2));
       centre += x / static_cast<double>(p1 - p0);
       ids.push_back(weld(x));
+      corners.push_back(x);
     }
     const int face = NearestBoxFace(b.Box, centre);
-    // A fan: the polygon is convex (a convex cell's section) and oriented along the
-    // box face's outward normal, as boundary triangles are.
-    for (std::size_t k = 1; k + 1 < ids.size(); ++k)
+    // The polygon is oriented along the box face's outward normal, as boundary
+    // triangles are; a warped cell's section need not be convex.
+    fan.clear();
+    hv::TriangulatePlanarPolygon(corners, face / 2, fan);
+    for (const std::array<int, 3>& f : fan)
     {
       const int t = static_cast<int>(m.Triangles.size() / 4);
-      m.Triangles.insert(m.Triangles.end(), { ids[0], ids[k], ids[k + 1], -4 });
+      m.Triangles.insert(m.Triangles.end(), { ids[f[0]], ids[f[1]], ids[f[2]], -4 });
       m.TriangleCells.insert(m.TriangleCells.end(), { compact[cell], 0 });
       faceCaps[face].push_back(t);
     }

@@ -1,10 +1,12 @@
 // Plain C++ tests of hvKdTree.h and hvConvexClip.h (no pipeline): limits and
 // termination of BuildKdTree, front-to-back order as a visibility order, the flat
 // round trip, and cell clipping: cap area and orientation on a cube, volumes of
-// warped cells split by random planes adding up exactly.
+// warped cells split by random planes adding up exactly, and the triangles of
+// non-convex caps (ear clipping) covering each cap once.
 #include "hvBrickTestMeshes.h"
 #include "hvConvexClip.h"
 #include "hvKdTree.h"
+#include "hvPolygonTriangulation.h"
 
 #include <cmath>
 #include <cstdio>
@@ -47,6 +49,51 @@ hv::KdBuildResult BuildPoints(const std::vector<glm::dvec3>& c, double r, long l
       hi = c[i][a] + r;
     },
     [&](const std::vector<uint32_t>& l) { return static_cast<long long>(l.size()); }, [](double) {});
+}
+// Signed area of triangle (a, b, c) in the plane normal to `axis`.
+double Area2(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, int axis)
+{
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  return 0.5 * ((b[u] - a[u]) * (c[v] - a[v]) - (b[v] - a[v]) * (c[u] - a[u]));
+}
+
+// Whether no two non-adjacent edges of `poly` (in the plane normal to `axis`) meet.
+bool Simple(const hv::Polygon& poly, int axis)
+{
+  const size_t n = poly.size();
+  for (size_t i = 0; i < n; ++i)
+  {
+    for (size_t j = i + 2; j < n; ++j)
+    {
+      if (i == 0 && j == n - 1)
+        continue;
+      const glm::dvec3 &p = poly[i], &q = poly[(i + 1) % n], &r = poly[j], &t = poly[(j + 1) % n];
+      if (Area2(p, q, r, axis) * Area2(p, q, t, axis) <= 0 &&
+        Area2(r, t, p, axis) * Area2(r, t, q, axis) <= 0)
+        return false;
+    }
+  }
+  return true;
+}
+
+// How far the triangles of `poly` are from covering it once, with its orientation:
+// |sum of their areas - its area| / |its area|, plus 1 for every triangle of the
+// other orientation (a fan over a non-convex polygon has some).
+double CoverError(const hv::Polygon& poly, int axis)
+{
+  std::vector<std::array<int, 3>> tris;
+  hv::TriangulatePlanarPolygon(poly, axis, tris);
+  double area = 0.0, sum = 0.0, flipped = 0.0;
+  for (size_t k = 1; k + 1 < poly.size(); ++k)
+    area += Area2(poly[0], poly[k], poly[k + 1], axis);
+  for (const auto& t : tris)
+  {
+    const double a = Area2(poly[t[0]], poly[t[1]], poly[t[2]], axis);
+    sum += a;
+    flipped += a * area < -1e-14 * std::abs(area) ? 1.0 : 0.0;
+  }
+  const bool count = tris.size() + 2 == poly.size();
+  return std::abs(sum - area) / std::abs(area) + flipped + (count ? 0.0 : 1.0);
 }
 }
 
@@ -183,7 +230,8 @@ int main()
   // Warped cells of every kind split by random boxes into 8 octants: volumes add up.
   {
     auto grid = hvtest::MakeMixedMesh(4, 4, 4, 0.8);
-    double worst = 0;
+    double worst = 0, worstCover = 0;
+    int capCount = 0, reflex = 0, crossed = 0;
     for (vtkIdType cell = 0; cell < grid->GetNumberOfCells(); ++cell)
     {
       vtkNew<vtkIdList> ids;
@@ -229,14 +277,46 @@ int main()
         {
           const int a = f / 2;
           const double pos = f % 2 ? b.hi[a] : b.lo[a];
+          const size_t first = caps.size();
           if (lo[a] < pos && pos < hi[a])
             hv::FaceCaps(s, b, a, f % 2, caps);
+          for (size_t c = first; c < caps.size(); ++c)
+          {
+            const hv::Polygon& poly = caps[c];
+            const double sense = Area2(poly[0], poly[1], poly[2], a) >= 0 ? 1.0 : -1.0;
+            for (size_t k = 0; k < poly.size(); ++k)
+            {
+              const glm::dvec3& p = poly[(k + poly.size() - 1) % poly.size()];
+              reflex += sense * Area2(p, poly[k], poly[(k + 1) % poly.size()], a) < 0 ? 1 : 0;
+            }
+            if (!Simple(poly, a))
+            {
+              ++crossed; // a section of a cell whose jittered faces cross each other
+              continue;
+            }
+            worstCover = std::max(worstCover, CoverError(poly, a));
+            ++capCount;
+          }
         }
         sum += hv::ClippedVolume(s, b, caps);
       }
       worst = std::max(worst, std::abs(sum - s.volume) / s.volume);
     }
     ExpectBelow(worst, 1e-12, "warped cells (jitter 0.8) split into 8 octants: worst |sum - volume| / volume");
+    std::printf("     %d simple caps of warped cells (%d not simple), %d reflex corners\n", capCount,
+      crossed, reflex);
+    Expect(reflex > 0, "warped cells give non-convex caps");
+    ExpectBelow(worstCover, 1e-9, "ear clipping: warped cells' caps covered once, with their orientation");
+  }
+  // Cap triangles: an L-shaped (non-convex) polygon, either orientation, collinear
+  // corners; then the caps of warped cells cut at their centre.
+  {
+    const hv::Polygon l = { { 0, 0, 0 }, { 0, 2, 0 }, { 0, 2, 1 }, { 0, 1, 1 }, { 0, 1, 2 },
+      { 0, 0.5, 2 }, { 0, 0, 2 } };
+    hv::Polygon reversed(l.rbegin(), l.rend()), rotated(l.begin() + 3, l.end());
+    rotated.insert(rotated.end(), l.begin(), l.begin() + 3);
+    ExpectBelow(CoverError(l, 0) + CoverError(reversed, 0) + CoverError(rotated, 0), 1e-12,
+      "ear clipping: an L-shaped polygon, both orientations, rotated");
   }
   std::printf("%s: %d failure(s)\n", failures ? "FAILED" : "PASSED", failures);
   return failures ? 1 : 0;

@@ -1443,10 +1443,12 @@ void TestWarped()
       Compare(std::string("warped hexahedra, one brick, ") + boundary, one, 1.0 / 255.0, 2.0 / 255.0);
       Compare(std::string("warped hexahedra, 120 cells per brick, ") + boundary, many, 1.0 / 255.0,
         2.0 / 255.0);
+      // Measured: max 0.0012 (silhouette) and 0.019 (surface), as in one brick; with
+      // quads split by local point order 0.49 and 0.63, with caps fanned 0.14.
       const double maxError = MaxDifference(many.Mapper, many.Reference);
-      std::printf("  warped hexahedra in bricks, %s: max difference %.3g (bound 0.1)\n", boundary,
+      std::printf("  warped hexahedra in bricks, %s: max difference %.3g (bound 0.05)\n", boundary,
         maxError);
-      hvtest::Check(maxError < 0.1, std::string("warped hexahedra in bricks: no seam, ") + boundary);
+      hvtest::Check(maxError < 0.05, std::string("warped hexahedra in bricks: no seam, ") + boundary);
     }
   }
 }
