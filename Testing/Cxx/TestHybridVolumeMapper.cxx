@@ -1449,6 +1449,19 @@ void TestWarped()
       std::printf("  warped hexahedra in bricks, %s: max difference %.3g (bound 0.05)\n", boundary,
         maxError);
       hvtest::Check(maxError < 0.05, std::string("warped hexahedra in bricks: no seam, ") + boundary);
+      // Pixels at the silhouette that the rasterizer gives to a boundary triangle their
+      // ray misses: nothing to draw there (surfaces: two samples of opacity 0.25).
+      int outside = 0;
+      for (const Images* im : { &one, &many })
+      {
+        for (std::size_t p = 3; p < im->Mapper.size(); p += 4)
+        {
+          outside += im->Reference[p] == 0.0f && im->Mapper[p] > 0.05f ? 1 : 0;
+        }
+      }
+      std::printf("  warped hexahedra, %s: %d pixels drawn outside the silhouette (bound 0)\n",
+        boundary, outside);
+      hvtest::Check(outside == 0, std::string("warped hexahedra: nothing outside the silhouette, ") + boundary);
     }
   }
 }

@@ -797,6 +797,66 @@ int FindExit(int tri, int cell, int fromCell, ivec4 header, float tIn, out float
   return exitTri;
 }
 
+// Whether the mesh boundary turns away from the ray at the edge (p, q) of boundary
+// triangle `tri`: around the edge, from cell to cell through the faces that share
+// it, to the next boundary triangle on it; false if that one faces the ray, or the
+// way round is not found in a few cells.
+bool SilhouetteEdge(int tri, int p, int q)
+{
+  int t = tri;
+  for (int k = 0; k < 16; ++k)
+  {
+    int cell = texelFetch(in_triangleCell, t).x;
+    ivec4 header = texelFetch(in_cells, cell);
+    ivec4 other = ivec4(0, 0, 0, -3);
+    bool found = false;
+    for (int i = header.x; i < header.x + header.y && !found; ++i)
+    {
+      ivec4 c4 = texelFetch(in_triangles, i);
+      bvec3 hasP = equal(c4.xyz, ivec3(p)), hasQ = equal(c4.xyz, ivec3(q));
+      if (i != t && any(hasP) && any(hasQ))
+      {
+        other = c4;
+        found = true;
+      }
+    }
+    if (!found || other.w < -1)
+    {
+      return false; // no such face, or a cut face or cap: not the mesh's boundary
+    }
+    if (other.w == -1)
+    {
+      float T, det;
+      vec3 B;
+      IntersectCorners(other, T, B, det);
+      return !(det > 0.0);
+    }
+    t = other.w; // the same face, seen from the neighbour cell
+  }
+  return false;
+}
+
+// Whether the ray of a pixel that the rasterizer gave to boundary triangle `tri`,
+// which the ray misses (barycentrics b, negative across the edges it passes), passes
+// outside the mesh's silhouette there; otherwise it only slipped to a neighbour of
+// `tri` through the rasterizer's rounding.
+bool OutsideSilhouette(int tri, ivec4 t4, vec3 b)
+{
+  bool outside = false;
+  for (int k = 0; k < 3; ++k)
+  {
+    if (b[k] < 0.0)
+    {
+      if (!SilhouetteEdge(tri, t4[(k + 1) % 3], t4[(k + 2) % 3]))
+      {
+        return false;
+      }
+      outside = true;
+    }
+  }
+  return outside;
+}
+
 // The entry of the ray into `cell`, which it crosses at tCap (a cap of the brick):
 // the farthest face triangle with an inward normal along the ray at or before tCap;
 // if float cracks hide it, the farthest such plane; if the ray only enters the cell
@@ -951,8 +1011,16 @@ void main()
     if (!Intersect(pa, pb, pc, tIn, bIn))
     {
       // The rasterizer (fixed-point, snapped) gave this pixel to a triangle its ray
-      // just misses (within ~1/256 pixel of an edge): aim the ray at the nearest
-      // point slightly inside the triangle, so that the walk starts in the right cell.
+      // just misses (within ~1/256 pixel of an edge). Past a silhouette edge, the ray
+      // misses the mesh there: nothing to draw, and the next peel goes on behind.
+      if (t4.w == -1 && OutsideSilhouette(tri, t4, bIn))
+      {
+        fragOutput0 = vec4(0.0);
+        fragOutput1 = ivec2(floatBitsToInt(PeelExit(tIn, tIn)), entry);
+        return;
+      }
+      // Otherwise aim the ray at the nearest point slightly inside the triangle, so
+      // that the walk starts in the right cell.
       vec3 b = max(bIn, vec3(1e-4));
       b /= b.x + b.y + b.z;
       g_dir = normalize(b.x * pa + b.y * pb + b.z * pc - in_eye);
