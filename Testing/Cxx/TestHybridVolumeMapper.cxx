@@ -19,6 +19,7 @@
 #include "vtkHybridVolumeScene.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -1466,6 +1467,41 @@ void TestWarped()
   }
 }
 
+// Pixels just outside the silhouette: a box seen straight on, whose front face's
+// edges lie 1/1000 pixel outside rows and columns of pixel centres. The rays miss
+// the box (by far more than float rounding), but the rasterizer, which snaps corners
+// to 1/256 pixel, gives those pixels to the front face. They must stay empty, not
+// get the surface's two samples.
+void TestSilhouettePixels()
+{
+  const double distance = 5.0, tanHalf = std::tan(vtkMath::RadiansFromDegrees(15.0));
+  // ndc of the centre of pixel row (column) 100 of 128, plus 1/1000 pixel.
+  const double ndc = (100.5 / Size) * 2.0 - 1.0 - 0.001 * 2.0 / Size;
+  const double half = ndc * tanHalf * (distance - 1.0);
+  auto g = NewGrid();
+  const double lo[3] = { -half, -half, -1 }, hi[3] = { half, half, 1 };
+  const int n[3] = { 4, 4, 4 };
+  AddBox(g, lo, hi, n, [](int, int, int) { return std::string("hex"); });
+  AddFields(g, 1.0);
+  const double eye[3] = { 0, 0, distance }, focal[3] = { 0, 0, 0 }, up[3] = { 0, 1, 0 };
+  Images im;
+  if (!RenderBoth(g, "s",
+        TF(", \"doi\": \"doi\", \"boundary\": \"surface\", \"context_opacity\": 0.3"),
+        Camera(eye, focal, up), vtkHybridVolumeMapper::MEAN_VALUE, im))
+  {
+    hvtest::Check(false, "silhouette pixels: rendered");
+    return;
+  }
+  int outside = 0;
+  for (std::size_t p = 3; p < im.Mapper.size(); p += 4)
+  {
+    outside += im.Reference[p] == 0.0f && im.Mapper[p] > 0.05f ? 1 : 0;
+  }
+  std::printf("silhouette pixels: %d pixels drawn outside the silhouette (bound 0)\n", outside);
+  hvtest::Check(outside == 0, "silhouette pixels: nothing drawn outside the silhouette");
+  Compare("box edges just outside pixel centres, surface", im, 1.0 / 255.0, 2.0 / 255.0);
+}
+
 int main()
 {
   TestFactory();
@@ -1484,6 +1520,7 @@ int main()
   TestEyeInside();
   TestAxisAlignedLattice();
   TestWarped();
+  TestSilhouettePixels();
   std::printf("%d failures\n", hvtest::Failures());
   return hvtest::Failures() == 0 ? 0 : 1;
 }
