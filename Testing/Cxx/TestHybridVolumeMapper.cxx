@@ -1467,15 +1467,15 @@ void TestWarped()
   }
 }
 
-// Pixels just outside the silhouette: a box seen straight on, whose front face's
-// edges lie 1/1000 pixel outside rows and columns of pixel centres. The rays miss
+// Pixels just outside the silhouette: a box seen straight on, whose front face ends
+// 1/1000 pixel short of rows and columns of pixel centres. Their rays miss
 // the box (by far more than float rounding), but the rasterizer, which snaps corners
 // to 1/256 pixel, gives those pixels to the front face. They must stay empty, not
 // get the surface's two samples.
 void TestSilhouettePixels()
 {
   const double distance = 5.0, tanHalf = std::tan(vtkMath::RadiansFromDegrees(15.0));
-  // ndc of the centre of pixel row (column) 100 of 128, plus 1/1000 pixel.
+  // ndc of the centre of pixel row (column) 100 of 128, less 1/1000 pixel.
   const double ndc = (100.5 / Size) * 2.0 - 1.0 - 0.001 * 2.0 / Size;
   const double half = ndc * tanHalf * (distance - 1.0);
   auto g = NewGrid();
