@@ -1492,13 +1492,17 @@ void TestSilhouettePixels()
     hvtest::Check(false, "silhouette pixels: rendered");
     return;
   }
-  int outside = 0;
-  for (std::size_t p = 3; p < im.Mapper.size(); p += 4)
+  auto outside = [](const Images& images)
   {
-    outside += im.Reference[p] == 0.0f && im.Mapper[p] > 0.05f ? 1 : 0;
-  }
-  std::printf("silhouette pixels: %d pixels drawn outside the silhouette (bound 0)\n", outside);
-  hvtest::Check(outside == 0, "silhouette pixels: nothing drawn outside the silhouette");
+    int n = 0;
+    for (std::size_t p = 3; p < images.Mapper.size(); p += 4)
+    {
+      n += images.Reference[p] == 0.0f && images.Mapper[p] > 0.05f ? 1 : 0;
+    }
+    return n;
+  };
+  std::printf("silhouette pixels: %d pixels drawn outside the silhouette (bound 0)\n", outside(im));
+  hvtest::Check(outside(im) == 0, "silhouette pixels: nothing drawn outside the silhouette");
   Compare("box edges just outside pixel centres, surface", im, 1.0 / 255.0, 2.0 / 255.0);
 }
 

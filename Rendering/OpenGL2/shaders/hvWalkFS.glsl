@@ -1205,6 +1205,36 @@ float PlaneT(int tri)
   return dot(n, a - in_eye) / dot(n, g_dir);
 }
 
+// Whether the ray misses the entry triangle (corners entry4) only across edges it
+// shares with the exit triangle (exitTri, corners exit4), or misses it and has no
+// exit: the rasterizer, which snaps corners, gave this pixel to the front (and the
+// back) of a silhouette edge that its ray passes outside of.
+bool OutsideEdgeTo(ivec4 entry4, int exitTri, ivec4 exit4)
+{
+  float T;
+  vec3 b;
+  if (Intersect(texelFetch(in_points, entry4.x).xyz, texelFetch(in_points, entry4.y).xyz,
+        texelFetch(in_points, entry4.z).xyz, T, b))
+  {
+    return false;
+  }
+  bool outside = false;
+  for (int k = 0; k < 3; ++k)
+  {
+    if (b[k] < 0.0)
+    {
+      if (exitTri >= 0 &&
+        (!any(equal(exit4.xyz, ivec3(entry4[(k + 1) % 3]))) ||
+          !any(equal(exit4.xyz, ivec3(entry4[(k + 2) % 3])))))
+      {
+        return false;
+      }
+      outside = true;
+    }
+  }
+  return outside;
+}
+
 void main()
 {
   ivec2 px = ivec2(gl_FragCoord.xy);
@@ -1241,11 +1271,20 @@ void main()
   }
 #else
   float tIn = PlaneT(entry);
-  if (texelFetch(in_triangles, entry).w == -1 && InBox(tIn))
+  ivec4 entry4 = texelFetch(in_triangles, entry);
+  int exitTri = texelFetch(in_exitTri, px, 0).x;
+  if (entry4.w == -1 &&
+    OutsideEdgeTo(entry4, exitTri, texelFetch(in_triangles, max(exitTri, 0))))
+  {
+    // Past a silhouette edge (see OutsideEdgeTo): the ray misses the mesh here.
+    fragOutput0 = vec4(0.0);
+    fragOutput1 = ivec2(floatBitsToInt(PeelExit(tIn, tIn)), entry);
+    return;
+  }
+  if (entry4.w == -1 && InBox(tIn))
   {
     BoundarySample(TriangleNormal(entry));
   }
-  int exitTri = texelFetch(in_exitTri, px, 0).x;
   if (exitTri < 0)
   {
     // No exit behind the entry (a grazing ray): end this pixel's peels here.
