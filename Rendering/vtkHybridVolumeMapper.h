@@ -40,7 +40,12 @@
  * occlude the volume (no depth test against the scene); structured bricks only with
  * bricking and point fields (see TextureBudget); a mesh boundary face lying
  * exactly on a kD split plane is composited by whichever brick the float test
- * t < t_box_exit gives it to (or, if its cell is only in the other brick, may be missed); requires
+ * t < t_box_exit gives it to (or, if its cell is only in the other brick, may be missed);
+ * rays start where the rasterizer puts entry triangles, which snaps their corners (on
+ * llvmpipe to 1/256 pixel): a pixel whose ray misses the mesh just outside a
+ * silhouette edge is recognised and left empty, but one whose ray meets the mesh
+ * just inside it, and that the rasterizer gives to no front triangle, stays empty
+ * too (the entry pass is not conservative); requires
  * OpenGL 3.3 (with GL_ARB_shader_group_vote the scheme samples of a SIMD group are
  * evaluated together, which is faster on llvmpipe; results are the same).
  */

@@ -1444,12 +1444,14 @@ void TestWarped()
       Compare(std::string("warped hexahedra, one brick, ") + boundary, one, 1.0 / 255.0, 2.0 / 255.0);
       Compare(std::string("warped hexahedra, 120 cells per brick, ") + boundary, many, 1.0 / 255.0,
         2.0 / 255.0);
-      // Measured: max 0.0012 (silhouette) and 0.019 (surface), as in one brick; with
-      // quads split by local point order 0.49 and 0.63, with caps fanned 0.14.
+      // Measured: max 5.6e-4 (silhouette) and 4.2e-4 (surface), as in one brick; with
+      // quads split by local point order 0.49 and 0.63, with caps fanned 0.14, with
+      // rays nudged into the rasterizer's triangle instead of entering the one across
+      // the edge they pass 0.019.
       const double maxError = MaxDifference(many.Mapper, many.Reference);
-      std::printf("  warped hexahedra in bricks, %s: max difference %.3g (bound 0.05)\n", boundary,
+      std::printf("  warped hexahedra in bricks, %s: max difference %.3g (bound 0.01)\n", boundary,
         maxError);
-      hvtest::Check(maxError < 0.05, std::string("warped hexahedra in bricks: no seam, ") + boundary);
+      hvtest::Check(maxError < 0.01, std::string("warped hexahedra in bricks: no seam, ") + boundary);
       // Pixels at the silhouette that the rasterizer gives to a boundary triangle their
       // ray misses: nothing to draw there (surfaces: two samples of opacity 0.25).
       int outside = 0;
@@ -1467,16 +1469,19 @@ void TestWarped()
   }
 }
 
-// Pixels just outside the silhouette: a box seen straight on, whose front face ends
-// 1/1000 pixel short of rows and columns of pixel centres. Their rays miss
-// the box (by far more than float rounding), but the rasterizer, which snaps corners
-// to 1/256 pixel, gives those pixels to the front face. They must stay empty, not
-// get the surface's two samples.
+// Pixels at the silhouette: a box seen straight on, whose front face ends 1/1000
+// pixel short of rows and columns of pixel centres. The rasterizer snaps corners
+// (llvmpipe: to 1/256 pixel), so it gives pixels whose rays miss the box (by far
+// more than float rounding) to the front face. They must stay empty, not get the
+// surface's two samples. (A box reaching 1/1000 pixel past them has the converse:
+// pixels whose rays meet it that the rasterizer gives to no front triangle; see the
+// mapper's caveats.)
 void TestSilhouettePixels()
 {
   const double distance = 5.0, tanHalf = std::tan(vtkMath::RadiansFromDegrees(15.0));
-  // ndc of the centre of pixel row (column) 100 of 128, less 1/1000 pixel.
-  const double ndc = (100.5 / Size) * 2.0 - 1.0 - 0.001 * 2.0 / Size;
+  const double offset = -0.001; // pixels
+  // ndc of the centre of pixel row (column) 100 of 128, plus the offset in pixels.
+  const double ndc = (100.5 / Size) * 2.0 - 1.0 + offset * 2.0 / Size;
   const double half = ndc * tanHalf * (distance - 1.0);
   auto g = NewGrid();
   const double lo[3] = { -half, -half, -1 }, hi[3] = { half, half, 1 };
@@ -1492,18 +1497,17 @@ void TestSilhouettePixels()
     hvtest::Check(false, "silhouette pixels: rendered");
     return;
   }
-  auto outside = [](const Images& images)
+  int outside = 0, missed = 0;
+  for (std::size_t p = 3; p < im.Mapper.size(); p += 4)
   {
-    int n = 0;
-    for (std::size_t p = 3; p < images.Mapper.size(); p += 4)
-    {
-      n += images.Reference[p] == 0.0f && images.Mapper[p] > 0.05f ? 1 : 0;
-    }
-    return n;
-  };
-  std::printf("silhouette pixels: %d pixels drawn outside the silhouette (bound 0)\n", outside(im));
-  hvtest::Check(outside(im) == 0, "silhouette pixels: nothing drawn outside the silhouette");
-  Compare("box edges just outside pixel centres, surface", im, 1.0 / 255.0, 2.0 / 255.0);
+    outside += im.Reference[p] == 0.0f && im.Mapper[p] > 0.05f ? 1 : 0;
+    missed += im.Reference[p] > 0.05f && im.Mapper[p] == 0.0f ? 1 : 0;
+  }
+  const std::string what = "box ending just short of pixel centres";
+  std::printf("%s: %d pixels drawn outside the silhouette, %d inside it missed (bound 0)\n",
+    what.c_str(), outside, missed);
+  hvtest::Check(outside == 0 && missed == 0, what + ": the silhouette's pixels as the reference's");
+  Compare(what + ", surface", im, 1.0 / 255.0, 2.0 / 255.0);
 }
 
 int main()

@@ -797,64 +797,73 @@ int FindExit(int tri, int cell, int fromCell, ivec4 header, float tIn, out float
   return exitTri;
 }
 
-// Whether the mesh boundary turns away from the ray at the edge (p, q) of boundary
-// triangle `tri`: around the edge, from cell to cell through the faces that share
-// it, to the next boundary triangle on it; false if that one faces the ray, or the
-// way round is not found in a few cells.
-bool SilhouetteEdge(int tri, int p, int q)
+// The next mesh boundary triangle on the edge (p, q) of boundary triangle `tri`:
+// around the edge, from cell to cell through the faces that share it; -1 if the way
+// round meets a cut face or a cap, or is not found within 64 cells.
+int BoundaryAcross(int tri, int p, int q)
 {
   int t = tri;
-  for (int k = 0; k < 16; ++k)
+  for (int k = 0; k < 64; ++k)
   {
     int cell = texelFetch(in_triangleCell, t).x;
     ivec4 header = texelFetch(in_cells, cell);
-    ivec4 other = ivec4(0, 0, 0, -3);
-    bool found = false;
-    for (int i = header.x; i < header.x + header.y && !found; ++i)
+    int other = -1;
+    ivec4 other4 = ivec4(0);
+    for (int i = header.x; i < header.x + header.y && other < 0; ++i)
     {
       ivec4 c4 = texelFetch(in_triangles, i);
-      bvec3 hasP = equal(c4.xyz, ivec3(p)), hasQ = equal(c4.xyz, ivec3(q));
-      if (i != t && any(hasP) && any(hasQ))
+      if (i != t && any(equal(c4.xyz, ivec3(p))) && any(equal(c4.xyz, ivec3(q))))
       {
-        other = c4;
-        found = true;
+        other = i;
+        other4 = c4;
       }
     }
-    if (!found || other.w < -1)
+    if (other < 0 || other4.w < -1)
     {
-      return false; // no such face, or a cut face or cap: not the mesh's boundary
+      return -1;
     }
-    if (other.w == -1)
+    if (other4.w == -1)
     {
-      float T, det;
-      vec3 B;
-      IntersectCorners(other, T, B, det);
-      return !(det > 0.0);
+      return other;
     }
-    t = other.w; // the same face, seen from the neighbour cell
+    t = other4.w; // the same face, seen from the neighbour cell
   }
-  return false;
+  return -1;
 }
 
-// Whether the ray of a pixel that the rasterizer gave to boundary triangle `tri`,
-// which the ray misses (barycentrics b, negative across the edges it passes), passes
-// outside the mesh's silhouette there; otherwise it only slipped to a neighbour of
-// `tri` through the rasterizer's rounding.
-bool OutsideSilhouette(int tri, ivec4 t4, vec3 b)
+// The boundary triangle the ray of this pixel enters by, when the rasterizer gave
+// the pixel to boundary triangle `tri` (corners t4), which the ray misses
+// (barycentrics b, negative across the edges it passes): the next boundary triangle
+// across such an edge if the ray hits it (tIn, bIn), else `tri`; -1 if the mesh
+// turns away from the ray across every such edge (a silhouette: the ray misses the
+// mesh there).
+int EntryAcross(int tri, ivec4 t4, vec3 b, inout float tIn, inout vec3 bIn)
 {
-  bool outside = false;
+  bool outside = true;
   for (int k = 0; k < 3; ++k)
   {
     if (b[k] < 0.0)
     {
-      if (!SilhouetteEdge(tri, t4[(k + 1) % 3], t4[(k + 2) % 3]))
+      int n = BoundaryAcross(tri, t4[(k + 1) % 3], t4[(k + 2) % 3]);
+      if (n < 0)
       {
-        return false;
+        outside = false;
+        continue;
       }
-      outside = true;
+      ivec4 n4 = texelFetch(in_triangles, n);
+      float T, det;
+      vec3 B;
+      bool hit = IntersectCorners(n4, T, B, det);
+      if (det > 0.0 && hit)
+      {
+        tIn = T;
+        bIn = B;
+        return n;
+      }
+      outside = outside && !(det > 0.0);
     }
   }
-  return outside;
+  return outside ? -1 : tri;
 }
 
 // The entry of the ray into `cell`, which it crosses at tCap (a cap of the brick):
@@ -1013,20 +1022,33 @@ void main()
       // The rasterizer (fixed-point, snapped) gave this pixel to a triangle its ray
       // just misses (within ~1/256 pixel of an edge). Past a silhouette edge, the ray
       // misses the mesh there: nothing to draw, and the next peel goes on behind.
-      if (t4.w == -1 && OutsideSilhouette(tri, t4, bIn))
+      // Across the edge the ray passes, it enters by the next boundary triangle, or,
+      // past a silhouette edge, misses the mesh there: nothing to draw, and the next
+      // peel goes on behind.
+      int across = t4.w == -1 ? EntryAcross(tri, t4, bIn, tIn, bIn) : tri;
+      if (across < 0)
       {
         fragOutput0 = vec4(0.0);
         fragOutput1 = ivec2(floatBitsToInt(PeelExit(tIn, tIn)), entry);
         return;
       }
-      // Otherwise aim the ray at the nearest point slightly inside the triangle, so
-      // that the walk starts in the right cell.
-      vec3 b = max(bIn, vec3(1e-4));
-      b /= b.x + b.y + b.z;
-      g_dir = normalize(b.x * pa + b.y * pb + b.z * pc - in_eye);
-      SetupRay(in_eye, g_dir);
-      Intersect(pa, pb, pc, tIn, bIn);
-      SetupBox(lo, hi);
+      if (across != tri)
+      {
+        tri = across;
+        cell = texelFetch(in_triangleCell, tri).x;
+        t4 = texelFetch(in_triangles, tri);
+      }
+      else
+      {
+        // Otherwise (near a corner) aim the ray at the nearest point slightly inside
+        // the triangle, so that the walk starts in the right cell.
+        vec3 b = max(bIn, vec3(1e-4));
+        b /= b.x + b.y + b.z;
+        g_dir = normalize(b.x * pa + b.y * pb + b.z * pc - in_eye);
+        SetupRay(in_eye, g_dir);
+        Intersect(pa, pb, pc, tIn, bIn);
+        SetupBox(lo, hi);
+      }
     }
   }
   float tEntry = fromEye ? 0.0 : tIn;
