@@ -797,6 +797,47 @@ int FindExit(int tri, int cell, int fromCell, ivec4 header, float tIn, out float
   return exitTri;
 }
 
+// The point of triangle (a, b, c) nearest to p, a point of its plane (Ericson,
+// Real-Time Collision Detection, 5.1.5).
+vec3 ClosestOnTriangle(vec3 p, vec3 a, vec3 b, vec3 c)
+{
+  vec3 ab = b - a, ac = c - a, ap = p - a;
+  float d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0.0 && d2 <= 0.0)
+  {
+    return a;
+  }
+  vec3 bp = p - b;
+  float d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0.0 && d4 <= d3)
+  {
+    return b;
+  }
+  float vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+  {
+    return a + d1 / (d1 - d3) * ab;
+  }
+  vec3 cp = p - c;
+  float d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0.0 && d5 <= d6)
+  {
+    return c;
+  }
+  float vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+  {
+    return a + d2 / (d2 - d6) * ac;
+  }
+  float va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
+  {
+    return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  }
+  float denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
 // The next mesh boundary triangle on the edge (p, q) of boundary triangle `tri`:
 // around the edge, from cell to cell through the faces that share it; -1 if the way
 // round meets a cut face or a cap, or is not found within 64 cells.
@@ -1040,11 +1081,13 @@ void main()
       }
       else
       {
-        // Otherwise (near a corner) aim the ray at the nearest point slightly inside
-        // the triangle, so that the walk starts in the right cell.
-        vec3 b = max(bIn, vec3(1e-4));
-        b /= b.x + b.y + b.z;
-        g_dir = normalize(b.x * pa + b.y * pb + b.z * pc - in_eye);
+        // Otherwise (near a corner, a cap) aim the ray at the point of the triangle
+        // nearest to where it meets the triangle's plane, moved slightly inside, so
+        // that the walk starts in the right cell. (Clamping the barycentrics instead
+        // moves the ray far along a thin triangle.)
+        vec3 q = ClosestOnTriangle(bIn.x * pa + bIn.y * pb + bIn.z * pc, pa, pb, pc);
+        q += 1e-4 * ((pa + pb + pc) / 3.0 - q);
+        g_dir = normalize(q - in_eye);
         SetupRay(in_eye, g_dir);
         Intersect(pa, pb, pc, tIn, bIn);
         SetupBox(lo, hi);
