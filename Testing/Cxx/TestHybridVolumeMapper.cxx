@@ -397,6 +397,12 @@ void TestDemo()
         std::to_string(bricked.Bricks) + ", " + std::to_string(bricked.RenderedBricks) + " drawn)");
     Compare("demo mesh, still, mean value, silhouette, bricks of 10,000 cells", bricked, 1.0 / 255.0,
       2.0 / 255.0);
+    // A ray that misses the cap triangle the rasterizer gave its pixel is aimed at the
+    // triangle's nearest point. Measured: max 2.9e-4 (2.9e-3 with the ray aimed at
+    // clamped barycentrics, which moves it far along a thin ear-clipped triangle).
+    const double maxError = MaxDifference(bricked.Mapper, bricked.Reference);
+    std::printf("  bricks of 10,000 cells: max difference %.3g (bound 1e-3)\n", maxError);
+    hvtest::Check(maxError < 1e-3, "demo mesh in bricks: no pixel off at the caps");
   }
   // Interactive: faces-only (linear) scheme, lc = 1/8, half resolution, against the
   // full-resolution reference of the same scheme and spacing. The error is the
