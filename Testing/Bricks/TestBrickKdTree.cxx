@@ -303,10 +303,11 @@ int main()
       worst = std::max(worst, std::abs(sum - s.volume) / s.volume);
     }
     ExpectBelow(worst, 1e-12, "warped cells (jitter 0.8) split into 8 octants: worst |sum - volume| / volume");
-    std::printf("     %d simple caps of warped cells (%d not simple), %d reflex corners\n", capCount,
-      crossed, reflex);
+    std::printf("     %d simple caps of warped cells (%d not simple), %d reflex corners\n",
+      capCount, crossed, reflex);
     Expect(reflex > 0, "warped cells give non-convex caps");
-    ExpectBelow(worstCover, 1e-9, "ear clipping: warped cells' caps covered once, with their orientation");
+    ExpectBelow(
+      worstCover, 1e-9, "ear clipping: warped cells' caps covered once, with their orientation");
   }
   // Cap triangles: an L-shaped (non-convex) polygon, either orientation, collinear
   // corners; then the caps of warped cells cut at their centre.

@@ -1367,8 +1367,8 @@ void TestAxisAlignedLattice()
   vtkNew<vtkHybridVolumeScene> turnedScene;
   turnedScene->ParseTransferFunction(tf.c_str());
   turnedScene->ParseCamera(Camera(turnedEye, focal, up).c_str());
-  const std::vector<float> turned =
-    ReferenceImage(g, "s", turnedScene, vtkHybridVolumeMapper::MEAN_VALUE, vtkHybridVolumeMapper::STILL);
+  const std::vector<float> turned = ReferenceImage(
+    g, "s", turnedScene, vtkHybridVolumeMapper::MEAN_VALUE, vtkHybridVolumeMapper::STILL);
   auto report = [&](const char* what, const std::vector<float>& image)
   {
     double sum = 0.0;
@@ -1447,7 +1447,8 @@ void TestWarped()
     {
       std::printf("  warped hexahedra: %d bricks\n", many.Bricks);
       hvtest::Check(many.Bricks >= 8, "warped hexahedra: many bricks");
-      Compare(std::string("warped hexahedra, one brick, ") + boundary, one, 1.0 / 255.0, 2.0 / 255.0);
+      Compare(
+        std::string("warped hexahedra, one brick, ") + boundary, one, 1.0 / 255.0, 2.0 / 255.0);
       Compare(std::string("warped hexahedra, 120 cells per brick, ") + boundary, many, 1.0 / 255.0,
         2.0 / 255.0);
       // Measured: max 5.6e-4 (silhouette) and 4.2e-4 (surface), as in one brick; with
@@ -1457,7 +1458,8 @@ void TestWarped()
       const double maxError = MaxDifference(many.Mapper, many.Reference);
       std::printf("  warped hexahedra in bricks, %s: max difference %.3g (bound 0.01)\n", boundary,
         maxError);
-      hvtest::Check(maxError < 0.01, std::string("warped hexahedra in bricks: no seam, ") + boundary);
+      hvtest::Check(
+        maxError < 0.01, std::string("warped hexahedra in bricks: no seam, ") + boundary);
       // Pixels at the silhouette that the rasterizer gives to a boundary triangle their
       // ray misses: nothing to draw there (surfaces: two samples of opacity 0.25).
       int outside = 0;
@@ -1470,7 +1472,8 @@ void TestWarped()
       }
       std::printf("  warped hexahedra, %s: %d pixels drawn outside the silhouette (bound 0)\n",
         boundary, outside);
-      hvtest::Check(outside == 0, std::string("warped hexahedra: nothing outside the silhouette, ") + boundary);
+      hvtest::Check(outside == 0,
+        std::string("warped hexahedra: nothing outside the silhouette, ") + boundary);
     }
   }
 }
