@@ -834,8 +834,12 @@ vec3 ClosestOnTriangle(vec3 p, vec3 a, vec3 b, vec3 c)
   {
     return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
   }
-  float denom = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
+  float sum = va + vb + vc;
+  if (!(abs(sum) > 0.0))
+  {
+    return (a + b + c) / 3.0; // a triangle of zero area
+  }
+  return a + ab * (vb / sum) + ac * (vc / sum);
 }
 
 // The next mesh boundary triangle on the edge (p, q) of boundary triangle `tri`:
