@@ -82,6 +82,34 @@ float ClampedDOI(double d)
 // The frame's shader sources: hvWalkFS.glsl with the defines of the paths the scene
 // needs (optical model, boundary mode, scheme, where the fields live, interior
 // samples, the largest cell) for each brick kind, and the passes' other shaders.
+// The reference renderer's pinhole model of a VTK camera: the eye, unit forward,
+// right and up vectors, and the tangents of the half view angles for aspect w / h.
+struct PinholeView
+{
+  glm::dvec3 Eye, Forward, Right, Up;
+  double TanX, TanY;
+};
+
+PinholeView MakePinholeView(vtkCamera* camera, double aspect)
+{
+  const double* eye = camera->GetPosition();
+  const double* focal = camera->GetFocalPoint();
+  const double* up = camera->GetViewUp();
+  PinholeView v;
+  v.Eye = glm::dvec3(eye[0], eye[1], eye[2]);
+  v.Forward = glm::normalize(glm::dvec3(focal[0], focal[1], focal[2]) - v.Eye);
+  v.Right = glm::normalize(glm::cross(v.Forward, glm::dvec3(up[0], up[1], up[2])));
+  v.Up = glm::cross(v.Right, v.Forward);
+  v.TanY = std::tan(0.5 * camera->GetViewAngle() * 3.14159265358979323846 / 180.0);
+  v.TanX = v.TanY * aspect;
+  if (camera->GetUseHorizontalViewAngle())
+  {
+    v.TanX = v.TanY;
+    v.TanY = v.TanX / aspect;
+  }
+  return v;
+}
+
 hv::PassSources MakeSources(int model, int boundary, int scheme, bool scalarOnCells, int doiMode,
   bool interior, int maxCellPoints, int maxCellEdges)
 {
@@ -1111,6 +1139,41 @@ bool vtkOpenGLHybridVolumeMapper::EnsureFields(vtkUnstructuredGrid* input, Field
   return true;
 }
 
+std::vector<int> vtkOpenGLHybridVolumeMapper::FrontToBackOrder(const double eye[3])
+{
+  vtkInternals& in = *this->Internals;
+  std::vector<int> order;
+  if (in.Bricks.size() > 1 && in.Parts)
+  {
+    vtkNew<vtkIdList> ids;
+    vtkHybridVolumeBrickPartition::GetFrontToBackOrder(in.Parts, eye, ids);
+    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+    {
+      order.push_back(static_cast<int>(ids->GetId(i)));
+    }
+  }
+  else
+  {
+    order.push_back(0);
+  }
+  return order;
+}
+
+std::string vtkOpenGLHybridVolumeMapper::ProgressKey(vtkMatrix4x4* wcdc, int rw, int rh,
+  int preset, vtkVolumeProperty* property, vtkUnstructuredGrid* input, const std::string& fields)
+{
+  std::ostringstream progressKey;
+  progressKey.precision(17);
+  for (int k = 0; k < 16; ++k)
+  {
+    progressKey << wcdc->GetElement(k / 4, k % 4) << ' ';
+  }
+  progressKey << rw << ' ' << rh << ' ' << preset << ' ' << this->GetMTime() << ' '
+              << (property ? property->GetMTime() : 0) << ' ' << input->GetMTime() << ' '
+              << this->Internals->ClassKey << ' ' << fields;
+  return progressKey.str();
+}
+
 void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   // A render that stops early (an error, nothing to draw) leaves nothing to go on with.
@@ -1222,21 +1285,10 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     vtkWarningMacro("parallel projection is not supported; rendering as perspective");
   }
-  const double* eye = camera->GetPosition();
-  const double* focal = camera->GetFocalPoint();
-  const double* up = camera->GetViewUp();
-  const glm::dvec3 E(eye[0], eye[1], eye[2]);
-  const glm::dvec3 F = glm::normalize(glm::dvec3(focal[0], focal[1], focal[2]) - E);
-  const glm::dvec3 R = glm::normalize(glm::cross(F, glm::dvec3(up[0], up[1], up[2])));
-  const glm::dvec3 U = glm::cross(R, F);
   const double aspect = static_cast<double>(w) / h;
-  double tanY = std::tan(0.5 * camera->GetViewAngle() * 3.14159265358979323846 / 180.0);
-  double tanX = tanY * aspect;
-  if (camera->GetUseHorizontalViewAngle())
-  {
-    tanX = tanY;
-    tanY = tanX / aspect;
-  }
+  const PinholeView pinhole = MakePinholeView(camera, aspect);
+  const glm::dvec3& E = pinhole.Eye;
+  const double* eye = camera->GetPosition();
   vtkMatrix4x4* wcdc = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
   this->FindEye(eye);
 
@@ -1275,31 +1327,17 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     nonTetrahedra = nonTetrahedra || b->Mesh.HasNonTetrahedra;
   }
 
-  // Front-to-back order of the bricks (the kD-tree's, from the eye).
-  std::vector<int> order;
-  if (in.Bricks.size() > 1 && in.Parts)
-  {
-    vtkNew<vtkIdList> ids;
-    vtkHybridVolumeBrickPartition::GetFrontToBackOrder(in.Parts, eye, ids);
-    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
-    {
-      order.push_back(static_cast<int>(ids->GetId(i)));
-    }
-  }
-  else
-  {
-    order.push_back(0);
-  }
+  const std::vector<int> order = this->FrontToBackOrder(eye);
   hv::FrameUniforms uniforms;
   for (int k = 0; k < 3; ++k)
   {
-    uniforms.Forward[k] = static_cast<float>(F[k]);
-    uniforms.Right[k] = static_cast<float>(R[k]);
-    uniforms.Up[k] = static_cast<float>(U[k]);
+    uniforms.Forward[k] = static_cast<float>(pinhole.Forward[k]);
+    uniforms.Right[k] = static_cast<float>(pinhole.Right[k]);
+    uniforms.Up[k] = static_cast<float>(pinhole.Up[k]);
     uniforms.BoundaryColor[k] = static_cast<float>(this->BoundaryColor[k]);
   }
-  uniforms.Tan[0] = static_cast<float>(tanX);
-  uniforms.Tan[1] = static_cast<float>(tanY);
+  uniforms.Tan[0] = static_cast<float>(pinhole.TanX);
+  uniforms.Tan[1] = static_cast<float>(pinhole.TanY);
   uniforms.Size[0] = static_cast<float>(rw);
   uniforms.Size[1] = static_cast<float>(rh);
   uniforms.MeanValueSpacing = static_cast<float>(ll * in.MaxCellDiameter);
@@ -1345,20 +1383,10 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // incomplete one goes on with its next bricks over its accumulation (the same
   // operations in the same order as one full render: the same final image).
   const bool progressive = this->ProgressiveBricks > 0 && preset != INTERACTIVE;
-  std::ostringstream progressKey;
-  if (progressive)
-  {
-    progressKey.precision(17);
-    for (int k = 0; k < 16; ++k)
-    {
-      progressKey << wcdc->GetElement(k / 4, k % 4) << ' ';
-    }
-    progressKey << rw << ' ' << rh << ' ' << preset << ' ' << this->GetMTime() << ' '
-                << (property ? property->GetMTime() : 0) << ' ' << input->GetMTime() << ' '
-                << in.ClassKey << ' ' << key;
-  }
-  const bool resume = progressive && !previousComplete && in.ProgressKey == progressKey.str();
-  in.ProgressKey = progressKey.str();
+  const std::string progressKey =
+    progressive ? this->ProgressKey(wcdc, rw, rh, preset, property, input, key) : std::string();
+  const bool resume = progressive && !previousComplete && in.ProgressKey == progressKey;
+  in.ProgressKey = progressKey;
   const std::size_t firstBrick = resume ? in.ProgressNext : 0;
 
   state->PushFramebufferBindings();

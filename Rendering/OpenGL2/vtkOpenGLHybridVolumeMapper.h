@@ -48,6 +48,7 @@
 #include <vector> // for std::vector
 
 class vtkDataArray;
+class vtkMatrix4x4;
 class vtkOpenGLRenderWindow;
 class vtkUnstructuredGrid;
 class vtkVolumeProperty;
@@ -101,6 +102,12 @@ private:
   bool UploadBricks(vtkOpenGLRenderWindow* window, const FieldArrays& fields, const std::string& key);
   /** The bricks' cells around an eye (world coordinates) inside the mesh. */
   void FindEye(const double eye[3]);
+  /** The bricks front to back from the eye (the kD-tree's order). */
+  std::vector<int> FrontToBackOrder(const double eye[3]);
+  /** What a progressive render goes on with only if unchanged: the view, the target
+   *  size, the preset, the mapper, property and input, the classes and the fields. */
+  std::string ProgressKey(vtkMatrix4x4* wcdc, int rw, int rh, int preset,
+    vtkVolumeProperty* property, vtkUnstructuredGrid* input, const std::string& fields);
   /** TextureBytes and its parts for what the GPU holds, with rw x rh screen targets. */
   void CountTextureBytes(int rw, int rh);
   /** The texture memory manager: classes and residency of the bricks for this view. */
