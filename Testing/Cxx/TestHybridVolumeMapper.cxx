@@ -332,6 +332,28 @@ void Compare(const std::string& what, const Images& im, double floatBound, doubl
   hvtest::Check(wrmse <= windowBound, what + ": window image within the bound");
 }
 
+// Pixels the mapper draws (alpha > 0.05) where the reference has nothing, and pixels
+// it leaves empty where the reference draws: the silhouette's pixels.
+int DrawnOutside(const Images& im)
+{
+  int n = 0;
+  for (std::size_t p = 3; p < im.Mapper.size(); p += 4)
+  {
+    n += im.Reference[p] == 0.0f && im.Mapper[p] > 0.05f ? 1 : 0;
+  }
+  return n;
+}
+
+int MissedInside(const Images& im)
+{
+  int n = 0;
+  for (std::size_t p = 3; p < im.Mapper.size(); p += 4)
+  {
+    n += im.Reference[p] > 0.05f && im.Mapper[p] == 0.0f ? 1 : 0;
+  }
+  return n;
+}
+
 // The demo mesh the build generated (HYBRIDVOLUME_DEMO_MESH); nullptr, with a failed
 // check, without it.
 vtkSmartPointer<vtkUnstructuredGrid> ReadDemoMesh()
@@ -1462,14 +1484,7 @@ void TestWarped()
         maxError < 0.01, std::string("warped hexahedra in bricks: no seam, ") + boundary);
       // Pixels at the silhouette that the rasterizer gives to a boundary triangle their
       // ray misses: nothing to draw there (surfaces: two samples of opacity 0.25).
-      int outside = 0;
-      for (const Images* im : { &one, &many })
-      {
-        for (std::size_t p = 3; p < im->Mapper.size(); p += 4)
-        {
-          outside += im->Reference[p] == 0.0f && im->Mapper[p] > 0.05f ? 1 : 0;
-        }
-      }
+      const int outside = DrawnOutside(one) + DrawnOutside(many);
       std::printf("  warped hexahedra, %s: %d pixels drawn outside the silhouette (bound 0)\n",
         boundary, outside);
       hvtest::Check(outside == 0,
@@ -1506,12 +1521,7 @@ void TestSilhouettePixels()
     hvtest::Check(false, "silhouette pixels: rendered");
     return;
   }
-  int outside = 0, missed = 0;
-  for (std::size_t p = 3; p < im.Mapper.size(); p += 4)
-  {
-    outside += im.Reference[p] == 0.0f && im.Mapper[p] > 0.05f ? 1 : 0;
-    missed += im.Reference[p] > 0.05f && im.Mapper[p] == 0.0f ? 1 : 0;
-  }
+  const int outside = DrawnOutside(im), missed = MissedInside(im);
   const std::string what = "box ending just short of pixel centres";
   std::printf("%s: %d pixels drawn outside the silhouette, %d inside it missed (bound 0)\n",
     what.c_str(), outside, missed);
