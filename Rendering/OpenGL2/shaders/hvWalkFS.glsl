@@ -1065,11 +1065,9 @@ void main()
     if (!Intersect(pa, pb, pc, tIn, bIn))
     {
       // The rasterizer (fixed-point, snapped) gave this pixel to a triangle its ray
-      // just misses (within ~1/256 pixel of an edge). Past a silhouette edge, the ray
-      // misses the mesh there: nothing to draw, and the next peel goes on behind.
-      // Across the edge the ray passes, it enters by the next boundary triangle, or,
-      // past a silhouette edge, misses the mesh there: nothing to draw, and the next
-      // peel goes on behind.
+      // just misses (within ~1/256 pixel of an edge). Across the edge the ray passes,
+      // it enters by the next boundary triangle, or, past a silhouette edge, misses the
+      // mesh there: nothing to draw, and the next peel goes on behind.
       int across = t4.w == -1 ? EntryAcross(tri, t4, bIn, tIn, bIn) : tri;
       if (across < 0)
       {
