@@ -6,27 +6,31 @@ set(classes
 
 # The brick meshes as the shaders read them (hvGPUMesh: plain C++), the texture
 # budget's rule (hvBrickBudget: plain C++), a brick's view of the camera, and the
-# passes that draw a brick.
+# passes that draw a brick, and the interactive preset's magnification.
 set(private_sources
   hvBrickBudget.cxx
   hvBrickPasses.cxx
   hvBrickView.cxx
   hvGPUBrick.cxx
-  hvGPUMesh.cxx)
+  hvGPUMesh.cxx
+  hvMagnify.cxx)
 set(private_headers
   hvBrickBudget.h
   hvBrickPasses.h
   hvBrickView.h
   hvGPUBrick.h
   hvGPUMesh.h
+  hvMagnify.h
   hvOpenGL.h)
 
 # The shaders, embedded as C strings (hvWalkFS.h declares hvWalkFS, ...).
 set(shader_files
   shaders/hvCompositeFS.glsl
+  shaders/hvCoverageFS.glsl
   shaders/hvEntryFS.glsl
   shaders/hvEntryVS.glsl
   shaders/hvExitFS.glsl
+  shaders/hvMagnifyFS.glsl
   shaders/hvPendingFS.glsl
   shaders/hvQuadVS.glsl
   shaders/hvWalkFS.glsl)

@@ -129,8 +129,8 @@ void PeelTargets::ClearExits()
   glClearBufferiv(GL_COLOR, 1, exitClear);
 }
 
-bool CompositeAccumulation(vtkOpenGLRenderWindow* window, PeelTargets& targets,
-  const std::string& vs, const std::string& fs, const int viewport[4], int scale)
+bool CompositeImage(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
+  vtkTextureObject* image, const std::string& vs, const std::string& fs, const int viewport[4])
 {
   vtkOpenGLState* state = window->GetState();
   state->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
@@ -143,21 +143,14 @@ bool CompositeAccumulation(vtkOpenGLRenderWindow* window, PeelTargets& targets,
   {
     return false;
   }
-  targets.VAO->Bind();
-  const int filter = scale == 1 ? vtkTextureObject::Nearest : vtkTextureObject::Linear;
-  targets.AccumTexture->SetMinificationFilter(filter);
-  targets.AccumTexture->SetMagnificationFilter(filter);
-  targets.AccumTexture->Activate();
-  composite->SetUniformi("in_image", targets.AccumTexture->GetTextureUnit());
+  vao->Bind();
+  image->Activate();
+  composite->SetUniformi("in_image", image->GetTextureUnit());
   const float origin[2] = { static_cast<float>(viewport[0]), static_cast<float>(viewport[1]) };
   composite->SetUniform2f("in_origin", origin);
-  // Texture coordinates: viewport pixel centre -> [0,1]^2 of the image, whose texels
-  // cover scale x scale pixels (the last row/column partly).
-  const float texScale[2] = { 1.0f / (scale * targets.Size[0]), 1.0f / (scale * targets.Size[1]) };
-  composite->SetUniform2f("in_texScale", texScale);
   glDrawArrays(GL_TRIANGLES, 0, 3);
-  targets.AccumTexture->Deactivate();
-  targets.VAO->Release();
+  image->Deactivate();
+  vao->Release();
   return true;
 }
 

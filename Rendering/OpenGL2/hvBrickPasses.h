@@ -67,11 +67,11 @@ struct FrameUniforms
 };
 
 /**
- * Composites the accumulation (premultiplied, rw x rh texels of scale x scale pixels)
- * over the bound framebuffer's viewport (x, y, w, h). False if the shader fails.
+ * Composites image (premultiplied RGBA, one texel per pixel) over the bound
+ * framebuffer's viewport (x, y, w, h). False if the shader fails.
  */
-bool CompositeAccumulation(vtkOpenGLRenderWindow* window, PeelTargets& targets,
-  const std::string& vs, const std::string& fs, const int viewport[4], int scale);
+bool CompositeImage(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
+  vtkTextureObject* image, const std::string& vs, const std::string& fs, const int viewport[4]);
 
 class BrickPasses
 {

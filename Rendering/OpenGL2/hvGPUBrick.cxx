@@ -103,29 +103,43 @@ bool BuildBrickMesh(
 bool UploadEntries(GPUBrick& b, vtkOpenGLRenderWindow* window, const std::vector<int>& triangles,
   const std::vector<int>& entries, const int groupEnd[7])
 {
-  std::vector<unsigned int> corners;
+  // Corners of every entry, and of the mesh boundary's (neighbour -1) alone.
+  std::vector<unsigned int> corners, boundaryCorners;
   corners.reserve(3 * entries.size());
   for (int t : entries)
   {
+    const int* tr = &triangles[4 * static_cast<std::size_t>(t)];
     for (int k = 0; k < 3; ++k)
     {
-      corners.push_back(static_cast<unsigned int>(triangles[4 * static_cast<std::size_t>(t) + k]));
+      corners.push_back(static_cast<unsigned int>(tr[k]));
+      if (tr[3] == -1)
+      {
+        boundaryCorners.push_back(static_cast<unsigned int>(tr[k]));
+      }
     }
   }
-  if (corners.empty())
+  b.BoundaryTriangleCount = static_cast<int>(boundaryCorners.size() / 3);
+  for (auto* c : { &corners, &boundaryCorners })
   {
-    corners.assign(3, 0u); // an empty buffer cannot be bound; nothing is drawn from it
+    if (c->empty())
+    {
+      c->assign(3, 0u); // an empty buffer cannot be bound; nothing is drawn from it
+    }
   }
-  if (!b.EntryCorners)
+  for (auto* buffer : { &b.EntryCorners, &b.BoundaryCorners })
   {
-    b.EntryCorners = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    if (!*buffer)
+    {
+      *buffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    }
   }
   if (!b.Boundary.Upload(window, entries, 1, VTK_INT, GL_R32I) ||
-    !b.EntryCorners->Upload(corners, vtkOpenGLBufferObject::ElementArrayBuffer))
+    !b.EntryCorners->Upload(corners, vtkOpenGLBufferObject::ElementArrayBuffer) ||
+    !b.BoundaryCorners->Upload(boundaryCorners, vtkOpenGLBufferObject::ElementArrayBuffer))
   {
     return false;
   }
-  b.EntryCornerBytes = corners.size() * sizeof(unsigned int);
+  b.EntryCornerBytes = (corners.size() + boundaryCorners.size()) * sizeof(unsigned int);
   for (int g = 0; g < 7; ++g)
   {
     b.EntryGroupEnd[g] = groupEnd ? groupEnd[g] : static_cast<int>(entries.size());

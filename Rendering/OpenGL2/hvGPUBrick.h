@@ -92,7 +92,11 @@ struct GPUBrick
   // order) as an element buffer: the entry pass draws them indexed, so that a corner
   // shared by several triangles is transformed once (vertex reuse).
   vtkSmartPointer<vtkOpenGLBufferObject> EntryCorners;
-  std::size_t EntryCornerBytes = 0;
+  // The same of the mesh boundary's triangles alone (neighbour -1), which the
+  // interactive preset's coverage pass draws (hvMagnify.h).
+  vtkSmartPointer<vtkOpenGLBufferObject> BoundaryCorners;
+  int BoundaryTriangleCount = 0;
+  std::size_t EntryCornerBytes = 0; // both element buffers
   vtkIdType ShellBytes = -1; // texture bytes of its boundary shell, once computed
   bool UploadedCells = false; // the walk's cell sets (unstructured bricks only)
   std::string FieldKey;
@@ -132,11 +136,15 @@ struct GPUBrick
     }
     this->Volume = nullptr;
     this->VolumeBytes = 0;
-    if (this->EntryCorners)
+    for (auto* buffer : { &this->EntryCorners, &this->BoundaryCorners })
     {
-      this->EntryCorners->ReleaseGraphicsResources();
+      if (*buffer)
+      {
+        (*buffer)->ReleaseGraphicsResources();
+      }
+      *buffer = nullptr;
     }
-    this->EntryCorners = nullptr;
+    this->BoundaryTriangleCount = 0;
     this->EntryCornerBytes = 0;
     this->Uploaded = 0;
     this->UploadedCells = false;

@@ -4,6 +4,7 @@
 #include "hvBrickPasses.h"
 #include "hvBrickView.h"
 #include "hvGPUBrick.h"
+#include "hvMagnify.h"
 #include "hvBrickResample.h" // ResampleResolution: the structured bricks' texture sizes
 #include "hvOpenGL.h"
 #include "hvVTKArrays.h"
@@ -38,10 +39,12 @@
 #include "vtkVolumeProperty.h"
 
 #include "hvCompositeFS.h"
+#include "hvCoverageFS.h"
 #include "hvEntryFS.h"
 #include "hvEntryVS.h"
 #include "hvExitFS.h"
 #include "hvPendingFS.h"
+#include "hvMagnifyFS.h"
 #include "hvQuadVS.h"
 #include "hvWalkFS.h"
 
@@ -146,11 +149,21 @@ vtkIdType BufferBytes(const std::vector<T>& v, std::size_t components)
 {
   return static_cast<vtkIdType>(std::max(v.size(), components) * sizeof(T));
 }
+// Bytes of the element buffer of the mesh boundary's entries (neighbour -1; the
+// interactive coverage pass draws them, hvGPUBrick.h BoundaryCorners).
+vtkIdType BoundaryCornerBytes(const std::vector<int>& triangles, const std::vector<int>& entries)
+{
+  const auto boundary = std::count_if(entries.begin(), entries.end(),
+    [&](int t) { return triangles[4 * static_cast<std::size_t>(t) + 3] == -1; });
+  return static_cast<vtkIdType>(std::max<std::ptrdiff_t>(boundary, 1) * 3 * sizeof(unsigned int));
+}
+
 vtkIdType UnstructuredBrickBytes(const hv::GPUMesh& m)
 {
   const std::size_t np = m.NumberOfPoints, nc = m.CellSizes.size();
   return BufferBytes(m.Points, 4) + BufferBytes(m.Triangles, 4) + BufferBytes(m.TriangleCells, 2) +
-    4 * BufferBytes(m.EntryTriangles(), 1) + BufferBytes(m.Cells, 4) + BufferBytes(m.Interior, 4) +
+    4 * BufferBytes(m.EntryTriangles(), 1) + BoundaryCornerBytes(m.Triangles, m.EntryTriangles()) +
+    BufferBytes(m.Cells, 4) + BufferBytes(m.Interior, 4) +
     BufferBytes(m.CellPoints, 4) + BufferBytes(m.CellPointIds, 1) + BufferBytes(m.CellEdges, 1) +
     static_cast<vtkIdType>(std::max<std::size_t>(2 * np, 2) * sizeof(float)) +
     static_cast<vtkIdType>(std::max<std::size_t>(4 * nc, 4) * sizeof(float));
@@ -172,7 +185,7 @@ vtkIdType StructuredBrickBytes(hv::GPUBrick& b, double resolutionScale)
     hv::BoundaryShell shell;
     hv::ExtractBoundaryShell(b.Mesh, shell);
     b.ShellBytes = BufferBytes(shell.Points, 4) + BufferBytes(shell.Triangles, 4) +
-      4 * BufferBytes(shell.Boundary, 1);
+      4 * BufferBytes(shell.Boundary, 1) + BoundaryCornerBytes(shell.Triangles, shell.Boundary);
   }
   double box[6];
   vtkDataArray* bb = b.Grid->GetFieldData()->GetArray("hvBrickBounds");
@@ -221,48 +234,12 @@ void PresetSettings(int preset, int& scheme, double& ll, double& lc)
   }
 }
 
-// Reads the bound accumulation (rw x rh, premultiplied RGBA) into rgba (w x h): as it
-// is, or magnified bilinearly as the composite pass does for the interactive preset.
-void ReadAccumulation(vtkFloatArray* rgba, int w, int h, int rw, int rh, int scale)
+// Reads the bound framebuffer's image (w x h, premultiplied RGBA) into rgba.
+void ReadImage(vtkFloatArray* rgba, int w, int h)
 {
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  if (scale == 1)
-  {
-    glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, rgba->GetPointer(0));
-  }
-  else
-  {
-    // The subsampled image, magnified bilinearly as the composite pass does.
-    std::vector<float> small(static_cast<std::size_t>(rw) * rh * 4);
-    glReadPixels(0, 0, rw, rh, GL_RGBA, GL_FLOAT, small.data());
-    float* out = rgba->GetPointer(0);
-    auto texel = [&](int i, int j)
-    {
-      i = std::min(std::max(i, 0), rw - 1);
-      j = std::min(std::max(j, 0), rh - 1);
-      return &small[4 * (static_cast<std::size_t>(j) * rw + i)];
-    };
-    for (int j = 0; j < h; ++j)
-    {
-      const double y = (j + 0.5) / scale - 0.5;
-      const int j0 = static_cast<int>(std::floor(y));
-      const double fy = y - j0;
-      for (int i = 0; i < w; ++i)
-      {
-        const double x = (i + 0.5) / scale - 0.5;
-        const int i0 = static_cast<int>(std::floor(x));
-        const double fx = x - i0;
-        const float *a = texel(i0, j0), *b = texel(i0 + 1, j0), *c = texel(i0, j0 + 1),
-                    *d = texel(i0 + 1, j0 + 1);
-        for (int k = 0; k < 4; ++k)
-        {
-          out[4 * (static_cast<std::size_t>(j) * w + i) + k] = static_cast<float>(
-            (1 - fy) * ((1 - fx) * a[k] + fx * b[k]) + fy * ((1 - fx) * c[k] + fx * d[k]));
-        }
-      }
-    }
-  }
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, rgba->GetPointer(0));
 }
 }
 
@@ -309,6 +286,7 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
   std::vector<float> ColorMapValues; // what ColorMap holds
   int ColorMapNodes = 0;
   hv::PeelTargets Targets;
+  hv::Magnifier Magnifier; // the interactive preset's
   vtkNew<vtkImageData> LastImage;
 
   // Progressive still rendering: the view and scene of the last render, and the
@@ -381,6 +359,7 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
     }
     this->ColorMap.Release(window);
     this->Targets.Release(window);
+    this->Magnifier.Release(window);
     this->Window = nullptr;
   }
 };
@@ -663,7 +642,7 @@ void vtkOpenGLHybridVolumeMapper::FindEye(const double eye[3])
 
 // The texture bytes the GPU holds: each brick's buffers and 3D texture (by class),
 // the colour map and the rw x rh screen targets.
-void vtkOpenGLHybridVolumeMapper::CountTextureBytes(int rw, int rh)
+void vtkOpenGLHybridVolumeMapper::CountTextureBytes(int w, int h, int rw, int rh, int scale)
 {
   vtkInternals& in = *this->Internals;
   this->TextureBytes = static_cast<vtkIdType>(in.ColorMap.Bytes);
@@ -680,6 +659,10 @@ void vtkOpenGLHybridVolumeMapper::CountTextureBytes(int rw, int rh)
     this->TextureBytes += bytes;
   }
   this->TextureBytes += static_cast<vtkIdType>(hv::PeelTargets::Bytes(rw, rh));
+  if (scale > 1)
+  {
+    this->TextureBytes += static_cast<vtkIdType>(hv::Magnifier::Bytes(w, h, rw, rh));
+  }
 }
 
 // The texture memory manager: which bricks the GPU holds for this view, in which
@@ -1174,6 +1157,33 @@ std::string vtkOpenGLHybridVolumeMapper::ProgressKey(vtkMatrix4x4* wcdc, int rw,
   return progressKey.str();
 }
 
+// The interactive preset's image, magnified to full resolution (hvMagnify.h) among
+// the rays that meet the mesh: the resident bricks' triangles tell which.
+bool vtkOpenGLHybridVolumeMapper::Magnify(vtkOpenGLRenderWindow* window,
+  const std::string& entryVS, const std::string& quadVS, const double eye[3], vtkMatrix4x4* wcdc)
+{
+  vtkInternals& in = *this->Internals;
+  std::vector<Brick*> resident;
+  for (auto& b : in.Bricks)
+  {
+    if (b->Resident)
+    {
+      resident.push_back(b.get());
+    }
+  }
+  std::string error;
+  const glm::dvec3 E(eye[0], eye[1], eye[2]);
+  const bool ok = in.Magnifier.DrawCoverage(window, in.Targets.VAO, entryVS,
+                    PrepareSource(hvCoverageFS), resident, E, wcdc, in.EyeBrick >= 0, error) &&
+    in.Magnifier.Magnify(window, in.Targets.VAO, quadVS, PrepareSource(hvMagnifyFS),
+      in.Targets.AccumTexture, this->InteractiveSubsampling, error);
+  if (!ok)
+  {
+    vtkErrorMacro(<< error);
+  }
+  return ok;
+}
+
 void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   // A render that stops early (an error, nothing to draw) leaves nothing to go on with.
@@ -1316,7 +1326,7 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   const double unitDistance = property ? property->GetScalarOpacityUnitDistance(0) : 1.0;
-  this->CountTextureBytes(rw, rh);
+  this->CountTextureBytes(w, h, rw, rh, scale);
   // The largest cells and whether any is not a tetrahedron (the shaders' paths).
   int maxCellPoints = 4, maxCellEdges = 6;
   bool nonTetrahedra = false;
@@ -1358,7 +1368,7 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const std::string compositeFS = PrepareSource(hvCompositeFS);
 
   hv::PeelTargets& targets = in.Targets;
-  if (!targets.Ensure(window, rw, rh))
+  if (!targets.Ensure(window, rw, rh) || (scale > 1 && !in.Magnifier.Ensure(window, w, h, rw, rh)))
   {
     vtkErrorMacro("cannot create the framebuffers of the depth peels");
     return;
@@ -1460,20 +1470,24 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->LastNumberOfBoxMarchedBricks += boxMarch ? 1 : 0;
   }
   state->vtkglDisable(GL_SCISSOR_TEST);
+  targets.VAO->Release();
+  if (!failed && scale > 1)
+  {
+    failed = !this->Magnify(window, sources.EntryVS, sources.QuadVS, eye, wcdc);
+  }
 
   if (this->CaptureImage && !failed)
   {
-    targets.WalkFBO->Bind();
-    ReadAccumulation(
-      vtkFloatArray::SafeDownCast(last->GetPointData()->GetScalars()), w, h, rw, rh, scale);
+    (scale > 1 ? in.Magnifier.ImageFBO : targets.WalkFBO)->Bind();
+    ReadImage(vtkFloatArray::SafeDownCast(last->GetPointData()->GetScalars()), w, h);
   }
-  targets.VAO->Release();
   state->PopFramebufferBindings();
 
   // Composite the volume (premultiplied) over the framebuffer.
   const int viewport[4] = { x0, y0, w, h };
+  vtkTextureObject* image = scale > 1 ? in.Magnifier.Image : targets.AccumTexture;
   if (!failed &&
-    !hv::CompositeAccumulation(window, targets, sources.QuadVS, compositeFS, viewport, scale))
+    !hv::CompositeImage(window, targets.VAO, image, sources.QuadVS, compositeFS, viewport))
   {
     vtkErrorMacro("the composite shader did not compile");
   }

@@ -108,8 +108,13 @@ private:
    *  size, the preset, the mapper, property and input, the classes and the fields. */
   std::string ProgressKey(vtkMatrix4x4* wcdc, int rw, int rh, int preset,
     vtkVolumeProperty* property, vtkUnstructuredGrid* input, const std::string& fields);
-  /** TextureBytes and its parts for what the GPU holds, with rw x rh screen targets. */
-  void CountTextureBytes(int rw, int rh);
+  /** TextureBytes and its parts for what the GPU holds, with rw x rh screen targets
+   *  (and the magnification's w x h ones at scale > 1). */
+  void CountTextureBytes(int w, int h, int rw, int rh, int scale);
+  /** The interactive preset's accumulation magnified to the frame (hvMagnify.h); the
+   *  shaders' sources prepared. False on error. */
+  bool Magnify(vtkOpenGLRenderWindow* window, const std::string& entryVS,
+    const std::string& quadVS, const double eye[3], vtkMatrix4x4* wcdc);
   /** The texture memory manager: classes and residency of the bricks for this view. */
   void AssignResidency(const std::vector<char>& visible);
   /** The colour map for the shaders; `scalarWindow` gets the window. False on error. */

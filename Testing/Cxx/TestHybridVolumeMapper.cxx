@@ -428,8 +428,9 @@ void TestDemo()
   }
   // Interactive: faces-only (linear) scheme, lc = 1/8, half resolution, against the
   // full-resolution reference of the same scheme and spacing. The error is the
-  // magnification: measured 1.1e-2 float (edges of the silhouette, one reference
-  // pixel in four), so the bound is 4/255; the window bound is the same.
+  // magnification: measured 1.0e-2 float (the silhouette lines, thinner than a texel;
+  // 1.1e-2 with plain bilinear magnification), so the bound is 4/255; the window bound
+  // is the same.
   Images fast;
   if (RenderBoth(demo, "Temperature", tf, Camera(eye, focal, up),
         vtkHybridVolumeMapper::LINEAR, fast, vtkHybridVolumeMapper::INTERACTIVE))
@@ -1529,6 +1530,70 @@ void TestSilhouettePixels()
   Compare(what + ", surface", im, 1.0 / 255.0, 2.0 / 255.0);
 }
 
+// The interactive preset casts one ray per 2 x 2 pixels and magnifies the image among
+// the rays that meet the mesh (hvMagnify.h): the silhouette stays where the
+// reference's is. Measured: 0 pixels drawn outside, RMSE 0.0095. Plain bilinear
+// magnification smears the shaded boundary over the background and the background
+// into the mesh: 402 pixels drawn outside, RMSE 0.0333.
+void TestInteractiveMagnification()
+{
+  auto g = NewGrid();
+  const double lo[3] = { -1, -0.8, -0.6 }, hi[3] = { 1, 0.8, 0.6 };
+  const int n[3] = { 4, 4, 4 };
+  AddBox(g, lo, hi, n,
+    [](int i, int j, int) -> std::string { return (i + j) % 2 ? "hex" : "tet"; });
+  AddFields(g, 1.0);
+  const std::string tf =
+    TF(", \"doi\": \"doi\", \"boundary\": \"surface\", \"context_opacity\": 0.3");
+  const double eye[3] = { 2.2, 1.3, 4.5 }, focal[3] = { 0, 0, 0 }, up[3] = { 0.3, 1, 0 };
+  Images im;
+  if (!RenderBoth(g, "s", tf, Camera(eye, focal, up), vtkHybridVolumeMapper::LINEAR, im,
+        vtkHybridVolumeMapper::INTERACTIVE))
+  {
+    hvtest::Check(false, "interactive magnification: rendered");
+    return;
+  }
+  const int outside = DrawnOutside(im), missed = MissedInside(im);
+  const std::string what = "interactive box, half resolution";
+  std::printf("%s: %d pixels drawn outside the silhouette, %d inside it missed (bound 0)\n",
+    what.c_str(), outside, missed);
+  hvtest::Check(outside == 0 && missed == 0, what + ": the silhouette's pixels as the reference's");
+  Compare(what + ", surface", im, 4.0 / 255.0, 4.0 / 255.0);
+
+  // An eye inside the mesh: every ray meets it, so the magnification is bilinear
+  // everywhere (the triangles of the mesh cover only the pixels they are seen in).
+  const double inside[3] = { 0.3, 0.2, 0.1 }, ahead[3] = { -1, -0.4, -0.2 };
+  Images in;
+  if (RenderBoth(g, "s", tf, Camera(inside, ahead, up), vtkHybridVolumeMapper::LINEAR, in,
+        vtkHybridVolumeMapper::INTERACTIVE))
+  {
+    Compare("interactive, eye inside the box", in, 4.0 / 255.0, 4.0 / 255.0);
+    hvtest::Check(MissedInside(in) == 0, "interactive, eye inside: no pixel left empty");
+  }
+
+  // A plate seen at a grazing angle, one to three texels tall: every pixel of it is
+  // at its silhouette. Measured: 0 pixels drawn outside, float RMSE 0.0138, window
+  // 0.0161 (8-bit); plain bilinear: 304 pixels drawn outside, RMSE 0.031 and 0.0239.
+  auto plate = NewGrid();
+  const double plo[3] = { -1, -1, -0.004 }, phi[3] = { 1, 1, 0.004 };
+  const int pn[3] = { 4, 4, 1 };
+  AddBox(plate, plo, phi, pn, [](int, int, int) -> std::string { return "hex"; });
+  AddFields(plate, 1.0);
+  const double side[3] = { 0.4, 4.2, 0.5 }, plateUp[3] = { 0, 0, 1 };
+  Images thin;
+  if (RenderBoth(plate, "s", tf, Camera(side, focal, plateUp), vtkHybridVolumeMapper::LINEAR,
+        thin, vtkHybridVolumeMapper::INTERACTIVE))
+  {
+    const int plateOutside = DrawnOutside(thin), plateMissed = MissedInside(thin);
+    std::printf("interactive, thin plate: %d pixels drawn outside the silhouette, %d inside it "
+                "missed (bound 0)\n",
+      plateOutside, plateMissed);
+    hvtest::Check(plateOutside == 0 && plateMissed == 0,
+      "interactive, thin plate: the silhouette's pixels as the reference's");
+    Compare("interactive, thin plate", thin, 4.0 / 255.0, 5.0 / 255.0);
+  }
+}
+
 int main()
 {
   TestFactory();
@@ -1548,6 +1613,7 @@ int main()
   TestAxisAlignedLattice();
   TestWarped();
   TestSilhouettePixels();
+  TestInteractiveMagnification();
   std::printf("%d failures\n", hvtest::Failures());
   return hvtest::Failures() == 0 ? 0 : 1;
 }

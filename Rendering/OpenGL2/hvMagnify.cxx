@@ -1,0 +1,182 @@
+#include "hvMagnify.h"
+#include "hvBrickView.h"
+#include "hvOpenGL.h"
+
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkShaderProgram.h"
+
+#include <algorithm>
+
+namespace hv
+{
+namespace
+{
+struct Target
+{
+  vtkSmartPointer<vtkTextureObject> Texture;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> FBO;
+};
+
+Target MakeTarget(vtkOpenGLRenderWindow* window, int w, int h, bool rgba)
+{
+  Target t;
+  t.Texture = vtkSmartPointer<vtkTextureObject>::New();
+  t.Texture->SetContext(window);
+  t.Texture->SetInternalFormat(rgba ? GL_RGBA32F : GL_R8);
+  t.Texture->SetFormat(rgba ? GL_RGBA : GL_RED);
+  t.Texture->SetDataType(rgba ? GL_FLOAT : GL_UNSIGNED_BYTE);
+  t.Texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  t.Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  t.Texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  t.Texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  t.Texture->Allocate2D(w, h, rgba ? 4 : 1, rgba ? VTK_FLOAT : VTK_UNSIGNED_CHAR);
+  t.FBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+  t.FBO->SetContext(window);
+  t.FBO->Bind();
+  t.FBO->AddColorAttachment(0, t.Texture);
+  t.FBO->ActivateDrawBuffers(1);
+  return t;
+}
+}
+
+bool Magnifier::Ensure(vtkOpenGLRenderWindow* window, int w, int h, int rw, int rh)
+{
+  if (this->ImageFBO && this->Size[0] == w && this->Size[1] == h && this->Size[2] == rw &&
+    this->Size[3] == rh)
+  {
+    return true;
+  }
+  this->Release(window);
+  vtkOpenGLState* state = window->GetState();
+  state->PushFramebufferBindings();
+  bool ok = true;
+  auto make = [&](vtkSmartPointer<vtkTextureObject>& texture,
+                vtkSmartPointer<vtkOpenGLFramebufferObject>& fbo, int tw, int th, bool rgba)
+  {
+    Target t = MakeTarget(window, tw, th, rgba);
+    ok = ok && t.FBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+    texture = t.Texture;
+    fbo = t.FBO;
+  };
+  make(this->Image, this->ImageFBO, w, h, true);
+  make(this->Coverage, this->CoverageFBO, w, h, false);
+  make(this->TexelCoverage, this->TexelCoverageFBO, rw, rh, false);
+  state->PopFramebufferBindings();
+  const int size[4] = { w, h, rw, rh };
+  std::copy(size, size + 4, this->Size);
+  return ok;
+}
+
+void Magnifier::Release(vtkWindow* window)
+{
+  for (auto* t : { &this->Image, &this->Coverage, &this->TexelCoverage })
+  {
+    if (*t)
+    {
+      (*t)->ReleaseGraphicsResources(window);
+    }
+    *t = nullptr;
+  }
+  for (auto* f : { &this->ImageFBO, &this->CoverageFBO, &this->TexelCoverageFBO })
+  {
+    if (*f)
+    {
+      (*f)->ReleaseGraphicsResources(window);
+    }
+    *f = nullptr;
+  }
+  std::fill(this->Size, this->Size + 4, 0);
+}
+
+bool Magnifier::DrawCoverage(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
+  const std::string& vs, const std::string& fs, const std::vector<GPUBrick*>& bricks,
+  const glm::dvec3& eye, vtkMatrix4x4* wcdc, bool everywhere, std::string& error)
+{
+  vtkOpenGLState* state = window->GetState();
+  vtkShaderProgram* program = nullptr;
+  if (!everywhere)
+  {
+    program = window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
+    if (!program)
+    {
+      error = "the coverage shader did not compile";
+      return false;
+    }
+  }
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  state->vtkglEnable(GL_CULL_FACE);
+  state->vtkglCullFace(GL_BACK);
+  glEnable(GL_DEPTH_CLAMP);
+  vao->Bind();
+  std::pair<vtkOpenGLFramebufferObject*, const int*> targets[] = {
+    { this->CoverageFBO, this->Size }, { this->TexelCoverageFBO, this->Size + 2 }
+  };
+  for (auto& target : targets)
+  {
+    target.first->Bind();
+    target.first->ActivateDrawBuffers(1);
+    state->vtkglViewport(0, 0, target.second[0], target.second[1]);
+    const GLfloat clear[4] = { everywhere ? 1.0f : 0.0f, 0.0f, 0.0f, 0.0f };
+    glClearBufferfv(GL_COLOR, 0, clear);
+    for (GPUBrick* br : everywhere ? std::vector<GPUBrick*>() : bricks)
+    {
+      if (!br->BoundaryCorners || !br->Points.Texture || br->BoundaryTriangleCount == 0)
+      {
+        continue;
+      }
+      const BrickView view = MakeBrickView(*br, eye, wcdc);
+      br->Points.Texture->Activate();
+      program->SetUniformi("in_points", br->Points.Texture->GetTextureUnit());
+      program->SetUniformMatrix4x4("in_mcdc", const_cast<float*>(view.MCDC));
+      br->BoundaryCorners->Bind();
+      glDrawElements(GL_TRIANGLES, 3 * br->BoundaryTriangleCount, GL_UNSIGNED_INT, nullptr);
+      br->BoundaryCorners->Release();
+      br->Points.Texture->Deactivate();
+    }
+  }
+  vao->Release();
+  glDisable(GL_DEPTH_CLAMP);
+  state->vtkglDisable(GL_CULL_FACE);
+  return true;
+}
+
+bool Magnifier::Magnify(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
+  const std::string& vs, const std::string& fs, vtkTextureObject* accumulation, int scale,
+  std::string& error)
+{
+  vtkShaderProgram* program =
+    window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
+  if (!program)
+  {
+    error = "the magnification shader did not compile";
+    return false;
+  }
+  vtkOpenGLState* state = window->GetState();
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  this->ImageFBO->Bind();
+  this->ImageFBO->ActivateDrawBuffers(1);
+  state->vtkglViewport(0, 0, this->Size[0], this->Size[1]);
+  vao->Bind();
+  accumulation->Activate();
+  this->TexelCoverage->Activate();
+  this->Coverage->Activate();
+  program->SetUniformi("in_image", accumulation->GetTextureUnit());
+  program->SetUniformi("in_texelCoverage", this->TexelCoverage->GetTextureUnit());
+  program->SetUniformi("in_coverage", this->Coverage->GetTextureUnit());
+  program->SetUniformi("in_scale", scale);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  this->Coverage->Deactivate();
+  this->TexelCoverage->Deactivate();
+  accumulation->Deactivate();
+  vao->Release();
+  return true;
+}
+}
