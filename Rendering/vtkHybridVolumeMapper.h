@@ -170,8 +170,12 @@ public:
   ///@{
   /**
    * The INTERACTIVE preset casts one ray per InteractiveSubsampling^2 pixels (default
-   * 2: half resolution per axis) and magnifies the image bilinearly when compositing;
-   * GetLastImage then holds it magnified by nearest neighbour.
+   * 2: half resolution per axis) and magnifies the image to the full resolution,
+   * which GetLastImage then holds: bilinearly, but pixels whose rays miss the mesh
+   * stay empty and, with boundary samples, each pixel interpolates only the rays that
+   * cross the same boundary layers (the mesh boundary rasterized at both
+   * resolutions), so silhouettes and the edges of inner walls stay sharp. Features
+   * thinner than the ray spacing can still be missed.
    */
   vtkSetClampMacro(InteractiveSubsampling, int, 1, 8);
   vtkGetMacro(InteractiveSubsampling, int);

@@ -26,7 +26,8 @@ set(private_headers
 # The shaders, embedded as C strings (hvWalkFS.h declares hvWalkFS, ...).
 set(shader_files
   shaders/hvCompositeFS.glsl
-  shaders/hvCoverageFS.glsl
+  shaders/hvCrossingFS.glsl
+  shaders/hvCrossingVS.glsl
   shaders/hvEntryFS.glsl
   shaders/hvEntryVS.glsl
   shaders/hvExitFS.glsl

@@ -26,14 +26,14 @@ Target MakeTarget(vtkOpenGLRenderWindow* window, int w, int h, bool rgba)
   Target t;
   t.Texture = vtkSmartPointer<vtkTextureObject>::New();
   t.Texture->SetContext(window);
-  t.Texture->SetInternalFormat(rgba ? GL_RGBA32F : GL_R8);
-  t.Texture->SetFormat(rgba ? GL_RGBA : GL_RED);
-  t.Texture->SetDataType(rgba ? GL_FLOAT : GL_UNSIGNED_BYTE);
+  t.Texture->SetInternalFormat(rgba ? GL_RGBA32F : GL_RG32F);
+  t.Texture->SetFormat(rgba ? GL_RGBA : GL_RG);
+  t.Texture->SetDataType(GL_FLOAT);
   t.Texture->SetMinificationFilter(vtkTextureObject::Nearest);
   t.Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
   t.Texture->SetWrapS(vtkTextureObject::ClampToEdge);
   t.Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  t.Texture->Allocate2D(w, h, rgba ? 4 : 1, rgba ? VTK_FLOAT : VTK_UNSIGNED_CHAR);
+  t.Texture->Allocate2D(w, h, rgba ? 4 : 2, VTK_FLOAT);
   t.FBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
   t.FBO->SetContext(window);
   t.FBO->Bind();
@@ -63,8 +63,8 @@ bool Magnifier::Ensure(vtkOpenGLRenderWindow* window, int w, int h, int rw, int 
     fbo = t.FBO;
   };
   make(this->Image, this->ImageFBO, w, h, true);
-  make(this->Coverage, this->CoverageFBO, w, h, false);
-  make(this->TexelCoverage, this->TexelCoverageFBO, rw, rh, false);
+  make(this->Crossings, this->CrossingsFBO, w, h, false);
+  make(this->TexelCrossings, this->TexelCrossingsFBO, rw, rh, false);
   state->PopFramebufferBindings();
   const int size[4] = { w, h, rw, rh };
   std::copy(size, size + 4, this->Size);
@@ -73,7 +73,7 @@ bool Magnifier::Ensure(vtkOpenGLRenderWindow* window, int w, int h, int rw, int 
 
 void Magnifier::Release(vtkWindow* window)
 {
-  for (auto* t : { &this->Image, &this->Coverage, &this->TexelCoverage })
+  for (auto* t : { &this->Image, &this->Crossings, &this->TexelCrossings })
   {
     if (*t)
     {
@@ -81,7 +81,7 @@ void Magnifier::Release(vtkWindow* window)
     }
     *t = nullptr;
   }
-  for (auto* f : { &this->ImageFBO, &this->CoverageFBO, &this->TexelCoverageFBO })
+  for (auto* f : { &this->ImageFBO, &this->CrossingsFBO, &this->TexelCrossingsFBO })
   {
     if (*f)
     {
@@ -92,7 +92,7 @@ void Magnifier::Release(vtkWindow* window)
   std::fill(this->Size, this->Size + 4, 0);
 }
 
-bool Magnifier::DrawCoverage(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
+bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
   const std::string& vs, const std::string& fs, const std::vector<GPUBrick*>& bricks,
   const glm::dvec3& eye, vtkMatrix4x4* wcdc, bool everywhere, std::string& error)
 {
@@ -103,26 +103,27 @@ bool Magnifier::DrawCoverage(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArray
     program = window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
     if (!program)
     {
-      error = "the coverage shader did not compile";
+      error = "the crossing shader did not compile";
       return false;
     }
   }
+  // Each fragment adds one crossing.
   state->vtkglDisable(GL_DEPTH_TEST);
-  state->vtkglDisable(GL_BLEND);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
   state->vtkglDisable(GL_SCISSOR_TEST);
-  state->vtkglEnable(GL_CULL_FACE);
-  state->vtkglCullFace(GL_BACK);
+  state->vtkglDisable(GL_CULL_FACE);
   glEnable(GL_DEPTH_CLAMP);
   vao->Bind();
   std::pair<vtkOpenGLFramebufferObject*, const int*> targets[] = {
-    { this->CoverageFBO, this->Size }, { this->TexelCoverageFBO, this->Size + 2 }
+    { this->CrossingsFBO, this->Size }, { this->TexelCrossingsFBO, this->Size + 2 }
   };
   for (auto& target : targets)
   {
     target.first->Bind();
     target.first->ActivateDrawBuffers(1);
     state->vtkglViewport(0, 0, target.second[0], target.second[1]);
-    const GLfloat clear[4] = { everywhere ? 1.0f : 0.0f, 0.0f, 0.0f, 0.0f };
+    const GLfloat clear[4] = { everywhere ? 1.0f : 0.0f, 0.0f, 0.0f, 0.0f }; // one match
     glClearBufferfv(GL_COLOR, 0, clear);
     for (GPUBrick* br : everywhere ? std::vector<GPUBrick*>() : bricks)
     {
@@ -134,6 +135,7 @@ bool Magnifier::DrawCoverage(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArray
       br->Points.Texture->Activate();
       program->SetUniformi("in_points", br->Points.Texture->GetTextureUnit());
       program->SetUniformMatrix4x4("in_mcdc", const_cast<float*>(view.MCDC));
+      program->SetUniform3f("in_eye", view.Eye);
       br->BoundaryCorners->Bind();
       glDrawElements(GL_TRIANGLES, 3 * br->BoundaryTriangleCount, GL_UNSIGNED_INT, nullptr);
       br->BoundaryCorners->Release();
@@ -142,13 +144,13 @@ bool Magnifier::DrawCoverage(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArray
   }
   vao->Release();
   glDisable(GL_DEPTH_CLAMP);
-  state->vtkglDisable(GL_CULL_FACE);
+  state->vtkglDisable(GL_BLEND);
   return true;
 }
 
 bool Magnifier::Magnify(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
   const std::string& vs, const std::string& fs, vtkTextureObject* accumulation, int scale,
-  std::string& error)
+  bool matchCrossings, std::string& error)
 {
   vtkShaderProgram* program =
     window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
@@ -166,15 +168,16 @@ bool Magnifier::Magnify(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObjec
   state->vtkglViewport(0, 0, this->Size[0], this->Size[1]);
   vao->Bind();
   accumulation->Activate();
-  this->TexelCoverage->Activate();
-  this->Coverage->Activate();
+  this->TexelCrossings->Activate();
+  this->Crossings->Activate();
   program->SetUniformi("in_image", accumulation->GetTextureUnit());
-  program->SetUniformi("in_texelCoverage", this->TexelCoverage->GetTextureUnit());
-  program->SetUniformi("in_coverage", this->Coverage->GetTextureUnit());
+  program->SetUniformi("in_texelCrossings", this->TexelCrossings->GetTextureUnit());
+  program->SetUniformi("in_crossings", this->Crossings->GetTextureUnit());
   program->SetUniformi("in_scale", scale);
+  program->SetUniformi("in_matchCrossings", matchCrossings ? 1 : 0);
   glDrawArrays(GL_TRIANGLES, 0, 3);
-  this->Coverage->Deactivate();
-  this->TexelCoverage->Deactivate();
+  this->Crossings->Deactivate();
+  this->TexelCrossings->Deactivate();
   accumulation->Deactivate();
   vao->Release();
   return true;

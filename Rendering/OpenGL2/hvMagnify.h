@@ -1,11 +1,20 @@
 // The interactive preset's magnification: the subsampled accumulation (rw x rh
 // texels, one ray through the centre of each scale x scale block of pixels) to the
-// full w x h image. Bilinear filtering alone smears the background into the mesh at
-// its silhouette and the volume out of it (the largest part of the preset's error
-// with boundary surfaces), so the magnification knows which rays meet the mesh: it
-// rasterizes the mesh boundary at both resolutions (coverage), interpolates
-// among the texels whose rays meet it, and leaves the pixels whose own rays miss it
-// empty. Private to HybridVolume::RenderingOpenGL2.
+// full w x h image. Bilinear filtering alone blurs every edge of the image: at the
+// mesh's silhouette it smears the background into the mesh and the volume out of
+// it, and with boundary samples (silhouettes, surfaces) it blurs the edges of each
+// boundary layer (a far wall seen through a near one, an obstacle inside, two faces
+// of different shading). Those are the largest part of the preset's error. So the
+// magnification
+// rasterizes the mesh boundary at both resolutions, additively, and gets for every
+// pixel and texel how many boundary triangles its ray crosses and the sum of their
+// |n.v| (the term the boundary samples' colour and opacity depend on). A pixel whose
+// ray misses the mesh stays empty; the others interpolate among the texels whose
+// rays meet it, and with boundary samples among those whose rays cross the same
+// layers (the same count, the same sum within a tolerance: a joint bilateral
+// filter). Without boundary samples the volume is continuous across the edges of
+// inner layers (a ray grazing one misses little of the volume), so matching there
+// only drops good texels. Private to HybridVolume::RenderingOpenGL2.
 #ifndef hvMagnify_h
 #define hvMagnify_h
 
@@ -35,36 +44,37 @@ public:
   /** Bytes of the targets of a w x h image from rw x rh texels. */
   static long long Bytes(int w, int h, int rw, int rh)
   {
-    return static_cast<long long>(w) * h * (1 + 16) + static_cast<long long>(rw) * rh;
+    return static_cast<long long>(w) * h * (8 + 16) + static_cast<long long>(rw) * rh * 8;
   }
 
   /**
-   * Marks the pixels and texels whose rays meet the mesh: the resident `bricks'` mesh
-   * boundary triangles that face the eye (where rays enter the mesh, as in the entry
-   * pass), depth-clamped (a triangle across the near plane still counts).
-   * everywhere: the eye lies inside the mesh, where every ray meets it. vs, fs: the
-   * entry vertex shader (hvEntryVS.glsl) and hvCoverageFS.glsl, prepared. False with
-   * `error` set if the shader fails.
+   * Counts for each pixel and texel the mesh boundary triangles its ray crosses and
+   * sums their |n.v|: the resident `bricks'` mesh boundary triangles, both facings,
+   * depth-clamped (a triangle across the near plane still counts). everywhere: the
+   * eye lies inside the mesh; every ray then counts one crossing (plain bilinear).
+   * vs, fs: hvCrossingVS.glsl and hvCrossingFS.glsl, prepared. False with `error`
+   * set if the shader fails.
    */
-  bool DrawCoverage(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
+  bool CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
     const std::string& vs, const std::string& fs, const std::vector<GPUBrick*>& bricks,
     const glm::dvec3& eye, vtkMatrix4x4* wcdc, bool everywhere, std::string& error);
   /**
    * Magnifies accumulation (rw x rh, premultiplied RGBA) into Image; vs, fs:
-   * hvQuadVS.glsl and hvMagnifyFS.glsl, prepared. Call after DrawCoverage. False with
-   * `error` set if the shader fails.
+   * hvQuadVS.glsl and hvMagnifyFS.glsl, prepared; matchCrossings: interpolate among
+   * the texels whose rays cross the same boundary layers as the pixel's (boundary
+   * samples drawn). Call after CountCrossings. False with `error` set if the shader fails.
    */
   bool Magnify(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
     const std::string& vs, const std::string& fs, vtkTextureObject* accumulation, int scale,
-    std::string& error);
+    bool matchCrossings, std::string& error);
 
   // The magnified image (float RGBA, premultiplied, w x h) and its framebuffer.
   vtkSmartPointer<vtkTextureObject> Image;
   vtkSmartPointer<vtkOpenGLFramebufferObject> ImageFBO;
 
 private:
-  vtkSmartPointer<vtkTextureObject> Coverage, TexelCoverage;
-  vtkSmartPointer<vtkOpenGLFramebufferObject> CoverageFBO, TexelCoverageFBO;
+  vtkSmartPointer<vtkTextureObject> Crossings, TexelCrossings;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> CrossingsFBO, TexelCrossingsFBO;
   int Size[4] = { 0, 0, 0, 0 }; // w, h, rw, rh
 };
 }

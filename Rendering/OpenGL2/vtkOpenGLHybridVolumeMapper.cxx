@@ -39,7 +39,8 @@
 #include "vtkVolumeProperty.h"
 
 #include "hvCompositeFS.h"
-#include "hvCoverageFS.h"
+#include "hvCrossingFS.h"
+#include "hvCrossingVS.h"
 #include "hvEntryFS.h"
 #include "hvEntryVS.h"
 #include "hvExitFS.h"
@@ -1159,8 +1160,8 @@ std::string vtkOpenGLHybridVolumeMapper::ProgressKey(vtkMatrix4x4* wcdc, int rw,
 
 // The interactive preset's image, magnified to full resolution (hvMagnify.h) among
 // the rays that meet the mesh: the resident bricks' triangles tell which.
-bool vtkOpenGLHybridVolumeMapper::Magnify(vtkOpenGLRenderWindow* window,
-  const std::string& entryVS, const std::string& quadVS, const double eye[3], vtkMatrix4x4* wcdc)
+bool vtkOpenGLHybridVolumeMapper::Magnify(
+  vtkOpenGLRenderWindow* window, const std::string& quadVS, const double eye[3], vtkMatrix4x4* wcdc)
 {
   vtkInternals& in = *this->Internals;
   std::vector<Brick*> resident;
@@ -1173,10 +1174,11 @@ bool vtkOpenGLHybridVolumeMapper::Magnify(vtkOpenGLRenderWindow* window,
   }
   std::string error;
   const glm::dvec3 E(eye[0], eye[1], eye[2]);
-  const bool ok = in.Magnifier.DrawCoverage(window, in.Targets.VAO, entryVS,
-                    PrepareSource(hvCoverageFS), resident, E, wcdc, in.EyeBrick >= 0, error) &&
+  const bool ok = in.Magnifier.CountCrossings(window, in.Targets.VAO, PrepareSource(hvCrossingVS),
+                    PrepareSource(hvCrossingFS), resident, E, wcdc, in.EyeBrick >= 0, error) &&
     in.Magnifier.Magnify(window, in.Targets.VAO, quadVS, PrepareSource(hvMagnifyFS),
-      in.Targets.AccumTexture, this->InteractiveSubsampling, error);
+      in.Targets.AccumTexture, this->InteractiveSubsampling,
+      this->BoundaryMode != BOUNDARY_NONE, error);
   if (!ok)
   {
     vtkErrorMacro(<< error);
@@ -1473,7 +1475,7 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   targets.VAO->Release();
   if (!failed && scale > 1)
   {
-    failed = !this->Magnify(window, sources.EntryVS, sources.QuadVS, eye, wcdc);
+    failed = !this->Magnify(window, sources.QuadVS, eye, wcdc);
   }
 
   if (this->CaptureImage && !failed)

@@ -1530,11 +1530,11 @@ void TestSilhouettePixels()
   Compare(what + ", surface", im, 1.0 / 255.0, 2.0 / 255.0);
 }
 
-// The interactive preset casts one ray per 2 x 2 pixels and magnifies the image among
-// the rays that meet the mesh (hvMagnify.h): the silhouette stays where the
-// reference's is. Measured: 0 pixels drawn outside, RMSE 0.0095. Plain bilinear
-// magnification smears the shaded boundary over the background and the background
-// into the mesh: 402 pixels drawn outside, RMSE 0.0333.
+// The interactive preset casts one ray per 2 x 2 pixels and magnifies the image
+// (hvMagnify.h): a pixel whose ray misses the mesh stays empty, the others
+// interpolate among the texels whose rays meet it and, with boundary samples, cross
+// the same boundary layers. Values below are (measured; without matching the layers;
+// plain bilinear magnification).
 void TestInteractiveMagnification()
 {
   auto g = NewGrid();
@@ -1543,37 +1543,58 @@ void TestInteractiveMagnification()
   AddBox(g, lo, hi, n,
     [](int i, int j, int) -> std::string { return (i + j) % 2 ? "hex" : "tet"; });
   AddFields(g, 1.0);
-  const std::string tf =
-    TF(", \"doi\": \"doi\", \"boundary\": \"surface\", \"context_opacity\": 0.3");
+  const std::string doi = ", \"doi\": \"doi\", \"context_opacity\": 0.3";
+  const std::string surface = TF(doi + ", \"boundary\": \"surface\"");
   const double eye[3] = { 2.2, 1.3, 4.5 }, focal[3] = { 0, 0, 0 }, up[3] = { 0.3, 1, 0 };
-  Images im;
-  if (!RenderBoth(g, "s", tf, Camera(eye, focal, up), vtkHybridVolumeMapper::LINEAR, im,
-        vtkHybridVolumeMapper::INTERACTIVE))
+  // A box with surfaces, with silhouettes. Pixels drawn outside the silhouette:
+  // surface (0; 0; 402), silhouette (0; 0; 136). RMSE: surface (0.0042; 0.0095;
+  // 0.0333), silhouette (0.0072; 0.0088; 0.0135).
+  const std::pair<std::string, double> boxes[] = { { "surface", 2.0 / 255.0 },
+    { "silhouette", 2.0 / 255.0 } };
+  for (const auto& box : boxes)
   {
-    hvtest::Check(false, "interactive magnification: rendered");
-    return;
+    Images im;
+    if (!RenderBoth(g, "s", TF(doi + ", \"boundary\": \"" + box.first + "\""),
+          Camera(eye, focal, up), vtkHybridVolumeMapper::LINEAR, im,
+          vtkHybridVolumeMapper::INTERACTIVE))
+    {
+      hvtest::Check(false, "interactive magnification: rendered");
+      return;
+    }
+    const int outside = DrawnOutside(im), missed = MissedInside(im);
+    const std::string what = "interactive box, half resolution, " + box.first;
+    std::printf("%s: %d pixels drawn outside the silhouette, %d inside it missed (bound 0)\n",
+      what.c_str(), outside, missed);
+    hvtest::Check(
+      outside == 0 && missed == 0, what + ": the silhouette's pixels as the reference's");
+    Compare(what, im, box.second, box.second);
   }
-  const int outside = DrawnOutside(im), missed = MissedInside(im);
-  const std::string what = "interactive box, half resolution";
-  std::printf("%s: %d pixels drawn outside the silhouette, %d inside it missed (bound 0)\n",
-    what.c_str(), outside, missed);
-  hvtest::Check(outside == 0 && missed == 0, what + ": the silhouette's pixels as the reference's");
-  Compare(what + ", surface", im, 4.0 / 255.0, 4.0 / 255.0);
 
   // An eye inside the mesh: every ray meets it, so the magnification is bilinear
   // everywhere (the triangles of the mesh cover only the pixels they are seen in).
   const double inside[3] = { 0.3, 0.2, 0.1 }, ahead[3] = { -1, -0.4, -0.2 };
   Images in;
-  if (RenderBoth(g, "s", tf, Camera(inside, ahead, up), vtkHybridVolumeMapper::LINEAR, in,
+  if (RenderBoth(g, "s", surface, Camera(inside, ahead, up), vtkHybridVolumeMapper::LINEAR, in,
         vtkHybridVolumeMapper::INTERACTIVE))
   {
     Compare("interactive, eye inside the box", in, 4.0 / 255.0, 4.0 / 255.0);
     hvtest::Check(MissedInside(in) == 0, "interactive, eye inside: no pixel left empty");
   }
 
+  // The U block seen through both arms with surfaces: the edges of its far walls
+  // and of its notch. RMSE (0.011; 0.0169; 0.0325).
+  auto u = NewUBlock();
+  const double uEye[3] = { -6.0, 2.4, 1.4 }, uFocal[3] = { 1.5, 1.6, 0.5 }, uUp[3] = { 0, 0, 1 };
+  Images arms;
+  if (RenderBoth(u, "s", surface, Camera(uEye, uFocal, uUp), vtkHybridVolumeMapper::LINEAR, arms,
+        vtkHybridVolumeMapper::INTERACTIVE))
+  {
+    Compare("interactive, U block through both arms, surface", arms, 3.5 / 255.0, 3.5 / 255.0);
+  }
+
   // A plate seen at a grazing angle, one to three texels tall: every pixel of it is
-  // at its silhouette. Measured: 0 pixels drawn outside, float RMSE 0.0138, window
-  // 0.0161 (8-bit); plain bilinear: 304 pixels drawn outside, RMSE 0.031 and 0.0239.
+  // at its silhouette. Pixels drawn outside (0; 0; 304); RMSE (0.0116; 0.0138; 0.031), of
+  // the window (8-bit; 0.0135; 0.0161; 0.0239).
   auto plate = NewGrid();
   const double plo[3] = { -1, -1, -0.004 }, phi[3] = { 1, 1, 0.004 };
   const int pn[3] = { 4, 4, 1 };
@@ -1581,7 +1602,7 @@ void TestInteractiveMagnification()
   AddFields(plate, 1.0);
   const double side[3] = { 0.4, 4.2, 0.5 }, plateUp[3] = { 0, 0, 1 };
   Images thin;
-  if (RenderBoth(plate, "s", tf, Camera(side, focal, plateUp), vtkHybridVolumeMapper::LINEAR,
+  if (RenderBoth(plate, "s", surface, Camera(side, focal, plateUp), vtkHybridVolumeMapper::LINEAR,
         thin, vtkHybridVolumeMapper::INTERACTIVE))
   {
     const int plateOutside = DrawnOutside(thin), plateMissed = MissedInside(thin);
@@ -1590,7 +1611,7 @@ void TestInteractiveMagnification()
       plateOutside, plateMissed);
     hvtest::Check(plateOutside == 0 && plateMissed == 0,
       "interactive, thin plate: the silhouette's pixels as the reference's");
-    Compare("interactive, thin plate", thin, 4.0 / 255.0, 5.0 / 255.0);
+    Compare("interactive, thin plate", thin, 4.0 / 255.0, 4.0 / 255.0);
   }
 }
 
