@@ -1,20 +1,20 @@
 // The interactive preset's magnification: the subsampled accumulation (rw x rh
 // texels, one ray through the centre of each scale x scale block of pixels) to the
-// full w x h image. Bilinear filtering alone blurs every edge of the image: at the
-// mesh's silhouette it smears the background into the mesh and the volume out of
-// it, and with boundary samples (silhouettes, surfaces) it blurs the edges of each
-// boundary layer (a far wall seen through a near one, an obstacle inside, two faces
-// of different shading). Those are the largest part of the preset's error. So the
-// magnification
-// rasterizes the mesh boundary at both resolutions, additively, and gets for every
-// pixel and texel how many boundary triangles its ray crosses and the sum of their
-// |n.v| (the term the boundary samples' colour and opacity depend on). A pixel whose
-// ray misses the mesh stays empty; the others interpolate among the texels whose
-// rays meet it, and with boundary samples among those whose rays cross the same
-// layers (the same count, the same sum within a tolerance: a joint bilateral
-// filter). Without boundary samples the volume is continuous across the edges of
-// inner layers (a ray grazing one misses little of the volume), so matching there
-// only drops good texels. Private to HybridVolume::RenderingOpenGL2.
+// full w x h image. With boundary samples (silhouettes, surfaces) bilinear filtering
+// blurs every edge they make: at the mesh's silhouette it smears the background into
+// the mesh and the boundary out of it, inside it blurs the edges of each boundary
+// layer (a far wall seen through a near one, an obstacle inside, two faces of
+// different shading). Those are the largest part of the preset's error. So the
+// magnification rasterizes the mesh boundary at both resolutions, additively, and
+// gets for every pixel and texel how many boundary triangles its ray crosses and the
+// sum of their |n.v| (the term the boundary samples' colour and opacity depend on).
+// A pixel whose ray misses the mesh stays empty; the others interpolate among the
+// texels whose rays cross the same layers (the same count, the same sum within a
+// tolerance: a joint bilateral filter). Without boundary samples the image of the
+// volume is continuous across every layer's edge, the silhouette included (a ray
+// grazing one misses little of the volume): the pixels whose rays meet the mesh are
+// then plainly bilinear (the texels outside hold the volume's fall to zero).
+// Private to HybridVolume::RenderingOpenGL2.
 #ifndef hvMagnify_h
 #define hvMagnify_h
 
@@ -50,8 +50,8 @@ public:
   /**
    * Counts for each pixel and texel the mesh boundary triangles its ray crosses and
    * sums their |n.v|: the resident `bricks'` mesh boundary triangles, both facings,
-   * depth-clamped (a triangle across the near plane still counts). everywhere: the
-   * eye lies inside the mesh; every ray then counts one crossing (plain bilinear).
+   * depth-clamped (a triangle across the near plane still counts). everywhere: every
+   * ray counts one crossing (an eye inside the mesh).
    * vs, fs: hvCrossingVS.glsl and hvCrossingFS.glsl, prepared. False with `error`
    * set if the shader fails.
    */

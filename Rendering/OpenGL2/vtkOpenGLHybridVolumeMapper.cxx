@@ -1174,11 +1174,15 @@ bool vtkOpenGLHybridVolumeMapper::Magnify(
   }
   std::string error;
   const glm::dvec3 E(eye[0], eye[1], eye[2]);
+  // Every ray meets the mesh from an eye inside it. Without boundary samples the
+  // volume alone fades to nothing at the silhouette (the rays' paths through the mesh
+  // shorten to zero): there is no edge to keep but the silhouette.
+  const bool boundarySamples = this->BoundaryMode != BOUNDARY_NONE;
+  const bool plain = in.EyeBrick >= 0;
   const bool ok = in.Magnifier.CountCrossings(window, in.Targets.VAO, PrepareSource(hvCrossingVS),
-                    PrepareSource(hvCrossingFS), resident, E, wcdc, in.EyeBrick >= 0, error) &&
+                    PrepareSource(hvCrossingFS), resident, E, wcdc, plain, error) &&
     in.Magnifier.Magnify(window, in.Targets.VAO, quadVS, PrepareSource(hvMagnifyFS),
-      in.Targets.AccumTexture, this->InteractiveSubsampling,
-      this->BoundaryMode != BOUNDARY_NONE, error);
+      in.Targets.AccumTexture, this->InteractiveSubsampling, boundarySamples, error);
   if (!ok)
   {
     vtkErrorMacro(<< error);

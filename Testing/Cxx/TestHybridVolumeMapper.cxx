@@ -1546,11 +1546,12 @@ void TestInteractiveMagnification()
   const std::string doi = ", \"doi\": \"doi\", \"context_opacity\": 0.3";
   const std::string surface = TF(doi + ", \"boundary\": \"surface\"");
   const double eye[3] = { 2.2, 1.3, 4.5 }, focal[3] = { 0, 0, 0 }, up[3] = { 0.3, 1, 0 };
-  // A box with surfaces, with silhouettes. Pixels drawn outside the silhouette:
-  // surface (0; 0; 402), silhouette (0; 0; 136). RMSE: surface (0.0042; 0.0095;
-  // 0.0333), silhouette (0.0072; 0.0088; 0.0135).
+  // A box with surfaces, with silhouettes, without boundary. Pixels drawn outside
+  // the silhouette: surface (0; 0; 402), silhouette (0; 0; 136), none (0; -; 35).
+  // RMSE: surface (0.0042; 0.0095; 0.0333), silhouette (0.0072; 0.0088; 0.0135), none
+  // (0.0039; -; 0.0050).
   const std::pair<std::string, double> boxes[] = { { "surface", 2.0 / 255.0 },
-    { "silhouette", 2.0 / 255.0 } };
+    { "silhouette", 2.0 / 255.0 }, { "none", 2.0 / 255.0 } };
   for (const auto& box : boxes)
   {
     Images im;

@@ -1,14 +1,15 @@
 //VTK::System::Dec
 // HybridVolume magnification (hvMagnify.h): the interactive preset's subsampled
 // accumulation, one ray through the centre of each in_scale x in_scale block of
-// pixels, to full resolution. A pixel whose own ray misses the mesh stays empty. The
-// others interpolate bilinearly among the four nearest texels whose rays meet the
-// mesh, and with in_matchCrossings (boundary samples, whose every layer and every
-// change of |n.v| is a step in the image) among those whose rays cross the same
-// boundary layers as the pixel's: as many triangles, with |n.v| summing to within
-// MatchTolerance. Where none does (the pixel's ray crosses a fold or sliver that falls
-// between the texels' rays) it takes all that meet the mesh; where no texel's ray
-// meets it the pixel stays empty, as the subsampled image has nothing of it.
+// pixels, to full resolution. A pixel whose own ray misses the mesh stays empty.
+// Without in_matchCrossings the others are bilinear in the four nearest texels (the
+// volume alone fades to nothing at the silhouette, as do those texels). With it
+// (boundary samples, whose every layer and every change of |n.v| is a step in the
+// image) they interpolate among those whose rays cross the same boundary layers as
+// the pixel's: as many triangles, with |n.v| summing to within MatchTolerance. Where
+// none does (the pixel's ray crosses a fold or sliver that falls between the texels'
+// rays) it takes all that meet the mesh; where no texel's ray meets it the pixel
+// stays empty, as the subsampled image has nothing of it.
 uniform sampler2D in_image;         // premultiplied RGBA, one texel per ray
 uniform sampler2D in_texelCrossings; // the texel's ray: boundary crossings, sum of |n.v|
 uniform sampler2D in_crossings;      // the same of the pixel's ray
@@ -43,7 +44,7 @@ void main()
     ivec2 t = clamp(i0 + o, ivec2(0), last);
     vec2 tent = mix(1.0 - f, f, vec2(o));
     vec2 texelCrossings = texelFetch(in_texelCrossings, t, 0).rg;
-    float w = texelCrossings.x > 0.5 ? tent.x * tent.y : 0.0;
+    float w = in_matchCrossings == 0 || texelCrossings.x > 0.5 ? tent.x * tent.y : 0.0;
     vec4 c = texelFetch(in_image, t, 0);
     inside += w * c;
     insideWeight += w;
