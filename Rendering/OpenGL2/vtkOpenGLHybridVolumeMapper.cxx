@@ -287,6 +287,26 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
   std::vector<float> ColorMapValues; // what ColorMap holds
   int ColorMapNodes = 0;
   hv::PeelTargets Targets;
+  // The frame being rendered: what Render's steps (PrepareFrame, PrepareView,
+  // DrawBricks) share.
+  struct FrameState
+  {
+    int Size[2] = { 0, 0 }, Origin[2] = { 0, 0 }; // the renderer's tile
+    int Preset = STILL, Scale = 1, RaySize[2] = { 0, 0 }; // rays: Size / Scale
+    int Scheme = MEAN_VALUE;
+    double MeanValueSpacing = 0.25, LinearSpacing = 1.0 / 16; // ll, lc (cell diameters)
+    bool WantInterior = false; // the scheme samples in the walk
+    int MaxBrickCells = 0;
+    FieldArrays Fields{ nullptr, false, nullptr, false, nullptr };
+    std::string FieldKey; // the fields' identity (names, arrays, modification times)
+    PinholeView Pinhole;
+    double Eye[3] = { 0, 0, 0 };
+    vtkMatrix4x4* WCDC = nullptr; // the camera's world to clip (the camera owns it)
+    vtkVolumeProperty* Property = nullptr;
+    std::vector<int> Order; // the bricks front to back
+    hv::PassSources Sources;
+    hv::FrameUniforms Uniforms;
+  } Frame;
   hv::Magnifier Magnifier; // the interactive preset's
   vtkNew<vtkImageData> LastImage;
 
@@ -1190,6 +1210,235 @@ bool vtkOpenGLHybridVolumeMapper::Magnify(
   return ok;
 }
 
+// Render's first step: the fields, the quality preset, the bricks and their classes.
+// False (with any error reported) when there is nothing to draw.
+bool vtkOpenGLHybridVolumeMapper::PrepareFrame(
+  vtkOpenGLRenderWindow* window, vtkUnstructuredGrid* input)
+{
+  vtkInternals& in = *this->Internals;
+  vtkInternals::FrameState& f = in.Frame;
+  f.Fields = FieldArrays{ nullptr, false, nullptr, false, nullptr };
+  if (!this->FindFields(input, f.Fields))
+  {
+    return false;
+  }
+  const FieldArrays& fields = f.Fields;
+
+  // Quality. An interactive render: the window asks for more frames per second than
+  // InteractiveUpdateRate. (Not the interactor's StillUpdateRate: ParaView's views
+  // set DesiredUpdateRate for still renders above it.)
+  f.Preset = this->QualityPreset;
+  if (this->AutoInteractive && window->GetDesiredUpdateRate() > this->InteractiveUpdateRate)
+  {
+    f.Preset = INTERACTIVE;
+  }
+  this->LastQualityPreset = f.Preset;
+  // The interactive preset casts one ray per scale x scale pixels and magnifies the
+  // image (hvMagnify.h): on a software rasterizer the frame rate scales with the rays.
+  f.Scale = f.Preset == INTERACTIVE ? this->InteractiveSubsampling : 1;
+  f.RaySize[0] = std::max(1, (f.Size[0] + f.Scale - 1) / f.Scale);
+  f.RaySize[1] = std::max(1, (f.Size[1] + f.Scale - 1) / f.Scale);
+  f.Scheme = this->InterpolationScheme;
+  f.MeanValueSpacing = this->MeanValueSpacing;
+  f.LinearSpacing = this->LinearSpacing;
+  PresetSettings(f.Preset, f.Scheme, f.MeanValueSpacing, f.LinearSpacing);
+  const bool pointFields = !fields.ScalarsOnCells || (fields.DOI && !fields.DOIOnCells) ||
+    (!fields.DOI && this->DOIFilter);
+  f.WantInterior = f.Scheme != LINEAR && pointFields; // scheme samples in the walk
+  // The mesh gets interior data also for an interactive frame whose still frames use
+  // a scheme: it is prepared once, and both presets classify the bricks alike (the
+  // interior records count against the budget).
+  const bool prepareInterior = f.WantInterior ||
+    (f.Preset == INTERACTIVE && this->InterpolationScheme != LINEAR && pointFields);
+
+  vtkMTimeType meshTime = 0;
+  if (!this->EnsureMesh(input, prepareInterior, meshTime))
+  {
+    return false;
+  }
+  this->MaximumCellDiameter = in.MaxCellDiameter;
+  this->LastNumberOfBricks = static_cast<int>(in.Bricks.size());
+  f.MaxBrickCells = 0;
+  for (auto& b : in.Bricks)
+  {
+    f.MaxBrickCells = std::max(f.MaxBrickCells, static_cast<int>(b->Mesh.CellSizes.size()));
+  }
+  if (f.MaxBrickCells == 0)
+  {
+    return false;
+  }
+  in.Window = window;
+  return this->EnsureFields(input, f.Fields, f.Preset, f.Scheme, meshTime, f.FieldKey);
+}
+
+// Render's second step: the camera, the bricks the GPU holds for this view, the
+// colour map, the frame's uniforms and shaders and the targets. False on error.
+bool vtkOpenGLHybridVolumeMapper::PrepareView(
+  vtkRenderer* ren, vtkVolume* vol, vtkOpenGLRenderWindow* window)
+{
+  vtkInternals& in = *this->Internals;
+  vtkInternals::FrameState& f = in.Frame;
+  // Camera: the reference renderer's pinhole model, brick-local.
+  vtkCamera* camera = ren->GetActiveCamera();
+  if (camera->GetParallelProjection())
+  {
+    vtkWarningMacro("parallel projection is not supported; rendering as perspective");
+  }
+  const double aspect = static_cast<double>(f.Size[0]) / f.Size[1];
+  f.Pinhole = MakePinholeView(camera, aspect);
+  std::copy(camera->GetPosition(), camera->GetPosition() + 3, f.Eye);
+  f.WCDC = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
+  this->FindEye(f.Eye);
+
+  // Residency for this view: bricks outside the view frustum (or without boundary)
+  // hold nothing on the GPU; the budget goes to the visible ones.
+  std::vector<char> visible(in.Bricks.size(), 0);
+  for (std::size_t p = 0; p < in.Bricks.size(); ++p)
+  {
+    const Brick& b = *in.Bricks[p];
+    visible[p] = !b.Mesh.Boundary.empty() && !hv::OutsideFrustum(b, f.WCDC);
+  }
+  this->AssignResidency(visible);
+  const double uploadStart = vtkTimerLog::GetUniversalTime();
+  if (!this->UploadBricks(window, f.Fields, f.FieldKey))
+  {
+    return false;
+  }
+  this->LastUploadSeconds = vtkTimerLog::GetUniversalTime() - uploadStart;
+
+  // Transfer function: the CTF's node range is the window.
+  f.Property = vol->GetProperty();
+  double scalarWindow[2];
+  if (!this->UploadColorMap(window, f.Property, scalarWindow))
+  {
+    return false;
+  }
+  this->CountTextureBytes(f.Size[0], f.Size[1], f.RaySize[0], f.RaySize[1], f.Scale);
+  // The largest cells and whether any is not a tetrahedron (the shaders' paths).
+  int maxCellPoints = 4, maxCellEdges = 6;
+  bool nonTetrahedra = false;
+  for (auto& b : in.Bricks)
+  {
+    maxCellPoints = std::max(maxCellPoints, b->Mesh.MaxCellPoints);
+    maxCellEdges = std::max(maxCellEdges, b->Mesh.MaxCellEdges);
+    nonTetrahedra = nonTetrahedra || b->Mesh.HasNonTetrahedra;
+  }
+  f.Order = this->FrontToBackOrder(f.Eye);
+  this->SetFrameUniforms(scalarWindow);
+
+  // Programs: only the paths this scene needs (cached by the window's shader cache).
+  f.Sources = MakeSources(this->OpticalModel, this->BoundaryMode, f.Scheme, in.ScalarOnCells,
+    in.DOIMode, in.MeshInterior && f.WantInterior && nonTetrahedra, maxCellPoints,
+    maxCellEdges);
+  const int* rs = f.RaySize;
+  if (!in.Targets.Ensure(window, rs[0], rs[1]) ||
+    (f.Scale > 1 && !in.Magnifier.Ensure(window, f.Size[0], f.Size[1], rs[0], rs[1])))
+  {
+    vtkErrorMacro("cannot create the framebuffers of the depth peels");
+    return false;
+  }
+  return true;
+}
+
+// The uniforms every brick of the frame shares (hvBrickPasses.h FrameUniforms).
+void vtkOpenGLHybridVolumeMapper::SetFrameUniforms(const double scalarWindow[2])
+{
+  vtkInternals& in = *this->Internals;
+  vtkInternals::FrameState& f = in.Frame;
+  hv::FrameUniforms& u = f.Uniforms;
+  for (int k = 0; k < 3; ++k)
+  {
+    u.Forward[k] = static_cast<float>(f.Pinhole.Forward[k]);
+    u.Right[k] = static_cast<float>(f.Pinhole.Right[k]);
+    u.Up[k] = static_cast<float>(f.Pinhole.Up[k]);
+    u.BoundaryColor[k] = static_cast<float>(this->BoundaryColor[k]);
+  }
+  u.Tan[0] = static_cast<float>(f.Pinhole.TanX);
+  u.Tan[1] = static_cast<float>(f.Pinhole.TanY);
+  u.Size[0] = static_cast<float>(f.RaySize[0]);
+  u.Size[1] = static_cast<float>(f.RaySize[1]);
+  u.MeanValueSpacing = static_cast<float>(f.MeanValueSpacing * in.MaxCellDiameter);
+  u.LinearSpacing = static_cast<float>(f.LinearSpacing * in.MaxCellDiameter);
+  u.Window[0] = static_cast<float>(scalarWindow[0]);
+  u.Window[1] = static_cast<float>(scalarWindow[1]);
+  u.FocusOpacity = static_cast<float>(this->FocusOpacity);
+  u.ContextOpacity = static_cast<float>(this->ContextOpacity);
+  u.ContextLuminance = static_cast<float>(this->ContextLuminance);
+  u.UnitDistance =
+    static_cast<float>(f.Property ? f.Property->GetScalarOpacityUnitDistance(0) : 1.0);
+  u.MaxSteps = static_cast<int>(std::min<long long>(8LL * f.MaxBrickCells + 16, 1LL << 30));
+  u.ColorMapNodes = in.ColorMapNodes;
+}
+
+// Render's third step: the bricks front to back into the accumulation, from position
+// firstBrick of the order; with `progressive`, ProgressiveBricks of them. False on
+// error.
+bool vtkOpenGLHybridVolumeMapper::DrawBricks(
+  vtkOpenGLRenderWindow* window, std::size_t firstBrick, bool progressive)
+{
+  vtkInternals& in = *this->Internals;
+  const vtkInternals::FrameState& f = in.Frame;
+  const glm::dvec3& E = f.Pinhole.Eye;
+  vtkOpenGLState* state = window->GetState();
+  this->LastNumberOfRenderedBricks = 0;
+  this->LastNumberOfBoxMarchedBricks = 0;
+  hv::BrickPasses passes(window, in.Targets, in.ColorMap, f.Sources, f.Uniforms);
+  int drawnThisRender = 0;
+  for (std::size_t position = firstBrick; position < f.Order.size(); ++position)
+  {
+    const int brickIndex = f.Order[position];
+    Brick& br = *in.Bricks[brickIndex];
+    if (!br.Resident)
+    {
+      continue; // outside the view
+    }
+    if (progressive && drawnThisRender == this->ProgressiveBricks)
+    {
+      in.ProgressNext = position;
+      this->LastRenderComplete = false;
+      break;
+    }
+    ++drawnThisRender;
+    if (br.Class == 2 && !br.Volume)
+    {
+      if (!this->UploadBrickVolume(brickIndex))
+      {
+        return false;
+      }
+      this->StructuredTextureBytes += static_cast<vtkIdType>(br.VolumeBytes);
+      this->TextureBytes += static_cast<vtkIdType>(br.VolumeBytes);
+    }
+    // Structured and empty bricks inside the mesh draw in one box march (boundary
+    // samples only at walls on the box). Empty bricks draw only boundary samples.
+    const bool boxMarch = br.Class != 1 && br.Clip && br.Contact.Inside && !hv::EyeInCellBox(br, E);
+    if (br.Class == 0 &&
+      (this->BoundaryMode == BOUNDARY_NONE || (boxMarch && br.Contact.WallFaces == 0)))
+    {
+      continue;
+    }
+    ++this->LastNumberOfRenderedBricks;
+    const hv::BrickView view = hv::MakeBrickView(br, E, f.WCDC);
+    int rect[4];
+    hv::ScreenRect(br, f.WCDC, f.RaySize[0], f.RaySize[1], rect);
+    state->vtkglScissor(rect[0], rect[1], rect[2], rect[3]);
+    state->vtkglEnable(GL_SCISSOR_TEST);
+    int peels = 0;
+    const bool drawn = boxMarch
+      ? passes.BoxMarch(br, view)
+      : passes.Peel(br, view, f.Preset == INTERACTIVE && this->InteractiveSinglePeel,
+          this->MaximumNumberOfPeels, peels,
+          brickIndex == in.EyeBrick ? in.EyeCells : std::vector<int>());
+    if (!drawn)
+    {
+      vtkErrorMacro(<< passes.GetError());
+      return false;
+    }
+    this->LastNumberOfPeels += boxMarch ? 1 : peels;
+    this->LastNumberOfBoxMarchedBricks += boxMarch ? 1 : 0;
+  }
+  return true;
+}
+
 void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   // A render that stops early (an error, nothing to draw) leaves nothing to go on with.
@@ -1216,8 +1465,10 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     in.ReleaseGL(in.Window);
   }
-  int w = 0, h = 0, x0 = 0, y0 = 0;
-  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  vtkInternals::FrameState& f = in.Frame;
+  int& w = f.Size[0];
+  int& h = f.Size[1];
+  ren->GetTiledSizeAndOrigin(&w, &h, &f.Origin[0], &f.Origin[1]);
   vtkImageData* last = in.LastImage;
   if (this->CaptureImage)
   {
@@ -1234,149 +1485,8 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return; // nothing to draw
   }
-
-  FieldArrays fields{ nullptr, false, nullptr, false, nullptr };
-  if (!this->FindFields(input, fields))
+  if (!this->PrepareFrame(window, input) || !this->PrepareView(ren, vol, window))
   {
-    return;
-  }
-  const bool scalarsOnCells = fields.ScalarsOnCells;
-  vtkDataArray* doiArray = fields.DOI;
-  const bool doiOnCells = fields.DOIOnCells;
-
-  // Quality.
-  int preset = this->QualityPreset;
-  // An interactive render: the window asks for more frames per second than
-  // InteractiveUpdateRate. (Not the interactor's StillUpdateRate: ParaView's views
-  // set DesiredUpdateRate for still renders above it.)
-  if (this->AutoInteractive && window->GetDesiredUpdateRate() > this->InteractiveUpdateRate)
-  {
-    preset = INTERACTIVE;
-  }
-  this->LastQualityPreset = preset;
-  // The interactive preset casts one ray per scale x scale pixels and the composite
-  // pass magnifies the image bilinearly: on a software rasterizer the frame rate
-  // scales with the rays cast.
-  const int scale = preset == INTERACTIVE ? this->InteractiveSubsampling : 1;
-  const int rw = std::max(1, (w + scale - 1) / scale), rh = std::max(1, (h + scale - 1) / scale);
-  int scheme = this->InterpolationScheme;
-  double ll = this->MeanValueSpacing, lc = this->LinearSpacing;
-  PresetSettings(preset, scheme, ll, lc);
-  const bool pointFields =
-    !scalarsOnCells || (doiArray && !doiOnCells) || (!doiArray && this->DOIFilter);
-  const bool wantInterior = scheme != LINEAR && pointFields; // scheme samples in the walk
-  // The mesh gets interior data also for an interactive frame whose still frames use
-  // a scheme: it is prepared once, and both presets classify the bricks alike (the
-  // interior records count against the budget).
-  const bool prepareInterior =
-    wantInterior || (preset == INTERACTIVE && this->InterpolationScheme != LINEAR && pointFields);
-
-  vtkMTimeType meshTime = 0;
-  if (!this->EnsureMesh(input, prepareInterior, meshTime))
-  {
-    return;
-  }
-  this->MaximumCellDiameter = in.MaxCellDiameter;
-  this->LastNumberOfBricks = static_cast<int>(in.Bricks.size());
-  int numberOfCells = 0;
-  for (auto& b : in.Bricks)
-  {
-    numberOfCells = std::max(numberOfCells, static_cast<int>(b->Mesh.CellSizes.size()));
-  }
-  if (numberOfCells == 0)
-  {
-    return;
-  }
-  in.Window = window;
-
-  std::string key; // the fields' identity (names, arrays, modification times)
-  if (!this->EnsureFields(input, fields, preset, scheme, meshTime, key))
-  {
-    return;
-  }
-
-  // Camera: the reference renderer's pinhole model, brick-local.
-  vtkCamera* camera = ren->GetActiveCamera();
-  if (camera->GetParallelProjection())
-  {
-    vtkWarningMacro("parallel projection is not supported; rendering as perspective");
-  }
-  const double aspect = static_cast<double>(w) / h;
-  const PinholeView pinhole = MakePinholeView(camera, aspect);
-  const glm::dvec3& E = pinhole.Eye;
-  const double* eye = camera->GetPosition();
-  vtkMatrix4x4* wcdc = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
-  this->FindEye(eye);
-
-  // Residency for this view: bricks outside the view frustum (or without boundary)
-  // hold nothing on the GPU; the budget goes to the visible ones.
-  std::vector<char> visible(in.Bricks.size(), 0);
-  for (std::size_t p = 0; p < in.Bricks.size(); ++p)
-  {
-    const Brick& b = *in.Bricks[p];
-    visible[p] = !b.Mesh.Boundary.empty() && !hv::OutsideFrustum(b, wcdc);
-  }
-  this->AssignResidency(visible);
-  const double uploadStart = vtkTimerLog::GetUniversalTime();
-  if (!this->UploadBricks(window, fields, key))
-  {
-    return;
-  }
-  this->LastUploadSeconds = vtkTimerLog::GetUniversalTime() - uploadStart;
-
-  // Transfer function: the CTF's node range is the window.
-  vtkVolumeProperty* property = vol->GetProperty();
-  double window2[2];
-  if (!this->UploadColorMap(window, property, window2))
-  {
-    return;
-  }
-  const double unitDistance = property ? property->GetScalarOpacityUnitDistance(0) : 1.0;
-  this->CountTextureBytes(w, h, rw, rh, scale);
-  // The largest cells and whether any is not a tetrahedron (the shaders' paths).
-  int maxCellPoints = 4, maxCellEdges = 6;
-  bool nonTetrahedra = false;
-  for (auto& b : in.Bricks)
-  {
-    maxCellPoints = std::max(maxCellPoints, b->Mesh.MaxCellPoints);
-    maxCellEdges = std::max(maxCellEdges, b->Mesh.MaxCellEdges);
-    nonTetrahedra = nonTetrahedra || b->Mesh.HasNonTetrahedra;
-  }
-
-  const std::vector<int> order = this->FrontToBackOrder(eye);
-  hv::FrameUniforms uniforms;
-  for (int k = 0; k < 3; ++k)
-  {
-    uniforms.Forward[k] = static_cast<float>(pinhole.Forward[k]);
-    uniforms.Right[k] = static_cast<float>(pinhole.Right[k]);
-    uniforms.Up[k] = static_cast<float>(pinhole.Up[k]);
-    uniforms.BoundaryColor[k] = static_cast<float>(this->BoundaryColor[k]);
-  }
-  uniforms.Tan[0] = static_cast<float>(pinhole.TanX);
-  uniforms.Tan[1] = static_cast<float>(pinhole.TanY);
-  uniforms.Size[0] = static_cast<float>(rw);
-  uniforms.Size[1] = static_cast<float>(rh);
-  uniforms.MeanValueSpacing = static_cast<float>(ll * in.MaxCellDiameter);
-  uniforms.LinearSpacing = static_cast<float>(lc * in.MaxCellDiameter);
-  uniforms.Window[0] = static_cast<float>(window2[0]);
-  uniforms.Window[1] = static_cast<float>(window2[1]);
-  uniforms.FocusOpacity = static_cast<float>(this->FocusOpacity);
-  uniforms.ContextOpacity = static_cast<float>(this->ContextOpacity);
-  uniforms.ContextLuminance = static_cast<float>(this->ContextLuminance);
-  uniforms.UnitDistance = static_cast<float>(unitDistance);
-  uniforms.MaxSteps = static_cast<int>(std::min<long long>(8LL * numberOfCells + 16, 1LL << 30));
-  uniforms.ColorMapNodes = in.ColorMapNodes;
-
-  // Programs: only the paths this scene needs (cached by the window's shader cache).
-  const hv::PassSources sources = MakeSources(this->OpticalModel, this->BoundaryMode, scheme,
-    in.ScalarOnCells, in.DOIMode, in.MeshInterior && wantInterior && nonTetrahedra,
-    maxCellPoints, maxCellEdges);
-  const std::string compositeFS = PrepareSource(hvCompositeFS);
-
-  hv::PeelTargets& targets = in.Targets;
-  if (!targets.Ensure(window, rw, rh) || (scale > 1 && !in.Magnifier.Ensure(window, w, h, rw, rh)))
-  {
-    vtkErrorMacro("cannot create the framebuffers of the depth peels");
     return;
   }
   timer->StopTimer();
@@ -1398,15 +1508,17 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // Progressive still rendering: a render of the same view and scene as the last,
   // incomplete one goes on with its next bricks over its accumulation (the same
   // operations in the same order as one full render: the same final image).
-  const bool progressive = this->ProgressiveBricks > 0 && preset != INTERACTIVE;
-  const std::string progressKey =
-    progressive ? this->ProgressKey(wcdc, rw, rh, preset, property, input, key) : std::string();
+  const int* rs = f.RaySize;
+  const bool progressive = this->ProgressiveBricks > 0 && f.Preset != INTERACTIVE;
+  const std::string progressKey = progressive
+    ? this->ProgressKey(f.WCDC, rs[0], rs[1], f.Preset, f.Property, input, f.FieldKey)
+    : std::string();
   const bool resume = progressive && !previousComplete && in.ProgressKey == progressKey;
   in.ProgressKey = progressKey;
-  const std::size_t firstBrick = resume ? in.ProgressNext : 0;
 
+  hv::PeelTargets& targets = in.Targets;
   state->PushFramebufferBindings();
-  state->vtkglViewport(0, 0, rw, rh);
+  state->vtkglViewport(0, 0, rs[0], rs[1]);
   targets.WalkFBO->Bind();
   targets.WalkFBO->ActivateDrawBuffers(2);
   if (!resume)
@@ -1416,84 +1528,26 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   hv::PeelTargets::ClearExits();
   targets.VAO->Bind();
-  this->LastNumberOfRenderedBricks = 0;
-  this->LastNumberOfBoxMarchedBricks = 0;
-  hv::BrickPasses passes(window, targets, in.ColorMap, sources, uniforms);
-  bool failed = false;
-  int drawnThisRender = 0;
-  for (std::size_t position = firstBrick; position < order.size(); ++position)
-  {
-    const int brickIndex = order[position];
-    Brick& br = *in.Bricks[brickIndex];
-    if (!br.Resident)
-    {
-      continue; // outside the view
-    }
-    if (progressive && drawnThisRender == this->ProgressiveBricks)
-    {
-      in.ProgressNext = position;
-      this->LastRenderComplete = false;
-      break;
-    }
-    ++drawnThisRender;
-    if (br.Class == 2 && !br.Volume)
-    {
-      if (!this->UploadBrickVolume(brickIndex))
-      {
-        failed = true;
-        break;
-      }
-      this->StructuredTextureBytes += static_cast<vtkIdType>(br.VolumeBytes);
-      this->TextureBytes += static_cast<vtkIdType>(br.VolumeBytes);
-    }
-    // Structured and empty bricks inside the mesh draw in one box march (boundary
-    // samples only at walls on the box). Empty bricks draw only boundary samples.
-    const bool boxMarch = br.Class != 1 && br.Clip && br.Contact.Inside && !hv::EyeInCellBox(br, E);
-    if (br.Class == 0 &&
-      (this->BoundaryMode == BOUNDARY_NONE || (boxMarch && br.Contact.WallFaces == 0)))
-    {
-      continue;
-    }
-    ++this->LastNumberOfRenderedBricks;
-    const hv::BrickView view = hv::MakeBrickView(br, E, wcdc);
-    int rect[4];
-    hv::ScreenRect(br, wcdc, rw, rh, rect);
-    state->vtkglScissor(rect[0], rect[1], rect[2], rect[3]);
-    state->vtkglEnable(GL_SCISSOR_TEST);
-    int peels = 0;
-    const bool drawn = boxMarch
-      ? passes.BoxMarch(br, view)
-      : passes.Peel(br, view, preset == INTERACTIVE && this->InteractiveSinglePeel,
-          this->MaximumNumberOfPeels, peels,
-          brickIndex == in.EyeBrick ? in.EyeCells : std::vector<int>());
-    if (!drawn)
-    {
-      vtkErrorMacro(<< passes.GetError());
-      failed = true;
-      break;
-    }
-    this->LastNumberOfPeels += boxMarch ? 1 : peels;
-    this->LastNumberOfBoxMarchedBricks += boxMarch ? 1 : 0;
-  }
+  bool failed = !this->DrawBricks(window, resume ? in.ProgressNext : 0, progressive);
   state->vtkglDisable(GL_SCISSOR_TEST);
   targets.VAO->Release();
-  if (!failed && scale > 1)
+  if (!failed && f.Scale > 1)
   {
-    failed = !this->Magnify(window, sources.QuadVS, eye, wcdc);
+    failed = !this->Magnify(window, f.Sources.QuadVS, f.Eye, f.WCDC);
   }
-
   if (this->CaptureImage && !failed)
   {
-    (scale > 1 ? in.Magnifier.ImageFBO : targets.WalkFBO)->Bind();
+    (f.Scale > 1 ? in.Magnifier.ImageFBO : targets.WalkFBO)->Bind();
     ReadImage(vtkFloatArray::SafeDownCast(last->GetPointData()->GetScalars()), w, h);
   }
   state->PopFramebufferBindings();
 
   // Composite the volume (premultiplied) over the framebuffer.
-  const int viewport[4] = { x0, y0, w, h };
-  vtkTextureObject* image = scale > 1 ? in.Magnifier.Image : targets.AccumTexture;
+  const int viewport[4] = { f.Origin[0], f.Origin[1], w, h };
+  vtkTextureObject* image = f.Scale > 1 ? in.Magnifier.Image : targets.AccumTexture;
   if (!failed &&
-    !hv::CompositeImage(window, targets.VAO, image, sources.QuadVS, compositeFS, viewport))
+    !hv::CompositeImage(
+      window, targets.VAO, image, f.Sources.QuadVS, PrepareSource(hvCompositeFS), viewport))
   {
     vtkErrorMacro("the composite shader did not compile");
   }

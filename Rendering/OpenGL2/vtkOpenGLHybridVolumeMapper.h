@@ -111,6 +111,11 @@ private:
   /** TextureBytes and its parts for what the GPU holds, with rw x rh screen targets
    *  (and the magnification's w x h ones at scale > 1). */
   void CountTextureBytes(int w, int h, int rw, int rh, int scale);
+  /** Render's steps (the frame's state in the internals). False: nothing to draw. */
+  bool PrepareFrame(vtkOpenGLRenderWindow* window, vtkUnstructuredGrid* input);
+  bool PrepareView(vtkRenderer* ren, vtkVolume* vol, vtkOpenGLRenderWindow* window);
+  void SetFrameUniforms(const double scalarWindow[2]);
+  bool DrawBricks(vtkOpenGLRenderWindow* window, std::size_t firstBrick, bool progressive);
   /** The interactive preset's accumulation magnified to the frame (hvMagnify.h); the
    *  shaders' sources prepared. False on error. */
   bool Magnify(vtkOpenGLRenderWindow* window, const std::string& quadVS, const double eye[3],
