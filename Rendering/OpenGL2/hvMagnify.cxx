@@ -94,11 +94,11 @@ void Magnifier::Release(vtkWindow* window)
 
 bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
   const std::string& vs, const std::string& fs, const std::vector<GPUBrick*>& bricks,
-  const glm::dvec3& eye, vtkMatrix4x4* wcdc, bool everywhere, std::string& error)
+  const glm::dvec3& eye, vtkMatrix4x4* wcdc, Counting counting, std::string& error)
 {
   vtkOpenGLState* state = window->GetState();
   vtkShaderProgram* program = nullptr;
-  if (!everywhere)
+  if (counting != Everywhere)
   {
     program = window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
     if (!program)
@@ -107,12 +107,21 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
       return false;
     }
   }
-  // Each fragment adds one crossing.
+  // Each fragment adds one crossing. For the coverage alone the triangles facing the
+  // eye suffice (every ray into the mesh enters by one), at full resolution.
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglEnable(GL_BLEND);
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
   state->vtkglDisable(GL_SCISSOR_TEST);
-  state->vtkglDisable(GL_CULL_FACE);
+  if (counting == Coverage)
+  {
+    state->vtkglEnable(GL_CULL_FACE);
+    state->vtkglCullFace(GL_BACK);
+  }
+  else
+  {
+    state->vtkglDisable(GL_CULL_FACE);
+  }
   glEnable(GL_DEPTH_CLAMP);
   vao->Bind();
   std::pair<vtkOpenGLFramebufferObject*, const int*> targets[] = {
@@ -120,12 +129,13 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
   };
   for (auto& target : targets)
   {
+    const bool draw = counting == Layers || (counting == Coverage && &target == targets);
     target.first->Bind();
     target.first->ActivateDrawBuffers(1);
     state->vtkglViewport(0, 0, target.second[0], target.second[1]);
-    const GLfloat clear[4] = { everywhere ? 1.0f : 0.0f, 0.0f, 0.0f, 0.0f }; // one match
+    const GLfloat clear[4] = { draw ? 0.0f : 1.0f, 0.0f, 0.0f, 0.0f };
     glClearBufferfv(GL_COLOR, 0, clear);
-    for (GPUBrick* br : everywhere ? std::vector<GPUBrick*>() : bricks)
+    for (GPUBrick* br : draw ? bricks : std::vector<GPUBrick*>())
     {
       if (!br->BoundaryCorners || !br->Points.Texture || br->BoundaryTriangleCount == 0)
       {
@@ -145,6 +155,7 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
   vao->Release();
   glDisable(GL_DEPTH_CLAMP);
   state->vtkglDisable(GL_BLEND);
+  state->vtkglDisable(GL_CULL_FACE);
   return true;
 }
 

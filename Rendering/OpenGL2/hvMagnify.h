@@ -47,17 +47,23 @@ public:
     return static_cast<long long>(w) * h * (8 + 16) + static_cast<long long>(rw) * rh * 8;
   }
 
+  /** What CountCrossings counts. */
+  enum Counting
+  {
+    Layers,     // each pixel's and texel's boundary crossings and their |n.v| (matching)
+    Coverage,   // whether each pixel's ray meets the mesh (its entries; texels: 1)
+    Everywhere, // every ray meets the mesh (an eye inside it): 1 everywhere
+  };
   /**
    * Counts for each pixel and texel the mesh boundary triangles its ray crosses and
-   * sums their |n.v|: the resident `bricks'` mesh boundary triangles, both facings,
-   * depth-clamped (a triangle across the near plane still counts). everywhere: every
-   * ray counts one crossing (an eye inside the mesh).
-   * vs, fs: hvCrossingVS.glsl and hvCrossingFS.glsl, prepared. False with `error`
-   * set if the shader fails.
+   * sums their |n.v|: the resident `bricks'` mesh boundary triangles, depth-clamped
+   * (a triangle across the near plane still counts), both facings for Layers, the
+   * ones facing the eye for Coverage. vs, fs: hvCrossingVS.glsl and hvCrossingFS.glsl,
+   * prepared. False with `error` set if the shader fails.
    */
   bool CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
     const std::string& vs, const std::string& fs, const std::vector<GPUBrick*>& bricks,
-    const glm::dvec3& eye, vtkMatrix4x4* wcdc, bool everywhere, std::string& error);
+    const glm::dvec3& eye, vtkMatrix4x4* wcdc, Counting counting, std::string& error);
   /**
    * Magnifies accumulation (rw x rh, premultiplied RGBA) into Image; vs, fs:
    * hvQuadVS.glsl and hvMagnifyFS.glsl, prepared; matchCrossings: interpolate among

@@ -878,8 +878,8 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
         ok = ok && b.Triangles.Upload(window, b.Mesh.Triangles, 4, VTK_INT, GL_RGBA32I);
         ok = ok && b.TriangleCells.Upload(window, b.Mesh.TriangleCells, 2, VTK_INT, GL_RG32I);
         ok = ok &&
-          hv::UploadEntries(
-            b, window, b.Mesh.Triangles, b.Mesh.EntryTriangles(), b.Mesh.EntryGroupEnd);
+          hv::UploadEntries(b, window, b.Mesh.Points, b.Mesh.Triangles, b.Mesh.EntryTriangles(),
+            b.Mesh.EntryGroupEnd);
       }
       else
       {
@@ -887,7 +887,8 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
         hv::ExtractBoundaryShell(b.Mesh, shell);
         ok = b.Points.Upload(window, shell.Points, 4, VTK_FLOAT, GL_RGBA32F);
         ok = ok && b.Triangles.Upload(window, shell.Triangles, 4, VTK_INT, GL_RGBA32I);
-        ok = ok && hv::UploadEntries(b, window, shell.Triangles, shell.Boundary, nullptr);
+        ok = ok &&
+          hv::UploadEntries(b, window, shell.Points, shell.Triangles, shell.Boundary, nullptr);
         b.TriangleCells.Release(window);
       }
       if (!ok)
@@ -1198,9 +1199,11 @@ bool vtkOpenGLHybridVolumeMapper::Magnify(
   // volume alone fades to nothing at the silhouette (the rays' paths through the mesh
   // shorten to zero): there is no edge to keep but the silhouette.
   const bool boundarySamples = this->BoundaryMode != BOUNDARY_NONE;
-  const bool plain = in.EyeBrick >= 0;
+  const hv::Magnifier::Counting counting = in.EyeBrick >= 0
+    ? hv::Magnifier::Everywhere
+    : (boundarySamples ? hv::Magnifier::Layers : hv::Magnifier::Coverage);
   const bool ok = in.Magnifier.CountCrossings(window, in.Targets.VAO, PrepareSource(hvCrossingVS),
-                    PrepareSource(hvCrossingFS), resident, E, wcdc, plain, error) &&
+                    PrepareSource(hvCrossingFS), resident, E, wcdc, counting, error) &&
     in.Magnifier.Magnify(window, in.Targets.VAO, quadVS, PrepareSource(hvMagnifyFS),
       in.Targets.AccumTexture, this->InteractiveSubsampling, boundarySamples, error);
   if (!ok)
