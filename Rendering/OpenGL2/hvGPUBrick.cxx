@@ -100,56 +100,19 @@ bool BuildBrickMesh(
   return true;
 }
 
-namespace
+bool UploadEntries(GPUBrick& b, vtkOpenGLRenderWindow* window, const std::vector<int>& triangles,
+  const std::vector<int>& entries, const int groupEnd[7])
 {
-// Whether boundary triangle tr (brick-local points) meets the brick's box (within a
-// slack of the brick's size, for rounding). A kD brick holds the boundary triangles
-// of its straddling cells, many of them wholly in a neighbour's box: the neighbour
-// counts those (hvMagnify.h counts each crossing once; the neighbour is in view
-// wherever they are). Triangles across a box face are kept by both bricks, so that
-// none is lost at the edge of the view.
-bool MeetsBox(const GPUBrick& b, const std::vector<float>& points, const int* tr)
-{
-  if (!b.Clip)
-  {
-    return true;
-  }
-  const double* cb = b.CellBox;
-  const double slack =
-    1e-5 * glm::length(glm::dvec3(cb[1] - cb[0], cb[3] - cb[2], cb[5] - cb[4]));
-  for (int k = 0; k < 3; ++k)
-  {
-    double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
-    for (int c = 0; c < 3; ++c)
-    {
-      const double x = b.Mesh.Origin[k] + points[4 * static_cast<std::size_t>(tr[c]) + k];
-      lo = std::min(lo, x);
-      hi = std::max(hi, x);
-    }
-    if (hi < b.Box[2 * k] - slack || lo > b.Box[2 * k + 1] + slack)
-    {
-      return false;
-    }
-  }
-  return true;
-}
-}
-
-bool UploadEntries(GPUBrick& b, vtkOpenGLRenderWindow* window, const std::vector<float>& points,
-  const std::vector<int>& triangles, const std::vector<int>& entries, const int groupEnd[7])
-{
-  // Corners of every entry, and of the mesh boundary triangles (neighbour -1) that
-  // meet the box alone.
+  // Corners of every entry, and of the mesh boundary's (neighbour -1) alone.
   std::vector<unsigned int> corners, boundaryCorners;
   corners.reserve(3 * entries.size());
   for (int t : entries)
   {
     const int* tr = &triangles[4 * static_cast<std::size_t>(t)];
-    const bool own = tr[3] == -1 && MeetsBox(b, points, tr);
     for (int k = 0; k < 3; ++k)
     {
       corners.push_back(static_cast<unsigned int>(tr[k]));
-      if (own)
+      if (tr[3] == -1)
       {
         boundaryCorners.push_back(static_cast<unsigned int>(tr[k]));
       }

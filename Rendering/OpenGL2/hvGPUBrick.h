@@ -179,8 +179,8 @@ void AddCaps(GPUBrick& b);
  * triangle per primitive) and the EntryCorners element buffer; groupEnd nullptr:
  * one group (a shell). False on failure.
  */
-bool UploadEntries(GPUBrick& b, vtkOpenGLRenderWindow* window, const std::vector<float>& points,
-  const std::vector<int>& triangles, const std::vector<int>& entries, const int groupEnd[7]);
+bool UploadEntries(GPUBrick& b, vtkOpenGLRenderWindow* window, const std::vector<int>& triangles,
+  const std::vector<int>& entries, const int groupEnd[7]);
 /** The face (-x, +x, -y, +y, -z, +z: 0..5) of box (xmin, xmax, ...) nearest to x. */
 int NearestBoxFace(const double box[6], const glm::dvec3& x);
 /** The warning a report calls for (skipped cells, non-manifold triangles), or "". */

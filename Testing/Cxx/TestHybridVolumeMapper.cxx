@@ -1571,6 +1571,18 @@ void TestInteractiveMagnification()
     Compare(what, im, box.second, box.second);
   }
 
+  // The same box with surfaces in kD bricks of at most 8 cells. A straddling cell's
+  // boundary triangles are counted in each brick that holds it: the doubled counts
+  // agree across the doubled triangles. Measured: RMSE 0.0053.
+  Images bricked;
+  if (RenderBoth(g, "s", surface, Camera(eye, focal, up), vtkHybridVolumeMapper::LINEAR, bricked,
+        vtkHybridVolumeMapper::INTERACTIVE, 8))
+  {
+    std::printf("  interactive box in %d bricks\n", bricked.Bricks);
+    hvtest::Check(bricked.Bricks > 8, "interactive box: bricked");
+    Compare("interactive box in bricks, surface", bricked, 2.0 / 255.0, 2.0 / 255.0);
+  }
+
   // An eye inside the mesh: every ray meets it, so the magnification is bilinear
   // everywhere (the triangles of the mesh cover only the pixels they are seen in).
   const double inside[3] = { 0.3, 0.2, 0.1 }, ahead[3] = { -1, -0.4, -0.2 };
