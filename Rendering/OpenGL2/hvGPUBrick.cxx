@@ -100,24 +100,61 @@ bool BuildBrickMesh(
   return true;
 }
 
-bool UploadEntries(GPUBrick& b, vtkOpenGLRenderWindow* window, const std::vector<int>& triangles,
-  const std::vector<int>& entries, const int groupEnd[7])
+namespace
 {
-  // Corners of every entry, and of the mesh boundary's (neighbour -1) alone.
-  std::vector<unsigned int> corners, boundaryCorners;
+// Whether the centroid of triangle tr (brick-local points) lies in the brick's box,
+// within a slack of the brick's size for rounding. A kD brick holds the boundary
+// triangles of its straddling cells, which its neighbours hold too: the brick whose
+// box holds the centroid counts the triangle's crossings (hvMagnify.h), so that each
+// counts once (a triangle on a box face: in both).
+bool CentroidInBox(const GPUBrick& b, const std::vector<float>& points, const int* tr)
+{
+  if (!b.Clip)
+  {
+    return true;
+  }
+  const double* cb = b.CellBox;
+  const double slack =
+    1e-5 * glm::length(glm::dvec3(cb[1] - cb[0], cb[3] - cb[2], cb[5] - cb[4]));
+  for (int k = 0; k < 3; ++k)
+  {
+    double c = 0.0;
+    for (int j = 0; j < 3; ++j)
+    {
+      c += points[4 * static_cast<std::size_t>(tr[j]) + k] / 3.0;
+    }
+    c += b.Mesh.Origin[k];
+    if (c < b.Box[2 * k] - slack || c > b.Box[2 * k + 1] + slack)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+}
+
+bool UploadEntries(GPUBrick& b, vtkOpenGLRenderWindow* window, const std::vector<float>& points,
+  const std::vector<int>& triangles, const std::vector<int>& entries, const int groupEnd[7])
+{
+  // Corners of every entry, and of the mesh boundary's (neighbour -1) alone: first
+  // those whose centroid lies in the box, then the others.
+  std::vector<unsigned int> corners, boundaryCorners, sharedCorners;
   corners.reserve(3 * entries.size());
   for (int t : entries)
   {
     const int* tr = &triangles[4 * static_cast<std::size_t>(t)];
+    auto& boundary = tr[3] == -1 && !CentroidInBox(b, points, tr) ? sharedCorners : boundaryCorners;
     for (int k = 0; k < 3; ++k)
     {
       corners.push_back(static_cast<unsigned int>(tr[k]));
       if (tr[3] == -1)
       {
-        boundaryCorners.push_back(static_cast<unsigned int>(tr[k]));
+        boundary.push_back(static_cast<unsigned int>(tr[k]));
       }
     }
   }
+  b.OwnBoundaryTriangleCount = static_cast<int>(boundaryCorners.size() / 3);
+  boundaryCorners.insert(boundaryCorners.end(), sharedCorners.begin(), sharedCorners.end());
   b.BoundaryTriangleCount = static_cast<int>(boundaryCorners.size() / 3);
   for (auto* c : { &corners, &boundaryCorners })
   {

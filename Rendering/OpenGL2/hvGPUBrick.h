@@ -93,9 +93,11 @@ struct GPUBrick
   // shared by several triangles is transformed once (vertex reuse).
   vtkSmartPointer<vtkOpenGLBufferObject> EntryCorners;
   // The same of the mesh boundary's triangles alone (neighbour -1), which the
-  // interactive preset's coverage pass draws (hvMagnify.h).
+  // interactive preset's crossing pass draws (hvMagnify.h): first the
+  // OwnBoundaryTriangleCount whose centroid lies in the box (each boundary triangle is
+  // one brick's own), then those of straddling cells that a neighbour owns.
   vtkSmartPointer<vtkOpenGLBufferObject> BoundaryCorners;
-  int BoundaryTriangleCount = 0;
+  int BoundaryTriangleCount = 0, OwnBoundaryTriangleCount = 0;
   std::size_t EntryCornerBytes = 0; // both element buffers
   vtkIdType ShellBytes = -1; // texture bytes of its boundary shell, once computed
   bool UploadedCells = false; // the walk's cell sets (unstructured bricks only)
@@ -144,7 +146,7 @@ struct GPUBrick
       }
       *buffer = nullptr;
     }
-    this->BoundaryTriangleCount = 0;
+    this->BoundaryTriangleCount = this->OwnBoundaryTriangleCount = 0;
     this->EntryCornerBytes = 0;
     this->Uploaded = 0;
     this->UploadedCells = false;
@@ -179,8 +181,8 @@ void AddCaps(GPUBrick& b);
  * triangle per primitive) and the EntryCorners element buffer; groupEnd nullptr:
  * one group (a shell). False on failure.
  */
-bool UploadEntries(GPUBrick& b, vtkOpenGLRenderWindow* window, const std::vector<int>& triangles,
-  const std::vector<int>& entries, const int groupEnd[7]);
+bool UploadEntries(GPUBrick& b, vtkOpenGLRenderWindow* window, const std::vector<float>& points,
+  const std::vector<int>& triangles, const std::vector<int>& entries, const int groupEnd[7]);
 /** The face (-x, +x, -y, +y, -z, +z: 0..5) of box (xmin, xmax, ...) nearest to x. */
 int NearestBoxFace(const double box[6], const glm::dvec3& x);
 /** The warning a report calls for (skipped cells, non-manifold triangles), or "". */

@@ -137,7 +137,11 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
     glClearBufferfv(GL_COLOR, 0, clear);
     for (GPUBrick* br : draw ? bricks : std::vector<GPUBrick*>())
     {
-      if (!br->BoundaryCorners || !br->Points.Texture || br->BoundaryTriangleCount == 0)
+      // Layers count each crossing once: the triangles the brick owns. The coverage
+      // takes all the brick holds (its owner may lie outside the view frustum).
+      const int count =
+        counting == Layers ? br->OwnBoundaryTriangleCount : br->BoundaryTriangleCount;
+      if (!br->BoundaryCorners || !br->Points.Texture || count == 0)
       {
         continue;
       }
@@ -147,7 +151,7 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
       program->SetUniformMatrix4x4("in_mcdc", const_cast<float*>(view.MCDC));
       program->SetUniform3f("in_eye", view.Eye);
       br->BoundaryCorners->Bind();
-      glDrawElements(GL_TRIANGLES, 3 * br->BoundaryTriangleCount, GL_UNSIGNED_INT, nullptr);
+      glDrawElements(GL_TRIANGLES, 3 * count, GL_UNSIGNED_INT, nullptr);
       br->BoundaryCorners->Release();
       br->Points.Texture->Deactivate();
     }

@@ -878,8 +878,8 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
         ok = ok && b.Triangles.Upload(window, b.Mesh.Triangles, 4, VTK_INT, GL_RGBA32I);
         ok = ok && b.TriangleCells.Upload(window, b.Mesh.TriangleCells, 2, VTK_INT, GL_RG32I);
         ok = ok &&
-          hv::UploadEntries(
-            b, window, b.Mesh.Triangles, b.Mesh.EntryTriangles(), b.Mesh.EntryGroupEnd);
+          hv::UploadEntries(b, window, b.Mesh.Points, b.Mesh.Triangles, b.Mesh.EntryTriangles(),
+            b.Mesh.EntryGroupEnd);
       }
       else
       {
@@ -887,7 +887,8 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
         hv::ExtractBoundaryShell(b.Mesh, shell);
         ok = b.Points.Upload(window, shell.Points, 4, VTK_FLOAT, GL_RGBA32F);
         ok = ok && b.Triangles.Upload(window, shell.Triangles, 4, VTK_INT, GL_RGBA32I);
-        ok = ok && hv::UploadEntries(b, window, shell.Triangles, shell.Boundary, nullptr);
+        ok = ok &&
+          hv::UploadEntries(b, window, shell.Points, shell.Triangles, shell.Boundary, nullptr);
         b.TriangleCells.Release(window);
       }
       if (!ok)

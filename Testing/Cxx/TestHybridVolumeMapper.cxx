@@ -1552,6 +1552,7 @@ void TestInteractiveMagnification()
   // (0.0039; -; 0.0050).
   const std::pair<std::string, double> boxes[] = { { "surface", 2.0 / 255.0 },
     { "silhouette", 2.0 / 255.0 }, { "none", 2.0 / 255.0 } };
+  Images oneBrick; // the box with surfaces
   for (const auto& box : boxes)
   {
     Images im;
@@ -1569,17 +1570,25 @@ void TestInteractiveMagnification()
     hvtest::Check(
       outside == 0 && missed == 0, what + ": the silhouette's pixels as the reference's");
     Compare(what, im, box.second, box.second);
+    if (box.first == "surface")
+    {
+      oneBrick = im;
+    }
   }
 
-  // The same box with surfaces in kD bricks of at most 8 cells. A straddling cell's
-  // boundary triangles are counted in each brick that holds it: the doubled counts
-  // agree across the doubled triangles. Measured: RMSE 0.0053.
+  // The same box with surfaces in kD bricks of at most 8 cells: the same image as in
+  // one brick. Each brick counts the crossings of the boundary triangles whose centroid
+  // lies in its box; counting those of its straddling cells too (in two bricks) gave a
+  // max difference of 0.19 here, RMSE 0.0053 against the reference.
   Images bricked;
   if (RenderBoth(g, "s", surface, Camera(eye, focal, up), vtkHybridVolumeMapper::LINEAR, bricked,
         vtkHybridVolumeMapper::INTERACTIVE, 8))
   {
-    std::printf("  interactive box in %d bricks\n", bricked.Bricks);
+    const double difference = MaxDifference(bricked.Mapper, oneBrick.Mapper);
+    std::printf("  interactive box in %d bricks: max difference %.3g to one brick (bound 0.02)\n",
+      bricked.Bricks, difference);
     hvtest::Check(bricked.Bricks > 8, "interactive box: bricked");
+    hvtest::Check(difference < 0.02, "interactive box in bricks: the image of one brick");
     Compare("interactive box in bricks, surface", bricked, 2.0 / 255.0, 2.0 / 255.0);
   }
 
