@@ -11,9 +11,7 @@
 
 namespace hv
 {
-namespace
-{
-vtkSmartPointer<vtkTextureObject> MakeTexture(vtkOpenGLRenderWindow* window, int w, int h,
+vtkSmartPointer<vtkTextureObject> MakeScreenTexture(vtkOpenGLRenderWindow* window, int w, int h,
   unsigned int internalFormat, unsigned int format, unsigned int type, int components, int vtkType)
 {
   auto t = vtkSmartPointer<vtkTextureObject>::New();
@@ -27,7 +25,6 @@ vtkSmartPointer<vtkTextureObject> MakeTexture(vtkOpenGLRenderWindow* window, int
   t->SetWrapT(vtkTextureObject::ClampToEdge);
   t->Allocate2D(w, h, components, vtkType);
   return t;
-}
 }
 
 bool PeelTargets::Ensure(vtkOpenGLRenderWindow* window, int w, int h)
@@ -45,10 +42,10 @@ bool PeelTargets::Ensure(vtkOpenGLRenderWindow* window, int w, int h)
     return true;
   }
   this->ReleaseScreenTargets(window);
-  this->EntryTexture = MakeTexture(window, w, h, GL_R32I, GL_RED_INTEGER, GL_INT, 1, VTK_INT);
-  this->ExitTriTexture = MakeTexture(window, w, h, GL_R32I, GL_RED_INTEGER, GL_INT, 1, VTK_INT);
-  this->ExitTexture = MakeTexture(window, w, h, GL_RG32I, GL_RG_INTEGER, GL_INT, 2, VTK_INT);
-  this->AccumTexture = MakeTexture(window, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT);
+  this->EntryTexture = MakeScreenTexture(window, w, h, GL_R32I, GL_RED_INTEGER, GL_INT, 1, VTK_INT);
+  this->ExitTriTexture = MakeScreenTexture(window, w, h, GL_R32I, GL_RED_INTEGER, GL_INT, 1, VTK_INT);
+  this->ExitTexture = MakeScreenTexture(window, w, h, GL_RG32I, GL_RG_INTEGER, GL_INT, 2, VTK_INT);
+  this->AccumTexture = MakeScreenTexture(window, w, h, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT);
   this->DepthTexture = vtkSmartPointer<vtkTextureObject>::New();
   this->DepthTexture->SetContext(window);
   this->DepthTexture->AllocateDepth(w, h, vtkTextureObject::Float32);

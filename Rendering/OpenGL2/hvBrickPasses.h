@@ -47,6 +47,13 @@ struct PeelTargets
   static long long Bytes(int w, int h) { return static_cast<long long>(w) * h * (4 + 4 + 8 + 16 + 4); }
 };
 
+/**
+ * A w x h texture for a screen target: nearest filtering, clamped to its edges. The
+ * formats as vtkTextureObject takes them (e.g. GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT).
+ */
+vtkSmartPointer<vtkTextureObject> MakeScreenTexture(vtkOpenGLRenderWindow* window, int w, int h,
+  unsigned int internalFormat, unsigned int format, unsigned int type, int components, int vtkType);
+
 // The shader sources of a frame (hvWalkFS.glsl and others, with the frame's defines).
 struct PassSources
 {

@@ -1,4 +1,5 @@
 #include "hvMagnify.h"
+#include "hvBrickPasses.h"
 #include "hvBrickView.h"
 #include "hvOpenGL.h"
 
@@ -13,36 +14,6 @@
 
 namespace hv
 {
-namespace
-{
-struct Target
-{
-  vtkSmartPointer<vtkTextureObject> Texture;
-  vtkSmartPointer<vtkOpenGLFramebufferObject> FBO;
-};
-
-Target MakeTarget(vtkOpenGLRenderWindow* window, int w, int h, bool rgba)
-{
-  Target t;
-  t.Texture = vtkSmartPointer<vtkTextureObject>::New();
-  t.Texture->SetContext(window);
-  t.Texture->SetInternalFormat(rgba ? GL_RGBA32F : GL_RG32F);
-  t.Texture->SetFormat(rgba ? GL_RGBA : GL_RG);
-  t.Texture->SetDataType(GL_FLOAT);
-  t.Texture->SetMinificationFilter(vtkTextureObject::Nearest);
-  t.Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
-  t.Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-  t.Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  t.Texture->Allocate2D(w, h, rgba ? 4 : 2, VTK_FLOAT);
-  t.FBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-  t.FBO->SetContext(window);
-  t.FBO->Bind();
-  t.FBO->AddColorAttachment(0, t.Texture);
-  t.FBO->ActivateDrawBuffers(1);
-  return t;
-}
-}
-
 bool Magnifier::Ensure(vtkOpenGLRenderWindow* window, int w, int h, int rw, int rh)
 {
   if (this->ImageFBO && this->Size[0] == w && this->Size[1] == h && this->Size[2] == rw &&
@@ -54,13 +25,18 @@ bool Magnifier::Ensure(vtkOpenGLRenderWindow* window, int w, int h, int rw, int 
   vtkOpenGLState* state = window->GetState();
   state->PushFramebufferBindings();
   bool ok = true;
+  // Float RGBA for the image, RG (crossings, sum of |n.v|) for the counts.
   auto make = [&](vtkSmartPointer<vtkTextureObject>& texture,
                 vtkSmartPointer<vtkOpenGLFramebufferObject>& fbo, int tw, int th, bool rgba)
   {
-    Target t = MakeTarget(window, tw, th, rgba);
-    ok = ok && t.FBO->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
-    texture = t.Texture;
-    fbo = t.FBO;
+    texture = rgba ? MakeScreenTexture(window, tw, th, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT)
+                   : MakeScreenTexture(window, tw, th, GL_RG32F, GL_RG, GL_FLOAT, 2, VTK_FLOAT);
+    fbo = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    fbo->SetContext(window);
+    fbo->Bind();
+    fbo->AddColorAttachment(0, texture);
+    fbo->ActivateDrawBuffers(1);
+    ok = ok && fbo->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
   };
   make(this->Image, this->ImageFBO, w, h, true);
   make(this->Crossings, this->CrossingsFBO, w, h, false);
@@ -124,15 +100,15 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
   }
   glEnable(GL_DEPTH_CLAMP);
   vao->Bind();
-  std::pair<vtkOpenGLFramebufferObject*, const int*> targets[] = {
-    { this->CrossingsFBO, this->Size }, { this->TexelCrossingsFBO, this->Size + 2 }
-  };
-  for (auto& target : targets)
+  this->LastCounting = counting;
+  // Level 0: the pixels (w x h), level 1: the texels (rw x rh).
+  vtkOpenGLFramebufferObject* targets[2] = { this->CrossingsFBO, this->TexelCrossingsFBO };
+  for (int level = 0; level < 2; ++level)
   {
-    const bool draw = counting == Layers || (counting == Coverage && &target == targets);
-    target.first->Bind();
-    target.first->ActivateDrawBuffers(1);
-    state->vtkglViewport(0, 0, target.second[0], target.second[1]);
+    const bool draw = counting == Layers || (counting == Coverage && level == 0);
+    targets[level]->Bind();
+    targets[level]->ActivateDrawBuffers(1);
+    state->vtkglViewport(0, 0, this->Size[2 * level], this->Size[2 * level + 1]);
     const GLfloat clear[4] = { draw ? 0.0f : 1.0f, 0.0f, 0.0f, 0.0f };
     glClearBufferfv(GL_COLOR, 0, clear);
     for (GPUBrick* br : draw ? bricks : std::vector<GPUBrick*>())
@@ -165,7 +141,7 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
 
 bool Magnifier::Magnify(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
   const std::string& vs, const std::string& fs, vtkTextureObject* accumulation, int scale,
-  bool matchCrossings, std::string& error)
+  std::string& error)
 {
   vtkShaderProgram* program =
     window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
@@ -189,7 +165,7 @@ bool Magnifier::Magnify(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObjec
   program->SetUniformi("in_texelCrossings", this->TexelCrossings->GetTextureUnit());
   program->SetUniformi("in_crossings", this->Crossings->GetTextureUnit());
   program->SetUniformi("in_scale", scale);
-  program->SetUniformi("in_matchCrossings", matchCrossings ? 1 : 0);
+  program->SetUniformi("in_matchCrossings", this->LastCounting == Layers ? 1 : 0);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   this->Crossings->Deactivate();
   this->TexelCrossings->Deactivate();

@@ -66,13 +66,13 @@ public:
     const glm::dvec3& eye, vtkMatrix4x4* wcdc, Counting counting, std::string& error);
   /**
    * Magnifies accumulation (rw x rh, premultiplied RGBA) into Image; vs, fs:
-   * hvQuadVS.glsl and hvMagnifyFS.glsl, prepared; matchCrossings: interpolate among
-   * the texels whose rays cross the same boundary layers as the pixel's (boundary
-   * samples drawn). Call after CountCrossings. False with `error` set if the shader fails.
+   * hvQuadVS.glsl and hvMagnifyFS.glsl, prepared. After CountCrossings: with Layers a
+   * pixel interpolates among the texels whose rays cross the same boundary layers as
+   * its own. False with `error` set if the shader fails.
    */
   bool Magnify(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
     const std::string& vs, const std::string& fs, vtkTextureObject* accumulation, int scale,
-    bool matchCrossings, std::string& error);
+    std::string& error);
 
   // The magnified image (float RGBA, premultiplied, w x h) and its framebuffer.
   vtkSmartPointer<vtkTextureObject> Image;
@@ -82,6 +82,7 @@ private:
   vtkSmartPointer<vtkTextureObject> Crossings, TexelCrossings;
   vtkSmartPointer<vtkOpenGLFramebufferObject> CrossingsFBO, TexelCrossingsFBO;
   int Size[4] = { 0, 0, 0, 0 }; // w, h, rw, rh
+  Counting LastCounting = Coverage;
 };
 }
 

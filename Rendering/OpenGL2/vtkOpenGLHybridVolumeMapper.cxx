@@ -1195,17 +1195,16 @@ bool vtkOpenGLHybridVolumeMapper::Magnify(
   }
   std::string error;
   const glm::dvec3 E(eye[0], eye[1], eye[2]);
-  // Every ray meets the mesh from an eye inside it. Without boundary samples the
-  // volume alone fades to nothing at the silhouette (the rays' paths through the mesh
-  // shorten to zero): there is no edge to keep but the silhouette.
-  const bool boundarySamples = this->BoundaryMode != BOUNDARY_NONE;
+  // From an eye inside the mesh every ray meets it. Without boundary samples the
+  // volume fades to nothing at every edge (the rays' paths through the mesh shorten to
+  // zero): only the silhouette's coverage is kept.
   const hv::Magnifier::Counting counting = in.EyeBrick >= 0
     ? hv::Magnifier::Everywhere
-    : (boundarySamples ? hv::Magnifier::Layers : hv::Magnifier::Coverage);
+    : (this->BoundaryMode != BOUNDARY_NONE ? hv::Magnifier::Layers : hv::Magnifier::Coverage);
   const bool ok = in.Magnifier.CountCrossings(window, in.Targets.VAO, PrepareSource(hvCrossingVS),
                     PrepareSource(hvCrossingFS), resident, E, wcdc, counting, error) &&
     in.Magnifier.Magnify(window, in.Targets.VAO, quadVS, PrepareSource(hvMagnifyFS),
-      in.Targets.AccumTexture, this->InteractiveSubsampling, boundarySamples, error);
+      in.Targets.AccumTexture, this->InteractiveSubsampling, error);
   if (!ok)
   {
     vtkErrorMacro(<< error);
