@@ -5,11 +5,13 @@ set(classes
   vtkOpenGLHybridVolumeMapper)
 
 # The brick meshes as the shaders read them (hvGPUMesh: plain C++), the texture
-# budget's rule (hvBrickBudget: plain C++), a brick's view of the camera, and the
-# passes that draw a brick, and the interactive preset's magnification.
+# budget's rule (hvBrickBudget: plain C++), what a brick holds on the GPU and what
+# that costs (hvBrickUpload), a brick's view of the camera, the passes that draw a
+# brick, and the interactive preset's magnification.
 set(private_sources
   hvBrickBudget.cxx
   hvBrickPasses.cxx
+  hvBrickUpload.cxx
   hvBrickView.cxx
   hvGPUBrick.cxx
   hvGPUMesh.cxx
@@ -17,6 +19,7 @@ set(private_sources
 set(private_headers
   hvBrickBudget.h
   hvBrickPasses.h
+  hvBrickUpload.h
   hvBrickView.h
   hvGPUBrick.h
   hvGPUMesh.h

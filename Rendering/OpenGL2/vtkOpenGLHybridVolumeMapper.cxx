@@ -2,10 +2,10 @@
 
 #include "hvBrickBudget.h"
 #include "hvBrickPasses.h"
+#include "hvBrickUpload.h"
 #include "hvBrickView.h"
 #include "hvGPUBrick.h"
 #include "hvMagnify.h"
-#include "hvBrickResample.h" // ResampleResolution: the structured bricks' texture sizes
 #include "hvOpenGL.h"
 #include "hvVTKArrays.h"
 
@@ -76,13 +76,6 @@ std::string PrepareSource(const char* source, const std::string& defines = std::
   return s;
 }
 
-// A DOI value as optical-model.md defines it: the data are clamped to [0,1] (before
-// any interpolation); NaN stays NaN (transparent).
-float ClampedDOI(double d)
-{
-  return std::isnan(d) ? std::nanf("") : static_cast<float>(std::min(1.0, std::max(0.0, d)));
-}
-
 // The frame's shader sources: hvWalkFS.glsl with the defines of the paths the scene
 // needs (optical model, boundary mode, scheme, where the fields live, interior
 // samples, the largest cell) for each brick kind, and the passes' other shaders.
@@ -141,70 +134,6 @@ hv::PassSources MakeSources(int model, int boundary, int scheme, bool scalarOnCe
   sources.EmptyBoxFS =
     PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 2\n#define HV_BOX_MARCH 1\n");
   return sources;
-}
-
-// Bytes of the texture buffers an unstructured brick uploads (as TextureBuffer::Upload
-// does: an empty buffer holds one texel).
-template <typename T>
-vtkIdType BufferBytes(const std::vector<T>& v, std::size_t components)
-{
-  return static_cast<vtkIdType>(std::max(v.size(), components) * sizeof(T));
-}
-// Bytes of the element buffer of the mesh boundary's entries (neighbour -1; the
-// interactive coverage pass draws them, hvGPUBrick.h BoundaryCorners).
-vtkIdType BoundaryCornerBytes(const std::vector<int>& triangles, const std::vector<int>& entries)
-{
-  const auto boundary = std::count_if(entries.begin(), entries.end(),
-    [&](int t) { return triangles[4 * static_cast<std::size_t>(t) + 3] == -1; });
-  return static_cast<vtkIdType>(std::max<std::ptrdiff_t>(boundary, 1) * 3 * sizeof(unsigned int));
-}
-
-vtkIdType UnstructuredBrickBytes(const hv::GPUMesh& m)
-{
-  const std::size_t np = m.NumberOfPoints, nc = m.CellSizes.size();
-  return BufferBytes(m.Points, 4) + BufferBytes(m.Triangles, 4) + BufferBytes(m.TriangleCells, 2) +
-    4 * BufferBytes(m.EntryTriangles(), 1) + BoundaryCornerBytes(m.Triangles, m.EntryTriangles()) +
-    BufferBytes(m.Cells, 4) + BufferBytes(m.Interior, 4) +
-    BufferBytes(m.CellPoints, 4) + BufferBytes(m.CellPointIds, 1) + BufferBytes(m.CellEdges, 1) +
-    static_cast<vtkIdType>(std::max<std::size_t>(2 * np, 2) * sizeof(float)) +
-    static_cast<vtkIdType>(std::max<std::size_t>(4 * nc, 4) * sizeof(float));
-}
-
-// The key of the field values a brick holds: the fields' key and whether it holds
-// them as buffers (unstructured) or not (structured, empty).
-std::string FieldKey(const std::string& fields, const hv::GPUBrick& b)
-{
-  return fields + (b.Class == 1 ? ":u" : ":s");
-}
-
-// Bytes a structured brick holds: its boundary shell (hvGPUMesh.h BoundaryShell) and
-// its RGBA16 3D texture at the resampler's resolution for the brick's box.
-vtkIdType StructuredBrickBytes(hv::GPUBrick& b, double resolutionScale)
-{
-  if (b.ShellBytes < 0)
-  {
-    hv::BoundaryShell shell;
-    hv::ExtractBoundaryShell(b.Mesh, shell);
-    b.ShellBytes = BufferBytes(shell.Points, 4) + BufferBytes(shell.Triangles, 4) +
-      4 * BufferBytes(shell.Boundary, 1) + BoundaryCornerBytes(shell.Triangles, shell.Boundary);
-  }
-  double box[6];
-  vtkDataArray* bb = b.Grid->GetFieldData()->GetArray("hvBrickBounds");
-  if (bb && bb->GetNumberOfValues() == 6)
-  {
-    for (int k = 0; k < 6; ++k)
-    {
-      box[k] = bb->GetComponent(k / bb->GetNumberOfComponents(), k % bb->GetNumberOfComponents());
-    }
-  }
-  else
-  {
-    b.Grid->GetBounds(box);
-  }
-  const double ext[3] = { box[1] - box[0], box[3] - box[2], box[5] - box[4] };
-  int dims[3];
-  hv::ResampleResolution(b.Grid->GetNumberOfCells(), ext, resolutionScale, dims);
-  return b.ShellBytes + static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2] * 8;
 }
 
 // The scheme and the spacings ll, lc (in units of the largest cell diameter) of a
@@ -297,7 +226,7 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
     double MeanValueSpacing = 0.25, LinearSpacing = 1.0 / 16; // ll, lc (cell diameters)
     bool WantInterior = false; // the scheme samples in the walk
     int MaxBrickCells = 0;
-    FieldArrays Fields{ nullptr, false, nullptr, false, nullptr };
+    hv::FieldArrays Fields{ nullptr, false, nullptr, false, nullptr };
     std::string FieldKey; // the fields' identity (names, arrays, modification times)
     PinholeView Pinhole;
     double Eye[3] = { 0, 0, 0 };
@@ -314,60 +243,6 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
   // position in its front-to-back order where the next render goes on.
   std::string ProgressKey;
   std::size_t ProgressNext = 0;
-
-  // The field values of brick b as the walk reads them (when pointValues is given):
-  // (scalar, doi) per point, (scalar, doi, diameter, 0) per cell; and the range of its
-  // finite scalars.
-  static void BrickValues(const Brick& b, const FieldArrays& fields, int component,
-    std::vector<float>* pointValues, std::vector<float>* cellValues, double range[2])
-  {
-    vtkDataArray* scalars = fields.Scalars;
-    vtkDataArray* pointDOI = fields.PointDOI;
-    const bool scalarsOnCells = fields.ScalarsOnCells, doiOnCells = fields.DOIOnCells;
-    const vtkIdType np = static_cast<vtkIdType>(b.Mesh.NumberOfPoints);
-    const int nc = static_cast<int>(b.Mesh.CellSizes.size());
-    if (pointValues)
-    {
-      pointValues->assign(2 * static_cast<std::size_t>(np), 0.0f);
-      cellValues->assign(4 * static_cast<std::size_t>(nc), 0.0f);
-    }
-    range[0] = VTK_DOUBLE_MAX;
-    range[1] = -VTK_DOUBLE_MAX;
-    auto scalarValue = [&](vtkIdType i)
-    {
-      double v = hv::TupleValue(scalars, i, component);
-      if (std::isnan(v) || std::isinf(v))
-      {
-        return std::nanf("");
-      }
-      range[0] = std::min(range[0], v);
-      range[1] = std::max(range[1], v);
-      return static_cast<float>(v);
-    };
-    for (vtkIdType p = 0; p < np; ++p)
-    {
-      const vtkIdType ip = b.InputPoint(p);
-      const float v = scalarsOnCells ? 0.0f : scalarValue(ip);
-      if (pointValues)
-      {
-        (*pointValues)[2 * p] = v;
-        (*pointValues)[2 * p + 1] =
-          pointDOI ? ClampedDOI(pointDOI->GetComponent(ip, 0)) : 1.0f;
-      }
-    }
-    for (int c = 0; c < nc; ++c)
-    {
-      const vtkIdType ic = b.InputCell(b.Mesh.InputCells[c]);
-      const float v = scalarsOnCells ? scalarValue(ic) : 0.0f;
-      if (cellValues)
-      {
-        (*cellValues)[4 * c] = v;
-        (*cellValues)[4 * c + 1] =
-          doiOnCells ? ClampedDOI(fields.DOI->GetComponent(ic, 0)) : 1.0f;
-        (*cellValues)[4 * c + 2] = b.Mesh.CellSizes[c];
-      }
-    }
-  }
 
   void ReleaseGL(vtkWindow* window)
   {
@@ -558,7 +433,7 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
       {
         const vtkIdType ip = b.InputPoint(i);
         s->SetValue(i, static_cast<float>(hv::TupleValue(scalars, ip, this->ScalarComponent)));
-        d->SetValue(i, pointDOI ? ClampedDOI(pointDOI->GetComponent(ip, 0)) : 1.0f);
+        d->SetValue(i, pointDOI ? hv::ClampedDOI(pointDOI->GetComponent(ip, 0)) : 1.0f);
       }
       g->GetPointData()->AddArray(s);
       g->GetPointData()->AddArray(d);
@@ -604,8 +479,8 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
       if (b.Class != 0)
       {
         bb.ByImportance.push_back(p);
-        bb.StructuredBytes[p] = StructuredBrickBytes(b, this->ResampleResolutionScale);
-        bb.UnstructuredBytes[p] = UnstructuredBrickBytes(b.Mesh);
+        bb.StructuredBytes[p] = hv::StructuredBrickBytes(b, this->ResampleResolutionScale);
+        bb.UnstructuredBytes[p] = hv::UnstructuredBrickBytes(b.Mesh);
       }
     }
     std::stable_sort(bb.ByImportance.begin(), bb.ByImportance.end(),
@@ -671,11 +546,7 @@ void vtkOpenGLHybridVolumeMapper::CountTextureBytes(int w, int h, int rw, int rh
   this->StructuredTextureBytes = 0;
   for (auto& b : in.Bricks)
   {
-    vtkIdType bytes = static_cast<vtkIdType>(b->VolumeBytes + b->EntryCornerBytes);
-    for (TextureBuffer* t : b->Buffers())
-    {
-      bytes += static_cast<vtkIdType>(t->Bytes);
-    }
+    const vtkIdType bytes = hv::HeldBytes(*b);
     (b->Class == 1 ? this->UnstructuredTextureBytes : this->StructuredTextureBytes) += bytes;
     this->TextureBytes += bytes;
   }
@@ -750,84 +621,12 @@ void vtkOpenGLHybridVolumeMapper::AssignResidency(const std::vector<char>& visib
 bool vtkOpenGLHybridVolumeMapper::UploadBrickVolume(int p)
 {
   vtkInternals& in = *this->Internals;
-  Brick& b = *in.Bricks[p];
   const double start = vtkTimerLog::GetUniversalTime();
-  vtkImageData* image = in.Resampler->GetBrickImage(p);
-  vtkDataArray* s = image ? image->GetPointData()->GetArray("hvScalar") : nullptr;
-  vtkDataArray* d = image ? image->GetPointData()->GetArray("DOI") : nullptr;
-  vtkDataArray* m = image ? image->GetPointData()->GetArray("vtkValidPointMask") : nullptr;
-  if (!s)
+  std::string error;
+  if (!hv::UploadBrickVolume(*in.Bricks[p], in.Resampler->GetBrickImage(p), in.Window, error))
   {
-    vtkErrorMacro("brick " << p << " could not be resampled");
+    vtkErrorMacro("brick " << p << ": " << error);
     return false;
-  }
-  int dims[3];
-  double origin[3], spacing[3];
-  image->GetDimensions(dims);
-  image->GetOrigin(origin);
-  image->GetSpacing(spacing);
-  // RGBA16 (unsigned normalized): scalar over the brick's finite range, DOI clamped
-  // to [0,1] as the optical model clamps it, each premultiplied by the validity
-  // mask, which filters alongside: half of float RGBA, and the scalar to 1/65535 of
-  // the brick's range.
-  const vtkIdType n = image->GetNumberOfPoints();
-  double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
-  auto valid = [&](vtkIdType i, double v)
-  { return !(m && !(m->GetComponent(i, 0) > 0.5)) && !std::isnan(v) && !std::isinf(v); };
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const double v = s->GetComponent(i, 0);
-    if (valid(i, v))
-    {
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
-  }
-  if (!(hi >= lo))
-  {
-    lo = hi = 0.0;
-  }
-  const double span = hi > lo ? hi - lo : 1.0;
-  std::vector<unsigned short> voxels(4 * static_cast<std::size_t>(n), 0);
-  auto unorm = [](double x)
-  { return static_cast<unsigned short>(std::lround(std::min(1.0, std::max(0.0, x)) * 65535.0)); };
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const double v = s->GetComponent(i, 0);
-    if (!valid(i, v))
-    {
-      continue; // outside the mesh: no value, weight 0
-    }
-    const double doi = d ? d->GetComponent(i, 0) : 1.0;
-    voxels[4 * i] = unorm((v - lo) / span);
-    voxels[4 * i + 1] = unorm(std::isnan(doi) ? 0.0 : doi);
-    voxels[4 * i + 2] = 65535;
-  }
-  auto t = vtkSmartPointer<vtkTextureObject>::New();
-  t->SetContext(in.Window);
-  t->SetInternalFormat(GL_RGBA16);
-  t->SetFormat(GL_RGBA);
-  t->SetDataType(GL_UNSIGNED_SHORT);
-  t->SetWrapS(vtkTextureObject::ClampToEdge);
-  t->SetWrapT(vtkTextureObject::ClampToEdge);
-  t->SetWrapR(vtkTextureObject::ClampToEdge);
-  t->SetMinificationFilter(vtkTextureObject::Linear);
-  t->SetMagnificationFilter(vtkTextureObject::Linear);
-  if (!t->Create3DFromRaw(static_cast<unsigned int>(dims[0]), static_cast<unsigned int>(dims[1]),
-        static_cast<unsigned int>(dims[2]), 4, VTK_UNSIGNED_SHORT, voxels.data()))
-  {
-    vtkErrorMacro("cannot upload the 3D texture of brick " << p);
-    return false;
-  }
-  b.VolumeRange[0] = static_cast<float>(lo);
-  b.VolumeRange[1] = static_cast<float>(span);
-  b.Volume = t;
-  b.VolumeBytes = voxels.size() * sizeof(unsigned short);
-  for (int k = 0; k < 3; ++k)
-  {
-    b.VolumeOrigin[k] = static_cast<float>(origin[k] - b.Mesh.Origin[k]);
-    b.VolumeSpacing[k] = static_cast<float>(spacing[k]);
-    b.VolumeDims[k] = static_cast<float>(dims[k]);
   }
   this->LastResampleSeconds += vtkTimerLog::GetUniversalTime() - start;
   ++this->NumberOfResampledBricks;
@@ -839,105 +638,24 @@ bool vtkOpenGLHybridVolumeMapper::UploadBrickVolume(int p)
 // evicts the bricks that are not resident (AssignResidency). The scalar range covers
 // every brick, resident or not.
 bool vtkOpenGLHybridVolumeMapper::UploadBricks(
-  vtkOpenGLRenderWindow* window, const FieldArrays& fields, const std::string& key)
+  vtkOpenGLRenderWindow* window, const std::string& key)
 {
   vtkInternals& in = *this->Internals;
+  const hv::FieldArrays& fields = in.Frame.Fields;
   for (auto& brick : in.Bricks)
   {
-    Brick& b = *brick;
-    if (!b.Resident)
+    std::string error;
+    if (!brick->Resident)
     {
-      if (b.Uploaded != 0 || b.Volume)
-      {
-        b.Release(window); // out of view: the GPU holds nothing of it
-        ++this->NumberOfEvictedBricks;
-      }
-      if (b.RangeKey != key)
-      {
-        vtkInternals::BrickValues(b, fields, this->ScalarComponent, nullptr, nullptr, b.ValueRange);
-        b.RangeKey = key;
-      }
-      continue;
+      // Out of view: the GPU holds nothing of it.
+      this->NumberOfEvictedBricks +=
+        hv::EvictBrick(*brick, window, fields, this->ScalarComponent, key) ? 1 : 0;
     }
-    if (b.Class != 2 && b.Volume)
+    else if (!hv::UploadBrick(*brick, window, fields, this->ScalarComponent, key, error))
     {
-      b.Volume->ReleaseGraphicsResources(window); // promoted: no 3D texture
-      b.Volume = nullptr;
-      b.VolumeBytes = 0;
-    }
-    // Geometry: unstructured bricks walk through every face triangle; structured and
-    // empty bricks only peel through their boundary, so they hold just the boundary
-    // triangles and their points (a 64K-cell brick: ~10x fewer triangles).
-    const int geometry = b.Class == 1 ? 1 : 2;
-    if (b.Uploaded != geometry)
-    {
-      bool ok = true;
-      if (geometry == 1)
-      {
-        ok = b.Points.Upload(window, b.Mesh.Points, 4, VTK_FLOAT, GL_RGBA32F);
-        ok = ok && b.Triangles.Upload(window, b.Mesh.Triangles, 4, VTK_INT, GL_RGBA32I);
-        ok = ok && b.TriangleCells.Upload(window, b.Mesh.TriangleCells, 2, VTK_INT, GL_RG32I);
-        ok = ok &&
-          hv::UploadEntries(b, window, b.Mesh.Points, b.Mesh.Triangles, b.Mesh.EntryTriangles(),
-            b.Mesh.EntryGroupEnd);
-      }
-      else
-      {
-        hv::BoundaryShell shell;
-        hv::ExtractBoundaryShell(b.Mesh, shell);
-        ok = b.Points.Upload(window, shell.Points, 4, VTK_FLOAT, GL_RGBA32F);
-        ok = ok && b.Triangles.Upload(window, shell.Triangles, 4, VTK_INT, GL_RGBA32I);
-        ok = ok &&
-          hv::UploadEntries(b, window, shell.Points, shell.Triangles, shell.Boundary, nullptr);
-        b.TriangleCells.Release(window);
-      }
-      if (!ok)
-      {
-        vtkErrorMacro("cannot upload the mesh to texture buffers");
-        return false;
-      }
-      b.Uploaded = geometry;
-    }
-    if (b.Class == 1 && !b.UploadedCells)
-    {
-      // The walk's cell sets: unstructured bricks only.
-      bool ok = b.Cells.Upload(window, b.Mesh.Cells, 4, VTK_INT, GL_RGBA32I);
-      ok = ok && b.Interior.Upload(window, b.Mesh.Interior, 4, VTK_INT, GL_RGBA32I);
-      ok = ok && b.CellPoints.Upload(window, b.Mesh.CellPoints, 4, VTK_FLOAT, GL_RGBA32F);
-      ok = ok && b.CellPointIds.Upload(window, b.Mesh.CellPointIds, 1, VTK_INT, GL_R32I);
-      ok = ok && b.CellEdges.Upload(window, b.Mesh.CellEdges, 1, VTK_INT, GL_R32I);
-      if (!ok)
-      {
-        vtkErrorMacro("cannot upload the mesh to texture buffers");
-        return false;
-      }
-      b.UploadedCells = true;
-    }
-    else if (b.Class != 1 && b.UploadedCells)
-    {
-      for (TextureBuffer* t : { &b.Cells, &b.Interior, &b.CellPoints, &b.CellPointIds, &b.CellEdges,
-             &b.PointValues, &b.CellValues })
-      {
-        t->Release(window);
-      }
-      b.UploadedCells = false;
-    }
-    if (b.FieldKey == FieldKey(key, b) && b.RangeKey == key)
-    {
-      continue;
-    }
-    std::vector<float> pointValues, cellValues;
-    vtkInternals::BrickValues(
-      b, fields, this->ScalarComponent, &pointValues, &cellValues, b.ValueRange);
-    b.RangeKey = key;
-    if (b.Class == 1 &&
-      (!b.PointValues.Upload(window, pointValues, 2, VTK_FLOAT, GL_RG32F) ||
-        !b.CellValues.Upload(window, cellValues, 4, VTK_FLOAT, GL_RGBA32F)))
-    {
-      vtkErrorMacro("cannot upload the field values");
+      vtkErrorMacro(<< error);
       return false;
     }
-    b.FieldKey = FieldKey(key, b);
   }
   in.ScalarRange[0] = VTK_DOUBLE_MAX;
   in.ScalarRange[1] = -VTK_DOUBLE_MAX;
@@ -1002,8 +720,9 @@ bool vtkOpenGLHybridVolumeMapper::UploadColorMap(
 }
 
 // The arrays a frame renders, by the mapper's names; false (with an error) if missing.
-bool vtkOpenGLHybridVolumeMapper::FindFields(vtkUnstructuredGrid* input, FieldArrays& fields)
+bool vtkOpenGLHybridVolumeMapper::FindFields(vtkUnstructuredGrid* input)
 {
+  hv::FieldArrays& fields = this->Internals->Frame.Fields;
   const char* name = this->ScalarArrayName;
   bool scalarsOnCells = false;
   vtkDataArray* scalars = hv::FindArray(input, name, &scalarsOnCells);
@@ -1081,10 +800,11 @@ bool vtkOpenGLHybridVolumeMapper::EnsureMesh(
 // The fields on the bricks: classification (and resampling) when the fields, the
 // budget or the scheme change, the DOI of brushes, and the value uploads; `key` gets
 // the fields' identity. False on error.
-bool vtkOpenGLHybridVolumeMapper::EnsureFields(vtkUnstructuredGrid* input, FieldArrays& fields, int preset, int scheme,
-  vtkMTimeType meshTime, std::string& key)
+bool vtkOpenGLHybridVolumeMapper::EnsureFields(
+  vtkUnstructuredGrid* input, int preset, int scheme, vtkMTimeType meshTime, std::string& key)
 {
   vtkInternals& in = *this->Internals;
+  hv::FieldArrays& fields = in.Frame.Fields;
   vtkDataArray* scalars = fields.Scalars;
   const bool scalarsOnCells = fields.ScalarsOnCells;
   vtkDataArray* doiArray = fields.DOI;
@@ -1113,7 +833,7 @@ bool vtkOpenGLHybridVolumeMapper::EnsureFields(vtkUnstructuredGrid* input, Field
     bool stale = reclassify && classify;
     for (auto& b : in.Bricks)
     {
-      stale = stale || b->FieldKey != FieldKey(fieldKey.str(), *b);
+      stale = stale || b->FieldKey != hv::FieldKey(fieldKey.str(), *b);
     }
     if (stale)
     {
@@ -1219,12 +939,12 @@ bool vtkOpenGLHybridVolumeMapper::PrepareFrame(
 {
   vtkInternals& in = *this->Internals;
   vtkInternals::FrameState& f = in.Frame;
-  f.Fields = FieldArrays{ nullptr, false, nullptr, false, nullptr };
-  if (!this->FindFields(input, f.Fields))
+  f.Fields = hv::FieldArrays{ nullptr, false, nullptr, false, nullptr };
+  if (!this->FindFields(input))
   {
     return false;
   }
-  const FieldArrays& fields = f.Fields;
+  const hv::FieldArrays& fields = f.Fields;
 
   // Quality. An interactive render: the window asks for more frames per second than
   // InteractiveUpdateRate. (Not the interactor's StillUpdateRate: ParaView's views
@@ -1270,7 +990,7 @@ bool vtkOpenGLHybridVolumeMapper::PrepareFrame(
     return false;
   }
   in.Window = window;
-  return this->EnsureFields(input, f.Fields, f.Preset, f.Scheme, meshTime, f.FieldKey);
+  return this->EnsureFields(input, f.Preset, f.Scheme, meshTime, f.FieldKey);
 }
 
 // Render's second step: the camera, the bricks the GPU holds for this view, the
@@ -1302,7 +1022,7 @@ bool vtkOpenGLHybridVolumeMapper::PrepareView(
   }
   this->AssignResidency(visible);
   const double uploadStart = vtkTimerLog::GetUniversalTime();
-  if (!this->UploadBricks(window, f.Fields, f.FieldKey))
+  if (!this->UploadBricks(window, f.FieldKey))
   {
     return false;
   }

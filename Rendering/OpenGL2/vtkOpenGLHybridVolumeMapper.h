@@ -81,25 +81,17 @@ private:
    */
   bool ClassifyBricks(
     vtkDataArray* scalars, vtkDataArray* pointDOI, bool classify, int scheme, vtkIdType budget);
-  /** The arrays a frame renders (DOI: nullptr for DOI 1; PointDOI: the point DOI). */
-  struct FieldArrays
-  {
-    vtkDataArray* Scalars;
-    bool ScalarsOnCells;
-    vtkDataArray* DOI;
-    bool DOIOnCells;
-    vtkDataArray* PointDOI;
-  };
   /** Resamples structured brick p and uploads its 3D texture; false on error. */
   bool UploadBrickVolume(int p);
-  /** The arrays a frame renders (see FieldArrays); false with an error if missing. */
-  bool FindFields(vtkUnstructuredGrid* input, FieldArrays& fields);
+  /** The arrays the frame renders (its Fields); false with an error if missing. */
+  bool FindFields(vtkUnstructuredGrid* input);
   /** Bricks and GPU meshes of the input, cached on its geometry; false on error. */
   bool EnsureMesh(vtkUnstructuredGrid* input, bool prepareInterior, vtkMTimeType& meshTime);
   /** Classification and DOI for the frame's fields; false on error. */
-  bool EnsureFields(vtkUnstructuredGrid* input, FieldArrays& fields, int preset, int scheme, vtkMTimeType meshTime, std::string& key);
+  bool EnsureFields(
+    vtkUnstructuredGrid* input, int preset, int scheme, vtkMTimeType meshTime, std::string& key);
   /** Uploads each resident brick's buffers and field values, evicts the others; false on error. */
-  bool UploadBricks(vtkOpenGLRenderWindow* window, const FieldArrays& fields, const std::string& key);
+  bool UploadBricks(vtkOpenGLRenderWindow* window, const std::string& key);
   /** The bricks' cells around an eye (world coordinates) inside the mesh. */
   void FindEye(const double eye[3]);
   /** The bricks front to back from the eye (the kD-tree's order). */

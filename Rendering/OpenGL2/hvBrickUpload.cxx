@@ -1,0 +1,333 @@
+#include "hvBrickUpload.h"
+
+#include "hvBrickResample.h" // ResampleResolution: the structured bricks' texture sizes
+#include "hvOpenGL.h"
+#include "hvVTKArrays.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hv
+{
+namespace
+{
+// Bytes of the texture buffers an unstructured brick uploads (as TextureBuffer::Upload
+// does: an empty buffer holds one texel).
+template <typename T>
+vtkIdType BufferBytes(const std::vector<T>& v, std::size_t components)
+{
+  return static_cast<vtkIdType>(std::max(v.size(), components) * sizeof(T));
+}
+// Bytes of the element buffer of the mesh boundary's entries (neighbour -1; the
+// interactive coverage pass draws them, hvGPUBrick.h BoundaryCorners).
+vtkIdType BoundaryCornerBytes(const std::vector<int>& triangles, const std::vector<int>& entries)
+{
+  const auto boundary = std::count_if(entries.begin(), entries.end(),
+    [&](int t) { return triangles[4 * static_cast<std::size_t>(t) + 3] == -1; });
+  return static_cast<vtkIdType>(std::max<std::ptrdiff_t>(boundary, 1) * 3 * sizeof(unsigned int));
+}
+
+}
+
+std::string FieldKey(const std::string& fields, const GPUBrick& b)
+{
+  return fields + (b.Class == 1 ? ":u" : ":s");
+}
+
+vtkIdType UnstructuredBrickBytes(const GPUMesh& m)
+{
+  const std::size_t np = m.NumberOfPoints, nc = m.CellSizes.size();
+  return BufferBytes(m.Points, 4) + BufferBytes(m.Triangles, 4) + BufferBytes(m.TriangleCells, 2) +
+    4 * BufferBytes(m.EntryTriangles(), 1) + BoundaryCornerBytes(m.Triangles, m.EntryTriangles()) +
+    BufferBytes(m.Cells, 4) + BufferBytes(m.Interior, 4) +
+    BufferBytes(m.CellPoints, 4) + BufferBytes(m.CellPointIds, 1) + BufferBytes(m.CellEdges, 1) +
+    static_cast<vtkIdType>(std::max<std::size_t>(2 * np, 2) * sizeof(float)) +
+    static_cast<vtkIdType>(std::max<std::size_t>(4 * nc, 4) * sizeof(float));
+}
+
+// Bytes a structured brick holds: its boundary shell (hvGPUMesh.h BoundaryShell) and
+// its RGBA16 3D texture at the resampler's resolution for the brick's box.
+vtkIdType StructuredBrickBytes(GPUBrick& b, double resolutionScale)
+{
+  if (b.ShellBytes < 0)
+  {
+    BoundaryShell shell;
+    ExtractBoundaryShell(b.Mesh, shell);
+    b.ShellBytes = BufferBytes(shell.Points, 4) + BufferBytes(shell.Triangles, 4) +
+      4 * BufferBytes(shell.Boundary, 1) + BoundaryCornerBytes(shell.Triangles, shell.Boundary);
+  }
+  double box[6];
+  vtkDataArray* bb = b.Grid->GetFieldData()->GetArray("hvBrickBounds");
+  if (bb && bb->GetNumberOfValues() == 6)
+  {
+    for (int k = 0; k < 6; ++k)
+    {
+      box[k] = bb->GetComponent(k / bb->GetNumberOfComponents(), k % bb->GetNumberOfComponents());
+    }
+  }
+  else
+  {
+    b.Grid->GetBounds(box);
+  }
+  const double ext[3] = { box[1] - box[0], box[3] - box[2], box[5] - box[4] };
+  int dims[3];
+  ResampleResolution(b.Grid->GetNumberOfCells(), ext, resolutionScale, dims);
+  return b.ShellBytes + static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2] * 8;
+}
+
+
+// The texture bytes the budget counts for a brick (TextureBuffer::Bytes, the element
+// buffers and the 3D texture).
+vtkIdType HeldBytes(GPUBrick& b)
+{
+  vtkIdType bytes = static_cast<vtkIdType>(b.VolumeBytes + b.EntryCornerBytes);
+  for (TextureBuffer* t : b.Buffers())
+  {
+    bytes += static_cast<vtkIdType>(t->Bytes);
+  }
+  return bytes;
+}
+
+void BrickValues(const GPUBrick& b, const FieldArrays& fields, int component,
+  std::vector<float>* pointValues, std::vector<float>* cellValues, double range[2])
+{
+  vtkDataArray* scalars = fields.Scalars;
+  vtkDataArray* pointDOI = fields.PointDOI;
+  const bool scalarsOnCells = fields.ScalarsOnCells, doiOnCells = fields.DOIOnCells;
+  const vtkIdType np = static_cast<vtkIdType>(b.Mesh.NumberOfPoints);
+  const int nc = static_cast<int>(b.Mesh.CellSizes.size());
+  if (pointValues)
+  {
+    pointValues->assign(2 * static_cast<std::size_t>(np), 0.0f);
+    cellValues->assign(4 * static_cast<std::size_t>(nc), 0.0f);
+  }
+  range[0] = VTK_DOUBLE_MAX;
+  range[1] = -VTK_DOUBLE_MAX;
+  auto scalarValue = [&](vtkIdType i)
+  {
+    double v = hv::TupleValue(scalars, i, component);
+    if (std::isnan(v) || std::isinf(v))
+    {
+      return std::nanf("");
+    }
+    range[0] = std::min(range[0], v);
+    range[1] = std::max(range[1], v);
+    return static_cast<float>(v);
+  };
+  for (vtkIdType p = 0; p < np; ++p)
+  {
+    const vtkIdType ip = b.InputPoint(p);
+    const float v = scalarsOnCells ? 0.0f : scalarValue(ip);
+    if (pointValues)
+    {
+      (*pointValues)[2 * p] = v;
+      (*pointValues)[2 * p + 1] =
+        pointDOI ? ClampedDOI(pointDOI->GetComponent(ip, 0)) : 1.0f;
+    }
+  }
+  for (int c = 0; c < nc; ++c)
+  {
+    const vtkIdType ic = b.InputCell(b.Mesh.InputCells[c]);
+    const float v = scalarsOnCells ? scalarValue(ic) : 0.0f;
+    if (cellValues)
+    {
+      (*cellValues)[4 * c] = v;
+      (*cellValues)[4 * c + 1] =
+        doiOnCells ? ClampedDOI(fields.DOI->GetComponent(ic, 0)) : 1.0f;
+      (*cellValues)[4 * c + 2] = b.Mesh.CellSizes[c];
+    }
+  }
+}
+
+
+
+bool UploadBrickVolume(
+  GPUBrick& b, vtkImageData* image, vtkOpenGLRenderWindow* window, std::string& error)
+{
+  vtkDataArray* s = image ? image->GetPointData()->GetArray("hvScalar") : nullptr;
+  vtkDataArray* d = image ? image->GetPointData()->GetArray("DOI") : nullptr;
+  vtkDataArray* m = image ? image->GetPointData()->GetArray("vtkValidPointMask") : nullptr;
+  if (!s)
+  {
+    error = "could not be resampled";
+    return false;
+  }
+  int dims[3];
+  double origin[3], spacing[3];
+  image->GetDimensions(dims);
+  image->GetOrigin(origin);
+  image->GetSpacing(spacing);
+  // RGBA16 (unsigned normalized): scalar over the brick's finite range, DOI clamped
+  // to [0,1] as the optical model clamps it, each premultiplied by the validity
+  // mask, which filters alongside: half of float RGBA, and the scalar to 1/65535 of
+  // the brick's range.
+  const vtkIdType n = image->GetNumberOfPoints();
+  double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
+  auto valid = [&](vtkIdType i, double v)
+  { return !(m && !(m->GetComponent(i, 0) > 0.5)) && !std::isnan(v) && !std::isinf(v); };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double v = s->GetComponent(i, 0);
+    if (valid(i, v))
+    {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  if (!(hi >= lo))
+  {
+    lo = hi = 0.0;
+  }
+  const double span = hi > lo ? hi - lo : 1.0;
+  std::vector<unsigned short> voxels(4 * static_cast<std::size_t>(n), 0);
+  auto unorm = [](double x)
+  { return static_cast<unsigned short>(std::lround(std::min(1.0, std::max(0.0, x)) * 65535.0)); };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double v = s->GetComponent(i, 0);
+    if (!valid(i, v))
+    {
+      continue; // outside the mesh: no value, weight 0
+    }
+    const double doi = d ? d->GetComponent(i, 0) : 1.0;
+    voxels[4 * i] = unorm((v - lo) / span);
+    voxels[4 * i + 1] = unorm(std::isnan(doi) ? 0.0 : doi);
+    voxels[4 * i + 2] = 65535;
+  }
+  auto t = vtkSmartPointer<vtkTextureObject>::New();
+  t->SetContext(window);
+  t->SetInternalFormat(GL_RGBA16);
+  t->SetFormat(GL_RGBA);
+  t->SetDataType(GL_UNSIGNED_SHORT);
+  t->SetWrapS(vtkTextureObject::ClampToEdge);
+  t->SetWrapT(vtkTextureObject::ClampToEdge);
+  t->SetWrapR(vtkTextureObject::ClampToEdge);
+  t->SetMinificationFilter(vtkTextureObject::Linear);
+  t->SetMagnificationFilter(vtkTextureObject::Linear);
+  if (!t->Create3DFromRaw(static_cast<unsigned int>(dims[0]), static_cast<unsigned int>(dims[1]),
+        static_cast<unsigned int>(dims[2]), 4, VTK_UNSIGNED_SHORT, voxels.data()))
+  {
+    error = "cannot upload its 3D texture";
+    return false;
+  }
+  b.VolumeRange[0] = static_cast<float>(lo);
+  b.VolumeRange[1] = static_cast<float>(span);
+  b.Volume = t;
+  b.VolumeBytes = voxels.size() * sizeof(unsigned short);
+  for (int k = 0; k < 3; ++k)
+  {
+    b.VolumeOrigin[k] = static_cast<float>(origin[k] - b.Mesh.Origin[k]);
+    b.VolumeSpacing[k] = static_cast<float>(spacing[k]);
+    b.VolumeDims[k] = static_cast<float>(dims[k]);
+  }
+  return true;
+}
+
+
+bool UploadBrick(GPUBrick& b, vtkOpenGLRenderWindow* window, const FieldArrays& fields,
+  int component, const std::string& fieldKey, std::string& error)
+{
+  if (b.Class != 2 && b.Volume)
+  {
+    b.Volume->ReleaseGraphicsResources(window); // promoted: no 3D texture
+    b.Volume = nullptr;
+    b.VolumeBytes = 0;
+  }
+  // Geometry: unstructured bricks walk through every face triangle; structured and
+  // empty bricks only peel through their boundary, so they hold just the boundary
+  // triangles and their points (a 64K-cell brick: ~10x fewer triangles).
+  const int geometry = b.Class == 1 ? 1 : 2;
+  if (b.Uploaded != geometry)
+  {
+    bool ok = true;
+    if (geometry == 1)
+    {
+      ok = b.Points.Upload(window, b.Mesh.Points, 4, VTK_FLOAT, GL_RGBA32F);
+      ok = ok && b.Triangles.Upload(window, b.Mesh.Triangles, 4, VTK_INT, GL_RGBA32I);
+      ok = ok && b.TriangleCells.Upload(window, b.Mesh.TriangleCells, 2, VTK_INT, GL_RG32I);
+      ok = ok &&
+        UploadEntries(b, window, b.Mesh.Points, b.Mesh.Triangles, b.Mesh.EntryTriangles(),
+          b.Mesh.EntryGroupEnd);
+    }
+    else
+    {
+      BoundaryShell shell;
+      ExtractBoundaryShell(b.Mesh, shell);
+      ok = b.Points.Upload(window, shell.Points, 4, VTK_FLOAT, GL_RGBA32F);
+      ok = ok && b.Triangles.Upload(window, shell.Triangles, 4, VTK_INT, GL_RGBA32I);
+      ok = ok &&
+        UploadEntries(b, window, shell.Points, shell.Triangles, shell.Boundary, nullptr);
+      b.TriangleCells.Release(window);
+    }
+    if (!ok)
+    {
+      error = "cannot upload the mesh to texture buffers";
+      return false;
+    }
+    b.Uploaded = geometry;
+  }
+  if (b.Class == 1 && !b.UploadedCells)
+  {
+    // The walk's cell sets: unstructured bricks only.
+    bool ok = b.Cells.Upload(window, b.Mesh.Cells, 4, VTK_INT, GL_RGBA32I);
+    ok = ok && b.Interior.Upload(window, b.Mesh.Interior, 4, VTK_INT, GL_RGBA32I);
+    ok = ok && b.CellPoints.Upload(window, b.Mesh.CellPoints, 4, VTK_FLOAT, GL_RGBA32F);
+    ok = ok && b.CellPointIds.Upload(window, b.Mesh.CellPointIds, 1, VTK_INT, GL_R32I);
+    ok = ok && b.CellEdges.Upload(window, b.Mesh.CellEdges, 1, VTK_INT, GL_R32I);
+    if (!ok)
+    {
+      error = "cannot upload the mesh to texture buffers";
+      return false;
+    }
+    b.UploadedCells = true;
+  }
+  else if (b.Class != 1 && b.UploadedCells)
+  {
+    for (TextureBuffer* t : { &b.Cells, &b.Interior, &b.CellPoints, &b.CellPointIds, &b.CellEdges,
+           &b.PointValues, &b.CellValues })
+    {
+      t->Release(window);
+    }
+    b.UploadedCells = false;
+  }
+  if (b.FieldKey == FieldKey(fieldKey, b) && b.RangeKey == fieldKey)
+  {
+    return true;
+  }
+  std::vector<float> pointValues, cellValues;
+  BrickValues(b, fields, component, &pointValues, &cellValues, b.ValueRange);
+  b.RangeKey = fieldKey;
+  if (b.Class == 1 &&
+    (!b.PointValues.Upload(window, pointValues, 2, VTK_FLOAT, GL_RG32F) ||
+      !b.CellValues.Upload(window, cellValues, 4, VTK_FLOAT, GL_RGBA32F)))
+  {
+    error = "cannot upload the field values";
+    return false;
+  }
+  b.FieldKey = FieldKey(fieldKey, b);
+  return true;
+}
+
+bool EvictBrick(GPUBrick& b, vtkOpenGLRenderWindow* window, const FieldArrays& fields,
+  int component, const std::string& fieldKey)
+{
+  const bool held = b.Uploaded != 0 || b.Volume;
+  if (held)
+  {
+    b.Release(window);
+  }
+  if (b.RangeKey != fieldKey)
+  {
+    BrickValues(b, fields, component, nullptr, nullptr, b.ValueRange);
+    b.RangeKey = fieldKey;
+  }
+  return held;
+}
+}
