@@ -174,8 +174,11 @@ public:
    * which GetLastImage then holds: bilinearly, but pixels whose rays miss the mesh
    * stay empty and, with boundary samples, each pixel interpolates only the rays that
    * cross the same boundary layers (the mesh boundary rasterized at both
-   * resolutions), so silhouettes and the edges of inner walls stay sharp. Features
-   * thinner than the ray spacing can still be missed.
+   * resolutions), so silhouettes and the edges of inner walls stay sharp. Each ray's
+   * first and last boundary samples (its nearest and farthest boundary crossing) are
+   * taken at full resolution, so silhouette lines and grazing walls thinner than the
+   * ray spacing are drawn as at full resolution where they are a ray's first or last
+   * crossing; inner features thinner than the ray spacing can still be missed.
    */
   vtkSetClampMacro(InteractiveSubsampling, int, 1, 8);
   vtkGetMacro(InteractiveSubsampling, int);

@@ -25,22 +25,29 @@ bool Magnifier::Ensure(vtkOpenGLRenderWindow* window, int w, int h, int rw, int 
   vtkOpenGLState* state = window->GetState();
   state->PushFramebufferBindings();
   bool ok = true;
-  // Float RGBA for the image, RG (crossings, sum of |n.v|) for the counts.
+  // Float RGBA for the image and the crossings (with depth for their extremes).
   auto make = [&](vtkSmartPointer<vtkTextureObject>& texture,
-                vtkSmartPointer<vtkOpenGLFramebufferObject>& fbo, int tw, int th, bool rgba)
+                vtkSmartPointer<vtkOpenGLFramebufferObject>& fbo, int tw, int th,
+                vtkSmartPointer<vtkTextureObject>* depth)
   {
-    texture = rgba ? MakeScreenTexture(window, tw, th, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT)
-                   : MakeScreenTexture(window, tw, th, GL_RG32F, GL_RG, GL_FLOAT, 2, VTK_FLOAT);
+    texture = MakeScreenTexture(window, tw, th, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT);
     fbo = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
     fbo->SetContext(window);
     fbo->Bind();
     fbo->AddColorAttachment(0, texture);
+    if (depth)
+    {
+      *depth = vtkSmartPointer<vtkTextureObject>::New();
+      (*depth)->SetContext(window);
+      (*depth)->AllocateDepth(tw, th, vtkTextureObject::Float32);
+      fbo->AddDepthAttachment(*depth);
+    }
     fbo->ActivateDrawBuffers(1);
     ok = ok && fbo->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
   };
-  make(this->Image, this->ImageFBO, w, h, true);
-  make(this->Crossings, this->CrossingsFBO, w, h, false);
-  make(this->TexelCrossings, this->TexelCrossingsFBO, rw, rh, false);
+  make(this->Image, this->ImageFBO, w, h, nullptr);
+  make(this->Crossings, this->CrossingsFBO, w, h, &this->Depth);
+  make(this->TexelCrossings, this->TexelCrossingsFBO, rw, rh, &this->TexelDepth);
   state->PopFramebufferBindings();
   const int size[4] = { w, h, rw, rh };
   std::copy(size, size + 4, this->Size);
@@ -49,7 +56,8 @@ bool Magnifier::Ensure(vtkOpenGLRenderWindow* window, int w, int h, int rw, int 
 
 void Magnifier::Release(vtkWindow* window)
 {
-  for (auto* t : { &this->Image, &this->Crossings, &this->TexelCrossings })
+  for (auto* t : { &this->Image, &this->Crossings, &this->TexelCrossings, &this->Depth,
+         &this->TexelDepth })
   {
     if (*t)
     {
@@ -101,22 +109,11 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
   glEnable(GL_DEPTH_CLAMP);
   vao->Bind();
   this->LastCounting = counting;
-  // Level 0: the pixels (w x h), level 1: the texels (rw x rh).
-  vtkOpenGLFramebufferObject* targets[2] = { this->CrossingsFBO, this->TexelCrossingsFBO };
-  for (int level = 0; level < 2; ++level)
+  auto drawBricks = [&](bool own)
   {
-    const bool draw = counting == Layers || (counting == Coverage && level == 0);
-    targets[level]->Bind();
-    targets[level]->ActivateDrawBuffers(1);
-    state->vtkglViewport(0, 0, this->Size[2 * level], this->Size[2 * level + 1]);
-    const GLfloat clear[4] = { draw ? 0.0f : 1.0f, 0.0f, 0.0f, 0.0f };
-    glClearBufferfv(GL_COLOR, 0, clear);
-    for (GPUBrick* br : draw ? bricks : std::vector<GPUBrick*>())
+    for (GPUBrick* br : bricks)
     {
-      // Layers count each crossing once: the triangles the brick owns. The coverage
-      // takes all the brick holds (its owner may lie outside the view frustum).
-      const int count =
-        counting == Layers ? br->OwnBoundaryTriangleCount : br->BoundaryTriangleCount;
+      const int count = own ? br->OwnBoundaryTriangleCount : br->BoundaryTriangleCount;
       if (!br->BoundaryCorners || !br->Points.Texture || count == 0)
       {
         continue;
@@ -131,6 +128,46 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
       br->BoundaryCorners->Release();
       br->Points.Texture->Deactivate();
     }
+  };
+  // Level 0: the pixels (w x h), level 1: the texels (rw x rh).
+  vtkOpenGLFramebufferObject* targets[2] = { this->CrossingsFBO, this->TexelCrossingsFBO };
+  for (int level = 0; level < 2; ++level)
+  {
+    const bool draw = counting == Layers || (counting == Coverage && level == 0);
+    targets[level]->Bind();
+    targets[level]->ActivateDrawBuffers(1);
+    state->vtkglViewport(0, 0, this->Size[2 * level], this->Size[2 * level + 1]);
+    const GLfloat clear[4] = { draw ? 0.0f : 1.0f, 0.0f, 0.0f, 0.0f };
+    glClearBufferfv(GL_COLOR, 0, clear);
+    if (!draw)
+    {
+      continue;
+    }
+    // Counts and sums (red, green): Layers count each crossing once, so each brick
+    // draws the triangles it owns. The coverage takes all a brick holds (its owner
+    // may lie outside the view frustum).
+    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_FALSE, GL_FALSE);
+    drawBricks(counting == Layers);
+    if (counting == Layers)
+    {
+      // The |n.v| of the nearest crossing (blue) and of the farthest (alpha), by
+      // depth tests over every triangle the bricks hold (one drawn twice has one depth).
+      state->vtkglDisable(GL_BLEND);
+      state->vtkglEnable(GL_DEPTH_TEST);
+      state->vtkglDepthMask(GL_TRUE);
+      for (int extreme = 0; extreme < 2; ++extreme)
+      {
+        const GLfloat depth = extreme == 0 ? 1.0f : 0.0f;
+        glClearBufferfv(GL_DEPTH, 0, &depth);
+        state->vtkglDepthFunc(extreme == 0 ? GL_LESS : GL_GREATER);
+        state->vtkglColorMask(GL_FALSE, GL_FALSE, extreme == 0, extreme == 1);
+        drawBricks(false);
+      }
+      state->vtkglDepthFunc(GL_LEQUAL);
+      state->vtkglDisable(GL_DEPTH_TEST);
+      state->vtkglEnable(GL_BLEND);
+    }
+    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   }
   vao->Release();
   glDisable(GL_DEPTH_CLAMP);
@@ -141,7 +178,7 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
 
 bool Magnifier::Magnify(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
   const std::string& vs, const std::string& fs, vtkTextureObject* accumulation, int scale,
-  std::string& error)
+  const BoundaryOptics& boundary, std::string& error)
 {
   vtkShaderProgram* program =
     window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
@@ -166,6 +203,10 @@ bool Magnifier::Magnify(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObjec
   program->SetUniformi("in_crossings", this->Crossings->GetTextureUnit());
   program->SetUniformi("in_scale", scale);
   program->SetUniformi("in_matchCrossings", this->LastCounting == Layers ? 1 : 0);
+  program->SetUniformi("in_boundary", this->LastCounting == Layers ? boundary.Mode : 0);
+  program->SetUniformf("in_boundaryOpacity", boundary.Opacity);
+  program->SetUniform3f("in_boundaryColor", boundary.Color);
+  program->SetUniformi("in_lastComposited", boundary.LastComposited ? 1 : 0);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   this->Crossings->Deactivate();
   this->TexelCrossings->Deactivate();

@@ -14,6 +14,16 @@
 // volume is continuous across every layer's edge, the silhouette included (a ray
 // grazing one misses little of the volume): the pixels whose rays meet the mesh are
 // then plainly bilinear (the texels outside hold the volume's fall to zero).
+//
+// The boundary samples themselves are thin where they matter most: a silhouette
+// line, a grazing wall, is often narrower than the texel spacing, so no texel's ray
+// samples it as the pixel's would. The first and the last crossing of a ray (the
+// nearest and farthest boundary triangle, rasterized with depth tests at both
+// resolutions) are its first and last events: nothing composites before or after
+// them. So the magnification takes them out of each texel's accumulation
+// (un-compositing, exact up to the float |n.v|), interpolates what lies between, and
+// composites the pixel's own first and last samples around it. A convex mesh's
+// boundary is then exact at full resolution.
 // Private to HybridVolume::RenderingOpenGL2.
 #ifndef hvMagnify_h
 #define hvMagnify_h
@@ -41,10 +51,12 @@ public:
   /** The targets of a w x h image magnified from rw x rh texels. False on failure. */
   bool Ensure(vtkOpenGLRenderWindow* window, int w, int h, int rw, int rh);
   void Release(vtkWindow* window);
-  /** Bytes of the targets of a w x h image from rw x rh texels. */
+  /** Bytes of the targets of a w x h image magnified from rw x rh texels: the image
+   *  (RGBA32F) and at both resolutions the crossings (RGBA32F) and their depth. */
   static long long Bytes(int w, int h, int rw, int rh)
   {
-    return static_cast<long long>(w) * h * (8 + 16) + static_cast<long long>(rw) * rh * 8;
+    return static_cast<long long>(w) * h * (16 + 16 + 4) +
+      static_cast<long long>(rw) * rh * (16 + 4);
   }
 
   /** What CountCrossings counts. */
@@ -58,28 +70,43 @@ public:
    * Counts for each pixel and texel the mesh boundary triangles its ray crosses and
    * sums their |n.v|: the resident `bricks'` mesh boundary triangles, depth-clamped
    * (a triangle across the near plane still counts), both facings for Layers, the
-   * ones facing the eye for Coverage. vs, fs: hvCrossingVS.glsl and hvCrossingFS.glsl,
+   * ones facing the eye for Coverage. For Layers also the |n.v| of the nearest and
+   * of the farthest crossing. vs, fs: hvCrossingVS.glsl and hvCrossingFS.glsl,
    * prepared. False with `error` set if the shader fails.
    */
   bool CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
     const std::string& vs, const std::string& fs, const std::vector<GPUBrick*>& bricks,
     const glm::dvec3& eye, vtkMatrix4x4* wcdc, Counting counting, std::string& error);
+  /** The boundary samples as the walk composites them (optical-model.md). */
+  struct BoundaryOptics
+  {
+    int Mode = 0; // 1 silhouette, 2 surface
+    float Opacity = 0.0f;
+    float Color[3] = { 1.0f, 1.0f, 1.0f };
+    // The last crossing is the accumulation's last sample (not with a single peel per
+    // brick, which stops at a brick's first exit).
+    bool LastComposited = true;
+  };
   /**
    * Magnifies accumulation (rw x rh, premultiplied RGBA) into Image; vs, fs:
    * hvQuadVS.glsl and hvMagnifyFS.glsl, prepared. After CountCrossings: with Layers a
-   * pixel interpolates among the texels whose rays cross the same boundary layers as
-   * its own. False with `error` set if the shader fails.
+   * pixel interpolates, among the texels whose rays cross the same boundary layers as
+   * its own, what lies between their first and last crossings, and composites its own
+   * first and last boundary samples (`boundary`) around that. False with `error` set if
+   * the shader fails.
    */
   bool Magnify(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
     const std::string& vs, const std::string& fs, vtkTextureObject* accumulation, int scale,
-    std::string& error);
+    const BoundaryOptics& boundary, std::string& error);
 
   // The magnified image (float RGBA, premultiplied, w x h) and its framebuffer.
   vtkSmartPointer<vtkTextureObject> Image;
   vtkSmartPointer<vtkOpenGLFramebufferObject> ImageFBO;
 
 private:
-  vtkSmartPointer<vtkTextureObject> Crossings, TexelCrossings;
+  // Per pixel and per texel: crossings, sum of |n.v|, |n.v| of the nearest and of the
+  // farthest crossing; the depths of the extremes' passes.
+  vtkSmartPointer<vtkTextureObject> Crossings, TexelCrossings, Depth, TexelDepth;
   vtkSmartPointer<vtkOpenGLFramebufferObject> CrossingsFBO, TexelCrossingsFBO;
   int Size[4] = { 0, 0, 0, 0 }; // w, h, rw, rh
   Counting LastCounting = Coverage;

@@ -921,10 +921,18 @@ bool vtkOpenGLHybridVolumeMapper::Magnify(
   const hv::Magnifier::Counting counting = in.EyeBrick >= 0
     ? hv::Magnifier::Everywhere
     : (this->BoundaryMode != BOUNDARY_NONE ? hv::Magnifier::Layers : hv::Magnifier::Coverage);
+  hv::Magnifier::BoundaryOptics boundary;
+  boundary.Mode = this->BoundaryMode;
+  boundary.Opacity = static_cast<float>(this->ContextOpacity);
+  for (int k = 0; k < 3; ++k)
+  {
+    boundary.Color[k] = static_cast<float>(this->BoundaryColor[k]);
+  }
+  boundary.LastComposited = !this->InteractiveSinglePeel;
   const bool ok = in.Magnifier.CountCrossings(window, in.Targets.VAO, PrepareSource(hvCrossingVS),
                     PrepareSource(hvCrossingFS), resident, E, wcdc, counting, error) &&
     in.Magnifier.Magnify(window, in.Targets.VAO, quadVS, PrepareSource(hvMagnifyFS),
-      in.Targets.AccumTexture, this->InteractiveSubsampling, error);
+      in.Targets.AccumTexture, this->InteractiveSubsampling, boundary, error);
   if (!ok)
   {
     vtkErrorMacro(<< error);

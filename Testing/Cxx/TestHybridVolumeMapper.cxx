@@ -428,17 +428,18 @@ void TestDemo()
   }
   // Interactive: faces-only (linear) scheme, lc = 1/8, half resolution, against the
   // full-resolution reference of the same scheme and spacing. The error is the
-  // magnification: measured 1.0e-2 float (the silhouette lines, thinner than a texel;
-  // 1.1e-2 with plain bilinear magnification), so the bound is 4/255; the window bound
-  // is the same.
+  // magnification: measured 7.6e-3 float, 5.7e-3 window (1.0e-2 and 1.1e-2 when the
+  // first and last boundary samples were interpolated with the rest: the silhouette
+  // lines, thinner than a texel; 1.1e-2 float with plain bilinear magnification), so
+  // the bound is 2.5/255 for both.
   Images fast;
   if (RenderBoth(demo, "Temperature", tf, Camera(eye, focal, up),
         vtkHybridVolumeMapper::LINEAR, fast, vtkHybridVolumeMapper::INTERACTIVE))
   {
 
     hvtest::Check(fast.Preset == vtkHybridVolumeMapper::INTERACTIVE, "interactive preset used");
-    Compare("demo mesh, interactive (half resolution), linear, silhouette", fast, 4.0 / 255.0,
-      4.0 / 255.0);
+    Compare("demo mesh, interactive (half resolution), linear, silhouette", fast, 2.5 / 255.0,
+      2.5 / 255.0);
   }
 }
 
@@ -1533,8 +1534,10 @@ void TestSilhouettePixels()
 // The interactive preset casts one ray per 2 x 2 pixels and magnifies the image
 // (hvMagnify.h): a pixel whose ray misses the mesh stays empty, the others
 // interpolate among the texels whose rays meet it and, with boundary samples, cross
-// the same boundary layers. Values below are (measured; without matching the layers;
-// plain bilinear magnification).
+// the same boundary layers, and composite their own first and last boundary samples.
+// Values below are (measured; without matching the layers; plain bilinear
+// magnification); where taking the first and last samples at full resolution
+// changed them, the value before is given too.
 void TestInteractiveMagnification()
 {
   auto g = NewGrid();
@@ -1615,8 +1618,9 @@ void TestInteractiveMagnification()
   }
 
   // A plate seen at a grazing angle, one to three texels tall: every pixel of it is
-  // at its silhouette. Pixels drawn outside (0; 0; 304); RMSE (0.0116; 0.0138; 0.031), of
-  // the window (8-bit; 0.0135; 0.0161; 0.0239).
+  // at its silhouette, and every ray through it crosses only its two faces. Pixels
+  // drawn outside (0; 0; 304); RMSE (0.00082, 0.0116 before; 0.0138; 0.031), of the
+  // window (8-bit; 0.0018, 0.0135 before; 0.0161; 0.0239), bound 1.5/255.
   auto plate = NewGrid();
   const double plo[3] = { -1, -1, -0.004 }, phi[3] = { 1, 1, 0.004 };
   const int pn[3] = { 4, 4, 1 };
@@ -1633,7 +1637,7 @@ void TestInteractiveMagnification()
       plateOutside, plateMissed);
     hvtest::Check(plateOutside == 0 && plateMissed == 0,
       "interactive, thin plate: the silhouette's pixels as the reference's");
-    Compare("interactive, thin plate", thin, 4.0 / 255.0, 4.0 / 255.0);
+    Compare("interactive, thin plate", thin, 1.5 / 255.0, 1.5 / 255.0);
   }
 }
 

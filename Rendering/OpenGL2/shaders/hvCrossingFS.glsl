@@ -1,8 +1,9 @@
 //VTK::System::Dec
 // HybridVolume crossing count (hvMagnify.h): one crossing of the mesh boundary and
 // its |n.v|, the term the boundary samples' colour and opacity depend on
-// (optical-model.md). The pass blends additively, so each pixel gets the number of
-// boundary triangles its ray meets and the sum of their |n.v|.
+// (optical-model.md). The pass blends additively into red and green, so each pixel
+// gets the number of boundary triangles its ray meets and the sum of their |n.v|;
+// with depth tests, blue and alpha get the |n.v| of the nearest and the farthest.
 uniform vec3 in_eye; // brick-local
 in vec3 position;
 layout(location = 0) out vec4 fragOutput0;
@@ -13,5 +14,6 @@ void main()
   vec3 n = cross(dFdx(position), dFdy(position));
   vec3 v = position - in_eye;
   float nv = abs(dot(n, v)) / max(length(n) * length(v), 1e-30);
-  fragOutput0 = vec4(1.0, min(nv, 1.0), 0.0, 0.0);
+  nv = min(nv, 1.0);
+  fragOutput0 = vec4(1.0, nv, nv, nv);
 }

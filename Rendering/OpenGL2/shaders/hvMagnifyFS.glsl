@@ -10,12 +10,56 @@
 // none does (the pixel's ray crosses a fold or sliver that falls between the texels'
 // rays) it takes all that meet the mesh; where no texel's ray meets it the pixel
 // stays empty, as the subsampled image has nothing of it.
+// With in_boundary, what is interpolated is each texel's accumulation between its
+// ray's first and last boundary samples (the first and last things it composites),
+// and the pixel composites its own first and last samples around it.
 uniform sampler2D in_image;         // premultiplied RGBA, one texel per ray
-uniform sampler2D in_texelCrossings; // the texel's ray: boundary crossings, sum of |n.v|
+// The texel's ray: boundary crossings, sum of |n.v|, |n.v| of the nearest and the
+// farthest crossing.
+uniform sampler2D in_texelCrossings;
 uniform sampler2D in_crossings;      // the same of the pixel's ray
 uniform int in_scale;
 uniform int in_matchCrossings;
+uniform int in_boundary;             // 0 none, 1 silhouette, 2 surface
+uniform float in_boundaryOpacity;
+uniform vec3 in_boundaryColor;
+uniform int in_lastComposited;       // the farthest crossing is the last sample
 layout(location = 0) out vec4 fragOutput0;
+
+// A boundary sample at |n.v| = nv, premultiplied (hvWalkFS.glsl BoundarySample).
+vec4 BoundarySample(float nv)
+{
+  if (in_boundary == 1)
+  {
+    float a = pow(1.0 - nv, 4.0) * in_boundaryOpacity;
+    return vec4(a * in_boundaryColor, a);
+  }
+  return in_boundaryOpacity * vec4(in_boundaryColor * (0.2 + 0.8 * nv), 1.0);
+}
+
+vec4 Over(vec4 front, vec4 back)
+{
+  return front + (1.0 - front.a) * back;
+}
+
+// The ray's first and last boundary samples (vec4(0): none) from its crossings.
+void Extremes(vec4 crossings, out vec4 first, out vec4 last)
+{
+  bool crossed = in_boundary != 0 && crossings.x > 0.5;
+  first = crossed ? BoundarySample(crossings.z) : vec4(0.0);
+  last = crossed && crossings.x > 1.5 && in_lastComposited != 0 ? BoundarySample(crossings.w) : vec4(0.0);
+}
+
+// What a texel's accumulation c holds between its first and last samples:
+// c = first over (middle over last).
+vec4 Middle(vec4 c, vec4 crossings)
+{
+  vec4 first, last;
+  Extremes(crossings, first, last);
+  vec4 rest = (c - first) / (1.0 - first.a);
+  float a = 1.0 - (1.0 - rest.a) / (1.0 - last.a);
+  return clamp(vec4(rest.rgb - (1.0 - a) * last.rgb, a), 0.0, 1.0);
+}
 
 // A change of |n.v| by 0.1 changes a surface sample's colour by 8% of the boundary
 // colour times its opacity, a silhouette sample's opacity by at most 34% of the
@@ -25,7 +69,7 @@ const float MatchTolerance = 0.1;
 
 void main()
 {
-  vec2 crossings = texelFetch(in_crossings, ivec2(gl_FragCoord.xy), 0).rg;
+  vec4 crossings = texelFetch(in_crossings, ivec2(gl_FragCoord.xy), 0);
   if (crossings.x < 0.5)
   {
     fragOutput0 = vec4(0.0);
@@ -43,9 +87,10 @@ void main()
     ivec2 o = ivec2(k & 1, k >> 1);
     ivec2 t = clamp(i0 + o, ivec2(0), last);
     vec2 tent = mix(1.0 - f, f, vec2(o));
-    vec2 texelCrossings = texelFetch(in_texelCrossings, t, 0).rg;
+    vec4 texelCrossings = texelFetch(in_texelCrossings, t, 0);
     float w = in_matchCrossings == 0 || texelCrossings.x > 0.5 ? tent.x * tent.y : 0.0;
     vec4 c = texelFetch(in_image, t, 0);
+    c = in_boundary != 0 ? Middle(c, texelCrossings) : c;
     inside += w * c;
     insideWeight += w;
     bool match = abs(texelCrossings.x - crossings.x) < 0.5 &&
@@ -54,7 +99,13 @@ void main()
     same += w * c;
     sameWeight += w;
   }
-  fragOutput0 = sameWeight > 0.0
-    ? same / sameWeight
-    : (insideWeight > 0.0 ? inside / insideWeight : vec4(0.0));
+  if (!(sameWeight > 0.0 || insideWeight > 0.0))
+  {
+    fragOutput0 = vec4(0.0);
+    return;
+  }
+  vec4 middle = sameWeight > 0.0 ? same / sameWeight : inside / insideWeight;
+  vec4 firstSample, lastSample;
+  Extremes(crossings, firstSample, lastSample);
+  fragOutput0 = Over(firstSample, Over(middle, lastSample));
 }
