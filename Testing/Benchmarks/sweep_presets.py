@@ -4,6 +4,7 @@ CPU reference backend, on demo meshes generated with different options (a table,
 a test; run with Debian's /usr/bin/python3 and a DISPLAY).
 
   /usr/bin/python3 Testing/Benchmarks/sweep_presets.py BUILD_DIR [--resolution N] [--size S]
+      [--presets interactive,still,...] [--boundaries none,silhouette,surface]
 
 Each row: mesh variant, boundary mode, preset, bricks, budget; RMSE and max of the
 8-bit images against the reference backend's image of the same preset.
@@ -44,7 +45,19 @@ def main():
     ap.add_argument("build")
     ap.add_argument("--resolution", type=int, default=10)
     ap.add_argument("--size", type=int, default=128)
+    ap.add_argument("--presets", default="interactive,still,presentation,reference",
+                    help="comma-separated presets to sweep")
+    ap.add_argument("--boundaries", default="none,silhouette,surface",
+                    help="comma-separated boundary modes to sweep")
     args = ap.parse_args()
+    presets = args.presets.split(",")
+    boundaries = args.boundaries.split(",")
+    for p in presets:
+        if p not in ("interactive", "still", "presentation", "reference"):
+            ap.error("unknown preset '%s'" % p)
+    for b in boundaries:
+        if b not in ("none", "silhouette", "surface"):
+            ap.error("unknown boundary mode '%s'" % b)
     cli = os.path.join(args.build, "bin", "hybridvolume")
     tmp = tempfile.mkdtemp(prefix="hv_sweep_")
     rows = []
@@ -53,14 +66,14 @@ def main():
         subprocess.run([sys.executable, os.path.join(SRC, "Testing/Data/make_demo_mesh.py"), mesh,
                         "--resolution", str(args.resolution), "--no-vtk-check"] + options,
                        check=True, capture_output=True)
-        for boundary in ("none", "silhouette", "surface"):
+        for boundary in boundaries:
             tf = json.load(open(os.path.join(SRC, "Testing/Data/demo_tf.json")))
             tf["boundary"] = boundary
             tf_path = os.path.join(tmp, "tf_%s.json" % boundary)
             json.dump(tf, open(tf_path, "w"))
             common = [mesh, "--array", "Temperature", "--tf", tf_path, "--size", str(args.size), str(args.size),
                       "--quiet"]
-            for preset in ("interactive", "still", "presentation", "reference"):
+            for preset in presets:
                 ref = os.path.join(tmp, "ref.png")
                 subprocess.run([cli, "render", *common, "--backend", "reference", "--quality", preset, "-o", ref],
                                check=True)
