@@ -25,29 +25,29 @@ bool Magnifier::Ensure(vtkOpenGLRenderWindow* window, int w, int h, int rw, int 
   vtkOpenGLState* state = window->GetState();
   state->PushFramebufferBindings();
   bool ok = true;
-  // Float RGBA for the image and the crossings (with depth for their extremes).
+  // Float RGBA for the image, RG for the crossings and their extremes.
   auto make = [&](vtkSmartPointer<vtkTextureObject>& texture,
                 vtkSmartPointer<vtkOpenGLFramebufferObject>& fbo, int tw, int th,
-                vtkSmartPointer<vtkTextureObject>* depth)
+                vtkSmartPointer<vtkTextureObject>* extremes)
   {
-    texture = MakeScreenTexture(window, tw, th, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT);
+    texture = extremes
+      ? MakeScreenTexture(window, tw, th, GL_RG32F, GL_RG, GL_FLOAT, 2, VTK_FLOAT)
+      : MakeScreenTexture(window, tw, th, GL_RGBA32F, GL_RGBA, GL_FLOAT, 4, VTK_FLOAT);
     fbo = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
     fbo->SetContext(window);
     fbo->Bind();
     fbo->AddColorAttachment(0, texture);
-    if (depth)
+    if (extremes)
     {
-      *depth = vtkSmartPointer<vtkTextureObject>::New();
-      (*depth)->SetContext(window);
-      (*depth)->AllocateDepth(tw, th, vtkTextureObject::Float32);
-      fbo->AddDepthAttachment(*depth);
+      *extremes = MakeScreenTexture(window, tw, th, GL_RG32F, GL_RG, GL_FLOAT, 2, VTK_FLOAT);
+      fbo->AddColorAttachment(1, *extremes);
     }
-    fbo->ActivateDrawBuffers(1);
+    fbo->ActivateDrawBuffers(extremes ? 2 : 1);
     ok = ok && fbo->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
   };
   make(this->Image, this->ImageFBO, w, h, nullptr);
-  make(this->Crossings, this->CrossingsFBO, w, h, &this->Depth);
-  make(this->TexelCrossings, this->TexelCrossingsFBO, rw, rh, &this->TexelDepth);
+  make(this->Crossings, this->CrossingsFBO, w, h, &this->Extremes);
+  make(this->TexelCrossings, this->TexelCrossingsFBO, rw, rh, &this->TexelExtremes);
   state->PopFramebufferBindings();
   const int size[4] = { w, h, rw, rh };
   std::copy(size, size + 4, this->Size);
@@ -56,8 +56,8 @@ bool Magnifier::Ensure(vtkOpenGLRenderWindow* window, int w, int h, int rw, int 
 
 void Magnifier::Release(vtkWindow* window)
 {
-  for (auto* t : { &this->Image, &this->Crossings, &this->TexelCrossings, &this->Depth,
-         &this->TexelDepth })
+  for (auto* t : { &this->Image, &this->Crossings, &this->TexelCrossings, &this->Extremes,
+         &this->TexelExtremes })
   {
     if (*t)
     {
@@ -129,45 +129,55 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
       br->Points.Texture->Deactivate();
     }
   };
-  // Level 0: the pixels (w x h), level 1: the texels (rw x rh).
+  // Level 0: the pixels (w x h), level 1: the texels (rw x rh). Attachment 0 adds
+  // the crossings and their |n.v|, attachment 1 keeps the minimum of each channel:
+  // one pass where each draw buffer has its own blend equation (OpenGL 4.0), else
+  // one pass per attachment.
+  int major = 0, minor = 0;
+  window->GetOpenGLVersion(major, minor);
+  const bool blendPerBuffer = major >= 4;
   vtkOpenGLFramebufferObject* targets[2] = { this->CrossingsFBO, this->TexelCrossingsFBO };
   for (int level = 0; level < 2; ++level)
   {
     const bool draw = counting == Layers || (counting == Coverage && level == 0);
     targets[level]->Bind();
-    targets[level]->ActivateDrawBuffers(1);
+    // Both attachments, set directly: ActivateDrawBuffers goes through VTK's state
+    // cache, which left the texels' second draw buffer at GL_NONE here.
+    const GLenum buffers[2] = { GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1 };
+    glDrawBuffers(2, buffers);
     state->vtkglViewport(0, 0, this->Size[2 * level], this->Size[2 * level + 1]);
     const GLfloat clear[4] = { draw ? 0.0f : 1.0f, 0.0f, 0.0f, 0.0f };
+    const GLfloat none[4] = { 3.0e38f, 3.0e38f, 0.0f, 0.0f };
     glClearBufferfv(GL_COLOR, 0, clear);
+    glClearBufferfv(GL_COLOR, 1, none);
     if (!draw)
     {
       continue;
     }
-    // Counts and sums (red, green): Layers count each crossing once, so each brick
-    // draws the triangles it owns. The coverage takes all a brick holds (its owner
-    // may lie outside the view frustum).
-    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_FALSE, GL_FALSE);
-    drawBricks(counting == Layers);
-    if (counting == Layers)
+    // Layers count each crossing once, so each brick draws the triangles it owns. The
+    // coverage takes all a brick holds (its owner may lie outside the view frustum),
+    // and needs no extremes.
+    const bool extremes = counting == Layers;
+    if (extremes && blendPerBuffer)
     {
-      // The |n.v| of the nearest crossing (blue) and of the farthest (alpha), by
-      // depth tests over every triangle the bricks hold (one drawn twice has one depth).
-      state->vtkglDisable(GL_BLEND);
-      state->vtkglEnable(GL_DEPTH_TEST);
-      state->vtkglDepthMask(GL_TRUE);
-      for (int extreme = 0; extreme < 2; ++extreme)
-      {
-        const GLfloat depth = extreme == 0 ? 1.0f : 0.0f;
-        glClearBufferfv(GL_DEPTH, 0, &depth);
-        state->vtkglDepthFunc(extreme == 0 ? GL_LESS : GL_GREATER);
-        state->vtkglColorMask(GL_FALSE, GL_FALSE, extreme == 0, extreme == 1);
-        drawBricks(false);
-      }
-      state->vtkglDepthFunc(GL_LEQUAL);
-      state->vtkglDisable(GL_DEPTH_TEST);
-      state->vtkglEnable(GL_BLEND);
+      glBlendEquationi(1, GL_MIN);
+      drawBricks(true);
     }
-    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    else
+    {
+      glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      drawBricks(counting == Layers);
+      glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      if (extremes)
+      {
+        glColorMaski(0, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        glBlendEquation(GL_MIN);
+        drawBricks(true);
+        glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      }
+    }
+    // Back to what vtkOpenGLState holds.
+    glBlendEquation(GL_FUNC_ADD);
   }
   vao->Release();
   glDisable(GL_DEPTH_CLAMP);
@@ -198,9 +208,13 @@ bool Magnifier::Magnify(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObjec
   accumulation->Activate();
   this->TexelCrossings->Activate();
   this->Crossings->Activate();
+  this->TexelExtremes->Activate();
+  this->Extremes->Activate();
   program->SetUniformi("in_image", accumulation->GetTextureUnit());
   program->SetUniformi("in_texelCrossings", this->TexelCrossings->GetTextureUnit());
   program->SetUniformi("in_crossings", this->Crossings->GetTextureUnit());
+  program->SetUniformi("in_texelExtremes", this->TexelExtremes->GetTextureUnit());
+  program->SetUniformi("in_extremes", this->Extremes->GetTextureUnit());
   program->SetUniformi("in_scale", scale);
   program->SetUniformi("in_matchCrossings", this->LastCounting == Layers ? 1 : 0);
   program->SetUniformi("in_boundary", this->LastCounting == Layers ? boundary.Mode : 0);
@@ -208,6 +222,8 @@ bool Magnifier::Magnify(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObjec
   program->SetUniform3f("in_boundaryColor", boundary.Color);
   program->SetUniformi("in_lastComposited", boundary.LastComposited ? 1 : 0);
   glDrawArrays(GL_TRIANGLES, 0, 3);
+  this->Extremes->Deactivate();
+  this->TexelExtremes->Deactivate();
   this->Crossings->Deactivate();
   this->TexelCrossings->Deactivate();
   accumulation->Deactivate();

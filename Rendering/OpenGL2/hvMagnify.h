@@ -18,8 +18,9 @@
 // The boundary samples themselves are thin where they matter most: a silhouette
 // line, a grazing wall, is often narrower than the texel spacing, so no texel's ray
 // samples it as the pixel's would. The first and the last crossing of a ray (the
-// nearest and farthest boundary triangle, rasterized with depth tests at both
-// resolutions) are its first and last events: nothing composites before or after
+// nearest and farthest boundary triangle, kept by a MIN blend of depth and |n.v| in
+// one float, at both resolutions) are its first and last events: nothing composites
+// before or after
 // them. So the magnification takes them out of each texel's accumulation
 // (un-compositing, exact up to the float |n.v|), interpolates what lies between, and
 // composites the pixel's own first and last samples around it. A convex mesh's
@@ -52,11 +53,10 @@ public:
   bool Ensure(vtkOpenGLRenderWindow* window, int w, int h, int rw, int rh);
   void Release(vtkWindow* window);
   /** Bytes of the targets of a w x h image magnified from rw x rh texels: the image
-   *  (RGBA32F) and at both resolutions the crossings (RGBA32F) and their depth. */
+   *  (RGBA32F) and at both resolutions the crossings and their extremes (RG32F each). */
   static long long Bytes(int w, int h, int rw, int rh)
   {
-    return static_cast<long long>(w) * h * (16 + 16 + 4) +
-      static_cast<long long>(rw) * rh * (16 + 4);
+    return static_cast<long long>(w) * h * (16 + 8 + 8) + static_cast<long long>(rw) * rh * 16;
   }
 
   /** What CountCrossings counts. */
@@ -104,9 +104,9 @@ public:
   vtkSmartPointer<vtkOpenGLFramebufferObject> ImageFBO;
 
 private:
-  // Per pixel and per texel: crossings, sum of |n.v|, |n.v| of the nearest and of the
-  // farthest crossing; the depths of the extremes' passes.
-  vtkSmartPointer<vtkTextureObject> Crossings, TexelCrossings, Depth, TexelDepth;
+  // Per pixel and per texel: crossings and the sum of their |n.v|; the extremes, the
+  // nearest and (negated) the farthest crossing's depth and |n.v| (hvCrossingFS.glsl).
+  vtkSmartPointer<vtkTextureObject> Crossings, TexelCrossings, Extremes, TexelExtremes;
   vtkSmartPointer<vtkOpenGLFramebufferObject> CrossingsFBO, TexelCrossingsFBO;
   int Size[4] = { 0, 0, 0, 0 }; // w, h, rw, rh
   Counting LastCounting = Coverage;

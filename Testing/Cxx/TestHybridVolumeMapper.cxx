@@ -1619,7 +1619,7 @@ void TestInteractiveMagnification()
 
   // A plate seen at a grazing angle, one to three texels tall: every pixel of it is
   // at its silhouette, and every ray through it crosses only its two faces. Pixels
-  // drawn outside (0; 0; 304); RMSE (0.00082, 0.0116 before; 0.0138; 0.031), of the
+  // drawn outside (0; 0; 304); RMSE (0.0009, 0.0116 before; 0.0138; 0.031), of the
   // window (8-bit; 0.0018, 0.0135 before; 0.0161; 0.0239), bound 1.5/255.
   auto plate = NewGrid();
   const double plo[3] = { -1, -1, -0.004 }, phi[3] = { 1, 1, 0.004 };

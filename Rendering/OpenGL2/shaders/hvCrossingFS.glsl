@@ -1,12 +1,15 @@
 //VTK::System::Dec
 // HybridVolume crossing count (hvMagnify.h): one crossing of the mesh boundary and
 // its |n.v|, the term the boundary samples' colour and opacity depend on
-// (optical-model.md). The pass blends additively into red and green, so each pixel
-// gets the number of boundary triangles its ray meets and the sum of their |n.v|;
-// with depth tests, blue and alpha get the |n.v| of the nearest and the farthest.
+// (optical-model.md). The pass blends output 0 additively, so each pixel gets the
+// number of boundary triangles its ray meets and the sum of their |n.v|, and output
+// 1 by MIN: the crossing's window depth in 4096 steps with its |n.v| as the fraction,
+// so the minimum is the nearest crossing's (red) and, negated, the farthest's (green).
+// (Crossings nearer to each other than a step keep the smaller |n.v|.)
 uniform vec3 in_eye; // brick-local
 in vec3 position;
 layout(location = 0) out vec4 fragOutput0;
+layout(location = 1) out vec4 fragOutput1;
 
 void main()
 {
@@ -15,5 +18,8 @@ void main()
   vec3 v = position - in_eye;
   float nv = abs(dot(n, v)) / max(length(n) * length(v), 1e-30);
   nv = min(nv, 1.0);
-  fragOutput0 = vec4(1.0, nv, nv, nv);
+  fragOutput0 = vec4(1.0, nv, 0.0, 0.0);
+  // (Depth-clamped: the window depth of a triangle across the near plane is not.)
+  float depth = floor(clamp(gl_FragCoord.z, 0.0, 1.0) * 4095.0) + 0.999 * nv;
+  fragOutput1 = vec4(depth, -depth, 0.0, 0.0);
 }

@@ -14,10 +14,12 @@
 // ray's first and last boundary samples (the first and last things it composites),
 // and the pixel composites its own first and last samples around it.
 uniform sampler2D in_image;         // premultiplied RGBA, one texel per ray
-// The texel's ray: boundary crossings, sum of |n.v|, |n.v| of the nearest and the
-// farthest crossing.
-uniform sampler2D in_texelCrossings;
+uniform sampler2D in_texelCrossings; // the texel's ray: boundary crossings, sum of |n.v|
 uniform sampler2D in_crossings;      // the same of the pixel's ray
+// The nearest and (negated) the farthest crossing: depth step + 0.999 |n.v|
+// (hvCrossingFS.glsl), of the texel's ray and of the pixel's.
+uniform sampler2D in_texelExtremes;
+uniform sampler2D in_extremes;
 uniform int in_scale;
 uniform int in_matchCrossings;
 uniform int in_boundary;             // 0 none, 1 silhouette, 2 surface
@@ -43,19 +45,20 @@ vec4 Over(vec4 front, vec4 back)
 }
 
 // The ray's first and last boundary samples (vec4(0): none) from its crossings.
-void Extremes(vec4 crossings, out vec4 first, out vec4 last)
+void Extremes(vec2 crossings, vec2 extremes, out vec4 first, out vec4 last)
 {
   bool crossed = in_boundary != 0 && crossings.x > 0.5;
-  first = crossed ? BoundarySample(crossings.z) : vec4(0.0);
-  last = crossed && crossings.x > 1.5 && in_lastComposited != 0 ? BoundarySample(crossings.w) : vec4(0.0);
+  vec2 nv = clamp(fract(vec2(extremes.x, -extremes.y)) / 0.999, 0.0, 1.0);
+  first = crossed ? BoundarySample(nv.x) : vec4(0.0);
+  last = crossed && crossings.x > 1.5 && in_lastComposited != 0 ? BoundarySample(nv.y) : vec4(0.0);
 }
 
 // What a texel's accumulation c holds between its first and last samples:
 // c = first over (middle over last).
-vec4 Middle(vec4 c, vec4 crossings)
+vec4 Middle(vec4 c, vec2 crossings, vec2 extremes)
 {
   vec4 first, last;
-  Extremes(crossings, first, last);
+  Extremes(crossings, extremes, first, last);
   vec4 rest = (c - first) / (1.0 - first.a);
   float a = 1.0 - (1.0 - rest.a) / (1.0 - last.a);
   return clamp(vec4(rest.rgb - (1.0 - a) * last.rgb, a), 0.0, 1.0);
@@ -69,7 +72,7 @@ const float MatchTolerance = 0.1;
 
 void main()
 {
-  vec4 crossings = texelFetch(in_crossings, ivec2(gl_FragCoord.xy), 0);
+  vec2 crossings = texelFetch(in_crossings, ivec2(gl_FragCoord.xy), 0).rg;
   if (crossings.x < 0.5)
   {
     fragOutput0 = vec4(0.0);
@@ -87,10 +90,10 @@ void main()
     ivec2 o = ivec2(k & 1, k >> 1);
     ivec2 t = clamp(i0 + o, ivec2(0), last);
     vec2 tent = mix(1.0 - f, f, vec2(o));
-    vec4 texelCrossings = texelFetch(in_texelCrossings, t, 0);
+    vec2 texelCrossings = texelFetch(in_texelCrossings, t, 0).rg;
     float w = in_matchCrossings == 0 || texelCrossings.x > 0.5 ? tent.x * tent.y : 0.0;
     vec4 c = texelFetch(in_image, t, 0);
-    c = in_boundary != 0 ? Middle(c, texelCrossings) : c;
+    c = in_boundary != 0 ? Middle(c, texelCrossings, texelFetch(in_texelExtremes, t, 0).rg) : c;
     inside += w * c;
     insideWeight += w;
     bool match = abs(texelCrossings.x - crossings.x) < 0.5 &&
@@ -106,6 +109,7 @@ void main()
   }
   vec4 middle = sameWeight > 0.0 ? same / sameWeight : inside / insideWeight;
   vec4 firstSample, lastSample;
-  Extremes(crossings, firstSample, lastSample);
+  Extremes(crossings, texelFetch(in_extremes, ivec2(gl_FragCoord.xy), 0).rg, firstSample,
+    lastSample);
   fragOutput0 = Over(firstSample, Over(middle, lastSample));
 }
