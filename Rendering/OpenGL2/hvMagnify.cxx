@@ -176,8 +176,10 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
         glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
       }
     }
-    // Back to what vtkOpenGLState holds.
+    // One equation and mask for all draw buffers again, as vtkOpenGLState tracks them.
     glBlendEquation(GL_FUNC_ADD);
+    state->ResetGLBlendEquationState();
+    state->ResetGLColorMaskState();
   }
   vao->Release();
   glDisable(GL_DEPTH_CLAMP);
