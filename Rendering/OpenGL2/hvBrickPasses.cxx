@@ -373,8 +373,10 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
       t.ExitTexture->Activate();
       entry->SetUniformi("in_exit", t.ExitTexture->GetTextureUnit());
       // One peel (the interactive preset, the paper's): no query, no wait; the parts of
-      // a brick behind its first mesh exit are skipped.
-      if (!onePeel)
+      // a brick behind its first mesh exit are skipped. The first peel needs no query
+      // either: a brick in view with no entry costs a walk pass that discards.
+      const bool query = !onePeel && peel > 0;
+      if (query)
       {
         glBeginQuery(GL_ANY_SAMPLES_PASSED, t.Query);
       }
@@ -385,7 +387,7 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
       this->DrawEntries(entry, br, view, false, peel == 0);
       t.ExitTexture->Deactivate();
       this->UnbindMesh(br);
-      if (!onePeel)
+      if (query)
       {
         glEndQuery(GL_ANY_SAMPLES_PASSED);
         GLuint any = 0;
