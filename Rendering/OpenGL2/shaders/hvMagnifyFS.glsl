@@ -59,8 +59,11 @@ vec4 Middle(vec4 c, vec2 crossings, vec2 extremes)
 {
   vec4 first, last;
   Extremes(crossings, extremes, first, last);
-  vec4 rest = (c - first) / (1.0 - first.a);
-  float a = 1.0 - (1.0 - rest.a) / (1.0 - last.a);
+  // An opaque first sample (surfaces of context opacity 1) hides the rest; behind an
+  // opaque last one, what lies between keeps its colour and takes its opacity.
+  const float opaque = 1.0 - 1e-4;
+  vec4 rest = first.a < opaque ? (c - first) / (1.0 - first.a) : vec4(0.0);
+  float a = last.a < opaque ? 1.0 - (1.0 - rest.a) / (1.0 - last.a) : 1.0;
   return clamp(vec4(rest.rgb - (1.0 - a) * last.rgb, a), 0.0, 1.0);
 }
 
