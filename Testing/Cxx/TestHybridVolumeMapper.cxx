@@ -1595,6 +1595,18 @@ void TestInteractiveMagnification()
     Compare("interactive box in bricks, surface", bricked, 2.0 / 255.0, 2.0 / 255.0);
   }
 
+  // Opaque surfaces (context opacity 1): a first sample that hides everything behind
+  // it is not un-composited (it would divide by zero); the pixel shows its own. RMSE
+  // 0.0028 (llvmpipe gave the same without the guard, clamping the infinities; GLSL
+  // leaves NaN in clamp undefined).
+  Images opaque;
+  if (RenderBoth(g, "s", TF(", \"doi\": \"doi\", \"context_opacity\": 1.0, \"boundary\": \"surface\""),
+        Camera(eye, focal, up), vtkHybridVolumeMapper::LINEAR, opaque,
+        vtkHybridVolumeMapper::INTERACTIVE))
+  {
+    Compare("interactive box, opaque surfaces", opaque, 2.0 / 255.0, 2.0 / 255.0);
+  }
+
   // An eye inside the mesh: every ray meets it, so the magnification is bilinear
   // everywhere (the triangles of the mesh cover only the pixels they are seen in).
   const double inside[3] = { 0.3, 0.2, 0.1 }, ahead[3] = { -1, -0.4, -0.2 };
