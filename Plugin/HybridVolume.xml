@@ -202,6 +202,13 @@
         <Documentation>During interaction, one depth peel per brick (the paper's mode):
           faster, but what lies behind a brick's first mesh exit is missing.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="InteractiveSubsampling" command="SetInteractiveSubsampling"
+        default_values="2" number_of_elements="1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="8"/>
+        <Documentation>During interaction, one ray per N x N pixels (2: half resolution),
+          magnified to the view with the boundary's silhouettes and first and last
+          samples kept sharp; 1: full resolution.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="MaxCellsPerBrick" command="SetMaxCellsPerBrick" default_values="65536"
         number_of_elements="1" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="65536"/>
@@ -239,6 +246,7 @@
             <Property name="InterpolationScheme"/>
             <Property name="Quality"/>
             <Property name="InteractiveSinglePeel"/>
+            <Property name="InteractiveSubsampling"/>
             <Property name="MaxCellsPerBrick"/>
             <Property name="TextureBudget"/>
             <Hints>

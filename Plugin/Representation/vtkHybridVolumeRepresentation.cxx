@@ -190,6 +190,11 @@ void vtkHybridVolumeRepresentation::SetInteractiveSinglePeel(int single)
   this->Mapper->SetInteractiveSinglePeel(single != 0);
 }
 
+void vtkHybridVolumeRepresentation::SetInteractiveSubsampling(int subsampling)
+{
+  this->Mapper->SetInteractiveSubsampling(subsampling);
+}
+
 void vtkHybridVolumeRepresentation::SetMaxCellsPerBrick(int cells)
 {
   this->Mapper->SetMaxCellsPerBrick(cells);

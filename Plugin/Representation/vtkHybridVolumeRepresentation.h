@@ -53,6 +53,7 @@ public:
   void SetInterpolationScheme(int scheme);
   void SetQualityPreset(int preset);
   void SetInteractiveSinglePeel(int single);
+  void SetInteractiveSubsampling(int subsampling);
   void SetMaxCellsPerBrick(int cells);
   /** Texture memory budget in MiB (the mapper takes bytes). */
   void SetTextureBudgetMiB(double mib);

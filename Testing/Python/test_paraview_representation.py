@@ -105,6 +105,12 @@ display.InteractiveSinglePeel = 1
 view.InteractiveRender()
 check(mapper.GetInteractiveSinglePeel(), "the panel's InteractiveSinglePeel reaches the mapper")
 display.InteractiveSinglePeel = 0
+# The interactive resolution: half by default, as the mapper's; the panel sets it.
+check(mapper.GetInteractiveSubsampling() == 2, "InteractiveSubsampling is 2 by default")
+display.InteractiveSubsampling = 1
+view.InteractiveRender()
+check(mapper.GetInteractiveSubsampling() == 1, "the panel's InteractiveSubsampling reaches the mapper")
+display.InteractiveSubsampling = 2
 # The panel's bricking and texture budget reach the mapper: the defaults are the
 # mapper's (64K-cell bricks, 128 MiB); 10,000-cell bricks under budget 0 make every
 # brick structured, with the image within the structured bound of the still one
