@@ -11,6 +11,7 @@
 #include "vtkShaderProgram.h"
 
 #include <algorithm>
+#include <cstddef>
 
 namespace hv
 {
@@ -109,12 +110,21 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
   glEnable(GL_DEPTH_CLAMP);
   vao->Bind();
   this->LastCounting = counting;
-  auto drawBricks = [&](bool own)
+  // Each brick's boundary triangles: those it owns come first (hvGPUBrick.h
+  // BoundaryCorners), then those a neighbour owns.
+  enum Triangles
+  {
+    Own,
+    Shared,
+    All
+  };
+  auto drawBricks = [&](Triangles which)
   {
     for (GPUBrick* br : bricks)
     {
-      const int count = own ? br->OwnBoundaryTriangleCount : br->BoundaryTriangleCount;
-      if (!br->BoundaryCorners || !br->Points.Texture || count == 0)
+      const int first = which == Shared ? br->OwnBoundaryTriangleCount : 0;
+      const int count = (which == Own ? br->OwnBoundaryTriangleCount : br->BoundaryTriangleCount) - first;
+      if (!br->BoundaryCorners || !br->Points.Texture || count <= 0)
       {
         continue;
       }
@@ -124,7 +134,8 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
       program->SetUniformMatrix4x4("in_mcdc", const_cast<float*>(view.MCDC));
       program->SetUniform3f("in_eye", view.Eye);
       br->BoundaryCorners->Bind();
-      glDrawElements(GL_TRIANGLES, 3 * count, GL_UNSIGNED_INT, nullptr);
+      glDrawElements(GL_TRIANGLES, 3 * count, GL_UNSIGNED_INT,
+        reinterpret_cast<const void*>(3 * sizeof(unsigned int) * static_cast<std::size_t>(first)));
       br->BoundaryCorners->Release();
       br->Points.Texture->Deactivate();
     }
@@ -155,31 +166,41 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
       continue;
     }
     // Layers count each crossing once, so each brick draws the triangles it owns. The
-    // coverage takes all a brick holds (its owner may lie outside the view frustum),
-    // and needs no extremes.
+    // coverage takes all a brick holds (the owner may lie outside the view frustum),
+    // and needs no extremes; so do the extremes (MIN keeps one of a triangle drawn
+    // twice).
+    // A draw that feeds one attachment gives the other its blend's identity (0 under
+    // ADD, 3e38 under MIN), so that no colour mask or draw buffer changes per
+    // attachment (vtkOpenGLState's cache checks those of attachment 0).
     const bool extremes = counting == Layers;
+    auto outputs = [&](int which, float idleCounts, float idleExtremes)
+    {
+      program->SetUniformi("in_outputs", which);
+      program->SetUniformf("in_idleCounts", idleCounts);
+      program->SetUniformf("in_idleExtremes", idleExtremes);
+    };
     if (extremes && blendPerBuffer)
     {
       glBlendEquationi(1, GL_MIN);
-      drawBricks(true);
+      outputs(3, 0.0f, 0.0f);
+      drawBricks(Own);
+      outputs(2, 0.0f, 0.0f);
+      drawBricks(Shared);
     }
     else
     {
-      glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-      drawBricks(counting == Layers);
-      glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      outputs(1, 0.0f, 0.0f);
+      drawBricks(extremes ? Own : All);
       if (extremes)
       {
-        glColorMaski(0, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
         glBlendEquation(GL_MIN);
-        drawBricks(true);
-        glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        outputs(2, 3.0e38f, 0.0f);
+        drawBricks(All);
       }
     }
-    // One equation and mask for all draw buffers again, as vtkOpenGLState tracks them.
+    // One equation for all draw buffers again, as vtkOpenGLState tracks it.
     glBlendEquation(GL_FUNC_ADD);
     state->ResetGLBlendEquationState();
-    state->ResetGLColorMaskState();
   }
   vao->Release();
   glDisable(GL_DEPTH_CLAMP);
