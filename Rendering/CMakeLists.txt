@@ -5,7 +5,8 @@ set(classes
   vtkHybridVolumeScene)
 
 # Plain C++ (no VTK types): the ray walk and optical model of the reference renderer
-# (hvRayMesh also builds the OpenGL implementation's brick meshes).
+# (hvRayMesh also builds the OpenGL implementation's brick meshes), and the image both
+# renderers produce (hvRGBAImage).
 set(private_sources
   hvRayCaster.cxx
   hvRayMesh.cxx
@@ -14,6 +15,7 @@ set(private_headers
   hvOptics.h
   hvRayCaster.h
   hvRayMesh.h
+  hvRGBAImage.h
   hvVTKMesh.h)
 
 vtk_module_add_module(HybridVolume::Rendering

@@ -1,6 +1,7 @@
 #include "vtkHybridVolumeReferenceRenderer.h"
 
 #include "hvBrush.h"
+#include "hvRGBAImage.h"
 #include "hvRayCaster.h"
 #include "hvVTKArrays.h"
 #include "hvVTKMesh.h"
@@ -110,13 +111,7 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
     return 0;
   }
   const int w = this->Scene->GetSize()[0], h = this->Scene->GetSize()[1];
-  output->SetExtent(0, w - 1, 0, h - 1, 0, 0);
-  vtkNew<vtkFloatArray> rgba;
-  rgba->SetName("RGBA");
-  rgba->SetNumberOfComponents(4);
-  rgba->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
-  rgba->Fill(0.0);
-  output->GetPointData()->SetScalars(rgba);
+  vtkFloatArray* rgba = hv::ResetRGBAImage(output, w, h);
   this->NumberOfRays = this->NumberOfSamples = this->NumberOfInterpolatedSamples = 0;
   this->NumberOfLostWalks = this->NumberOfNaNScalars = 0;
   this->LastChange = 0.0;

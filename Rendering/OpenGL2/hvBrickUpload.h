@@ -13,6 +13,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkType.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>

@@ -147,6 +147,16 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
   int major = 0, minor = 0;
   window->GetOpenGLVersion(major, minor);
   const bool blendPerBuffer = major >= 4;
+  const bool extremes = counting == Layers;
+  // A draw that feeds one attachment gives the other its blend's identity (0 under
+  // ADD, 3e38 under MIN), so that no colour mask or draw buffer changes per
+  // attachment (vtkOpenGLState's cache checks those of attachment 0).
+  auto outputs = [&](int which, float idleCounts, float idleExtremes)
+  {
+    program->SetUniformi("in_outputs", which);
+    program->SetUniformf("in_idleCounts", idleCounts);
+    program->SetUniformf("in_idleExtremes", idleExtremes);
+  };
   vtkOpenGLFramebufferObject* targets[2] = { this->CrossingsFBO, this->TexelCrossingsFBO };
   for (int level = 0; level < 2; ++level)
   {
@@ -166,19 +176,9 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
       continue;
     }
     // Layers count each crossing once, so each brick draws the triangles it owns. The
-    // coverage takes all a brick holds (the owner may lie outside the view frustum),
-    // and needs no extremes; so do the extremes (MIN keeps one of a triangle drawn
-    // twice).
-    // A draw that feeds one attachment gives the other its blend's identity (0 under
-    // ADD, 3e38 under MIN), so that no colour mask or draw buffer changes per
-    // attachment (vtkOpenGLState's cache checks those of attachment 0).
-    const bool extremes = counting == Layers;
-    auto outputs = [&](int which, float idleCounts, float idleExtremes)
-    {
-      program->SetUniformi("in_outputs", which);
-      program->SetUniformf("in_idleCounts", idleCounts);
-      program->SetUniformf("in_idleExtremes", idleExtremes);
-    };
+    // coverage, which needs no extremes, takes all a brick holds (the owner may lie
+    // outside the view frustum), and so do the extremes (MIN keeps one of a triangle
+    // drawn twice).
     if (extremes && blendPerBuffer)
     {
       glBlendEquationi(1, GL_MIN);

@@ -6,6 +6,7 @@
 #include "hvBrickView.h"
 #include "hvGPUBrick.h"
 #include "hvMagnify.h"
+#include "hvRGBAImage.h"
 #include "hvOpenGL.h"
 #include "hvVTKArrays.h"
 
@@ -1202,13 +1203,7 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkImageData* last = in.LastImage;
   if (this->CaptureImage)
   {
-    last->SetExtent(0, w - 1, 0, h - 1, 0, 0);
-    vtkNew<vtkFloatArray> rgba;
-    rgba->SetName("RGBA");
-    rgba->SetNumberOfComponents(4);
-    rgba->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
-    rgba->Fill(0.0);
-    last->GetPointData()->SetScalars(rgba);
+    hv::ResetRGBAImage(last, w, h);
   }
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::SafeDownCast(this->GetInput());
   if (!input || !input->GetPoints() || input->GetNumberOfCells() == 0 || w <= 0 || h <= 0)
