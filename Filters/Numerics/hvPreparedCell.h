@@ -193,15 +193,18 @@ bool PrepareCell(int vtkCellType, const glm::dvec3* pts, int npts, const long lo
     q[i] = frame.toLocal * (pts[i] - frame.origin);
   }
 
-  // Repeated points (collapsed edges): same global id or same coordinates. Each
-  // maps to its first occurrence so that face loops can drop the repetition.
+  // Repeated points (collapsed edges): the same global id (without ids, the same
+  // coordinates). Each maps to its first occurrence so that face loops can drop the
+  // repetition. Two ids at one position are two mesh points (the sides of a
+  // zero-thickness layer): merged, a face would take the other side's ids and lose
+  // its neighbour; their zero-area triangles are dropped below instead.
   std::vector<int> rep(npts);
   for (int i = 0; i < npts; ++i)
   {
     rep[i] = i;
     for (int j = 0; j < i; ++j)
     {
-      if ((globalIds && globalIds[i] == globalIds[j]) || pts[i] == pts[j])
+      if (globalIds ? globalIds[i] == globalIds[j] : pts[i] == pts[j])
       {
         rep[i] = rep[j];
         ++out.collapsedPoints;
