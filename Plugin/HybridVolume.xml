@@ -209,6 +209,15 @@
           magnified to the view with the boundary's silhouettes and first and last
           samples kept sharp; 1: full resolution.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="InteractiveUnstructuredShare"
+        command="SetInteractiveUnstructuredShare" default_values="0.25" number_of_elements="1"
+        panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>During interaction, more bricks are drawn resampled (structured): only
+          the most interesting bricks within this share of the texture budget's room are
+          raycast cell by cell (1: as in still renders; 0: none). Each brick is resampled
+          once.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="MaxCellsPerBrick" command="SetMaxCellsPerBrick" default_values="65536"
         number_of_elements="1" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="65536"/>
@@ -247,6 +256,7 @@
             <Property name="Quality"/>
             <Property name="InteractiveSinglePeel"/>
             <Property name="InteractiveSubsampling"/>
+            <Property name="InteractiveUnstructuredShare"/>
             <Property name="MaxCellsPerBrick"/>
             <Property name="TextureBudget"/>
             <Hints>

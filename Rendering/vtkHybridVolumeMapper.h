@@ -29,8 +29,9 @@
  * INTERACTIVE (linear scheme: face samples only, lc = 1/8), STILL (the paper's
  * static settings, ll = 1/4, lc = 1/16), PRESENTATION (1/8, 1/32), REFERENCE
  * (1/16, 1/64), CUSTOM (MeanValueSpacing / LinearSpacing as set). INTERACTIVE also
- * renders at reduced resolution (InteractiveSubsampling) and, with
- * InteractiveSinglePeel, in one depth peel per brick. With AutoInteractive, an
+ * renders at reduced resolution (InteractiveSubsampling), draws more bricks
+ * structured (InteractiveUnstructuredShare) and, with InteractiveSinglePeel, in one
+ * depth peel per brick. With AutoInteractive, an
  * interactive render (render window DesiredUpdateRate above InteractiveUpdateRate)
  * uses INTERACTIVE.
  *
@@ -192,6 +193,25 @@ public:
   vtkSetMacro(InteractiveSinglePeel, bool);
   vtkGetMacro(InteractiveSinglePeel, bool);
   vtkBooleanMacro(InteractiveSinglePeel, bool);
+  /**
+   * The INTERACTIVE preset draws more bricks structured (the paper's interactive
+   * mode): of the bricks the texture budget promotes to cell by cell, only the most
+   * important ones, within this share of the room that the structured forms leave in
+   * the budget, are walked in interactive frames too (default 0.25; 1: every
+   * promoted brick, as in still frames; 0: none). The other promoted bricks also keep
+   * their structured form, in the same budget, so that switching between interactive
+   * and still frames uploads and resamples nothing once each has been drawn.
+   */
+  vtkSetClampMacro(InteractiveUnstructuredShare, double, 0.0, 1.0);
+  vtkGetMacro(InteractiveUnstructuredShare, double);
+  /**
+   * The structured forms that interactive frames need for bricks that still frames
+   * walk are resampled when first needed, at most this many per interactive frame
+   * (default 2; a brick not resampled yet is walked), so that the first interactive
+   * frames after a new field do not stall. 0: interactive frames resample nothing.
+   */
+  vtkSetClampMacro(InteractiveResampleLimit, int, 0, VTK_INT_MAX);
+  vtkGetMacro(InteractiveResampleLimit, int);
   ///@}
 
   ///@{
@@ -323,6 +343,9 @@ public:
    * but on its faces) and the eye outside it.
    */
   vtkGetMacro(LastNumberOfBoxMarchedBricks, int);
+  /** Of those, the bricks walked cell by cell (the others were marched or drew their
+   *  boundary only): fewer in interactive frames (InteractiveUnstructuredShare). */
+  vtkGetMacro(LastNumberOfWalkedBricks, int);
   /**
    * Bricks of the prepared mesh by class (empty, unstructured, structured) for the
    * last view: the texture budget goes to the bricks in view (see TextureBudget), and
@@ -396,6 +419,8 @@ protected:
   double InteractiveUpdateRate = 1.0;
   int InteractiveSubsampling = 2;
   bool InteractiveSinglePeel = false;
+  double InteractiveUnstructuredShare = 0.25;
+  int InteractiveResampleLimit = 2;
   int MaximumNumberOfPeels = 256;
   bool CaptureImage = false;
 
@@ -414,6 +439,7 @@ protected:
   int LastNumberOfBricks = 0;
   int LastNumberOfRenderedBricks = 0;
   int LastNumberOfBoxMarchedBricks = 0;
+  int LastNumberOfWalkedBricks = 0;
   int ProgressiveBricks = 0;
   bool LastRenderComplete = true;
   vtkIdType MaxCellsPerBrick = 65536;

@@ -195,6 +195,11 @@ void vtkHybridVolumeRepresentation::SetInteractiveSubsampling(int subsampling)
   this->Mapper->SetInteractiveSubsampling(subsampling);
 }
 
+void vtkHybridVolumeRepresentation::SetInteractiveUnstructuredShare(double share)
+{
+  this->Mapper->SetInteractiveUnstructuredShare(share);
+}
+
 void vtkHybridVolumeRepresentation::SetMaxCellsPerBrick(int cells)
 {
   this->Mapper->SetMaxCellsPerBrick(cells);

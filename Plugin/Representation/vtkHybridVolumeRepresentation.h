@@ -54,6 +54,7 @@ public:
   void SetQualityPreset(int preset);
   void SetInteractiveSinglePeel(int single);
   void SetInteractiveSubsampling(int subsampling);
+  void SetInteractiveUnstructuredShare(double share);
   void SetMaxCellsPerBrick(int cells);
   /** Texture memory budget in MiB (the mapper takes bytes). */
   void SetTextureBudgetMiB(double mib);

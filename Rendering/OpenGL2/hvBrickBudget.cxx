@@ -1,9 +1,11 @@
 #include "hvBrickBudget.h"
 
+#include <algorithm>
+
 namespace hv
 {
 Residency AssignResidency(
-  const BrickBudget& bricks, const std::vector<char>& visible, long long budget)
+  const BrickBudget& bricks, const std::vector<char>& visible, long long budget, double interactiveShare)
 {
   const std::size_t n = bricks.BaseClass.size();
   Residency r;
@@ -19,20 +21,31 @@ Residency AssignResidency(
     }
   }
   r.Exceeded = r.StructuredBytes > budget && budget > 0;
+  r.InteractiveClass = r.Class;
   long long used = r.StructuredBytes;
+  const double share = std::min(1.0, std::max(0.0, interactiveShare));
+  const long long interactiveBudget = used > budget
+    ? budget
+    : used + static_cast<long long>(share * static_cast<double>(budget - used));
   for (int p : bricks.ByImportance)
   {
-    if (!r.Resident[p])
-    {
-      continue;
-    }
     const long long extra = bricks.UnstructuredBytes[p] - bricks.StructuredBytes[p];
-    if (used <= budget && extra <= budget - used)
+    if (r.Resident[p] && used <= interactiveBudget && extra <= interactiveBudget - used)
     {
-      r.Class[p] = 1;
+      r.Class[p] = r.InteractiveClass[p] = 1;
       used += extra;
     }
   }
+  for (int p : bricks.ByImportance)
+  {
+    const long long extra = bricks.UnstructuredBytes[p];
+    if (r.Resident[p] && r.Class[p] == 2 && used <= budget && extra <= budget - used)
+    {
+      r.Class[p] = 1; // and InteractiveClass 2: both forms
+      used += extra;
+    }
+  }
+  r.Bytes = used;
   return r;
 }
 }

@@ -4,6 +4,12 @@
 // boundary shell and resampled 3D texture); the most important visible bricks are
 // promoted to cell by cell while the difference fits the budget. Empty bricks (DOI
 // 0) hold their shell when visible. Private to HybridVolume::RenderingOpenGL2.
+//
+// The interactive preset draws more bricks structured (the paper's interactive
+// mode): only the most important promotions, within a share of the room the
+// structured forms leave, are drawn cell by cell in interactive frames too. The other
+// promoted bricks hold both forms, so that switching between interactive and still
+// frames uploads and resamples nothing.
 #ifndef hvBrickBudget_h
 #define hvBrickBudget_h
 
@@ -22,8 +28,10 @@ struct BrickBudget
 struct Residency
 {
   std::vector<int> Class;     // per brick: 0 empty, 1 unstructured, 2 structured
+  std::vector<int> InteractiveClass; // per brick: its class in interactive frames
   std::vector<char> Resident; // per brick: the GPU holds it (visible and drawn)
   long long StructuredBytes = 0; // what the visible bricks' structured forms need
+  long long Bytes = 0;           // what the resident bricks hold in all
   bool Exceeded = false;         // even those exceed the budget: all structured
 };
 
@@ -32,9 +40,15 @@ struct Residency
  * bytes (0: every visible brick structured; no budget applies without bricks in
  * ByImportance). Invisible non-empty bricks keep class 2, so that a brick that comes
  * into view is drawn structured until the next assignment.
+ *
+ * Promotions in importance order: first those of interactive frames too, while they
+ * fit in StructuredBytes + interactiveShare x (budget - StructuredBytes) (each adds
+ * its cell-by-cell bytes less its structured ones); then the still frames' others,
+ * while they fit the budget, each adding its whole cell-by-cell bytes (it keeps its
+ * structured form for interactive frames). interactiveShare 1: both presets alike.
  */
-Residency AssignResidency(
-  const BrickBudget& bricks, const std::vector<char>& visible, long long budget);
+Residency AssignResidency(const BrickBudget& bricks, const std::vector<char>& visible,
+  long long budget, double interactiveShare = 1.0);
 }
 
 #endif

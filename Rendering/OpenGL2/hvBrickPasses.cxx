@@ -214,8 +214,13 @@ void BrickPasses::DrawEntries(
   br.EntryCorners->Bind();
   // Group 0 (the boundary triangles) always, the caps of box face f (group f + 1,
   // [end[f], end[f + 1])) only where the eye lies in front of it; each run of drawn
-  // groups in one draw. (A shell, drawn for exits, has group 0 only.)
+  // groups in one draw. Exits are boundary triangles only (a shell has group 0 only;
+  // a walk mesh drawn structured has caps too).
   const int* end = br.EntryGroupEnd;
+  if (exits)
+  {
+    caps = false;
+  }
   auto draw = [&](int first, int last)
   {
     if (last > first)
@@ -228,7 +233,7 @@ void BrickPasses::DrawEntries(
   int runBegin = 0;
   for (int f = 0; f < 6; ++f)
   {
-    if (!exits && !(caps && (view.CapFaces >> f & 1)))
+    if (!(caps && (view.CapFaces >> f & 1)))
     {
       draw(runBegin, end[f]);
       runBegin = end[f + 1];
@@ -269,12 +274,12 @@ bool BrickPasses::DrawRays(const std::string& fs, bool fromEntries, GPUBrick& br
     t.EntryTexture->Activate();
     walk->SetUniformi("in_entry", t.EntryTexture->GetTextureUnit());
   }
-  if (fromEntries && br.Class != 1)
+  if (fromEntries && br.DrawClass != 1)
   {
     t.ExitTriTexture->Activate();
     walk->SetUniformi("in_exitTri", t.ExitTriTexture->GetTextureUnit());
   }
-  if (br.Class == 2 && br.Volume)
+  if (br.DrawClass == 2 && br.Volume)
   {
     br.Volume->Activate();
     walk->SetUniformi("in_volume", br.Volume->GetTextureUnit());
@@ -306,11 +311,11 @@ bool BrickPasses::DrawRays(const std::string& fs, bool fromEntries, GPUBrick& br
   {
     t.EntryTexture->Deactivate();
   }
-  if (fromEntries && br.Class != 1)
+  if (fromEntries && br.DrawClass != 1)
   {
     t.ExitTriTexture->Deactivate();
   }
-  if (br.Class == 2 && br.Volume)
+  if (br.DrawClass == 2 && br.Volume)
   {
     br.Volume->Deactivate();
   }
@@ -321,7 +326,7 @@ bool BrickPasses::DrawRays(const std::string& fs, bool fromEntries, GPUBrick& br
 bool BrickPasses::BoxMarch(GPUBrick& br, const BrickView& view)
 {
   const std::string& fs =
-    br.Class == 2 && br.Volume ? this->Sources.BoxMarchFS : this->Sources.EmptyBoxFS;
+    br.DrawClass == 2 && br.Volume ? this->Sources.BoxMarchFS : this->Sources.EmptyBoxFS;
   return this->DrawRays(fs, false, br, view);
 }
 
@@ -337,9 +342,9 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
   PeelTargets::ClearExits();
   // Unstructured kD bricks enter at their caps first (hvEntryFS.glsl HV_RANK_BY_BOX);
   // structured and empty bricks peel through the boundary of their cells.
-  const std::string& entryFS = br.Class == 1 && br.Clip ? src.EntryRankedFS : src.EntryPlainFS;
+  const std::string& entryFS = br.DrawClass == 1 && br.Clip ? src.EntryRankedFS : src.EntryPlainFS;
   const std::string& raysFS =
-    br.Class == 1 ? src.WalkFS : (br.Class == 2 && br.Volume ? src.MarchFS : src.EmptyFS);
+    br.DrawClass == 1 ? src.WalkFS : (br.DrawClass == 2 && br.Volume ? src.MarchFS : src.EmptyFS);
   const GLint none[4] = { -1, 0, 0, 0 };
   const GLfloat one = 1.0f;
   for (int peel = 0; peel < maxPeels; ++peel)
@@ -384,7 +389,7 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
       // inside the box (caps lie behind them or face away); a ray that left the mesh
       // before reaching the box re-enters at the boundary of a straddling cell (in
       // group 0), from where the walk is clipped to the box as from a cap.
-      this->DrawEntries(entry, br, view, false, peel == 0);
+      this->DrawEntries(entry, br, view, false, peel == 0 && br.DrawClass == 1);
       t.ExitTexture->Deactivate();
       this->UnbindMesh(br);
       if (query)
@@ -399,7 +404,7 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
       }
     }
 
-    if (br.Class != 1)
+    if (br.DrawClass != 1)
     {
       // Structured and empty bricks: the exit, the nearest leaving boundary triangle
       // behind this peel's entry.

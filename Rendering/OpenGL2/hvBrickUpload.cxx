@@ -234,9 +234,9 @@ bool UploadBrickVolume(
 bool UploadBrick(GPUBrick& b, vtkOpenGLRenderWindow* window, const FieldArrays& fields,
   int component, const std::string& fieldKey, std::string& error)
 {
-  if (b.Class != 2 && b.Volume)
+  if (b.Class != 2 && b.InteractiveClass != 2 && b.Volume)
   {
-    b.Volume->ReleaseGraphicsResources(window); // promoted: no 3D texture
+    b.Volume->ReleaseGraphicsResources(window); // promoted in both presets: no 3D texture
     b.Volume = nullptr;
     b.VolumeBytes = 0;
   }

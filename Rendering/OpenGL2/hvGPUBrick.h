@@ -109,8 +109,12 @@ struct GPUBrick
   std::string RangeKey;
   double ValueRange[2] = { 0.0, 0.0 };
   // Classification (vtkHybridVolumeBrickClassifier): 0 empty, 1 unstructured (walk),
-  // 2 structured (ray-march of Volume, the resampled brick).
+  // 2 structured (ray-march of Volume, the resampled brick); the class of interactive
+  // frames (an unstructured brick may be drawn structured there: then it holds both
+  // forms); and the class the current frame draws it in.
   int Class = 1;
+  int InteractiveClass = 1;
+  int DrawClass = 1;
   vtkSmartPointer<vtkTextureObject> Volume; // RGBA16 (scalar m, doi m, m, 0), normalized
   std::size_t VolumeBytes = 0;
   float VolumeOrigin[3] = { 0, 0, 0 }; // brick-local centre of voxel (0,0,0)

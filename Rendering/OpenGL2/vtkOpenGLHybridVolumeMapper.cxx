@@ -565,7 +565,8 @@ void vtkOpenGLHybridVolumeMapper::AssignResidency(const std::vector<char>& visib
 {
   vtkInternals& in = *this->Internals;
   std::string key(visible.begin(), visible.end());
-  key += in.ClassKey + ':' + std::to_string(in.EyeBrick);
+  key += in.ClassKey + ':' + std::to_string(in.EyeBrick) + ':' +
+    std::to_string(this->InteractiveUnstructuredShare);
   if (key == in.ResidencyKey)
   {
     return;
@@ -575,18 +576,19 @@ void vtkOpenGLHybridVolumeMapper::AssignResidency(const std::vector<char>& visib
   hv::Residency r;
   if (in.Budgeted)
   {
-    r = hv::AssignResidency(in.Budget, visible, in.BudgetBytes);
+    r = hv::AssignResidency(in.Budget, visible, in.BudgetBytes, this->InteractiveUnstructuredShare);
   }
   else
   {
     r.Class.assign(nb, 1);
+    r.InteractiveClass = r.Class;
     r.Resident = visible;
   }
   if (in.EyeBrick >= 0)
   {
     // Rays from an eye inside the mesh start in its cell: only the walk can (its
     // brick is cell by cell whatever the budget; the budget may be exceeded by it).
-    r.Class[in.EyeBrick] = 1;
+    r.Class[in.EyeBrick] = r.InteractiveClass[in.EyeBrick] = 1;
     r.Resident[in.EyeBrick] = 1;
   }
   this->TextureBudgetExceeded = r.Exceeded;
@@ -605,6 +607,7 @@ void vtkOpenGLHybridVolumeMapper::AssignResidency(const std::vector<char>& visib
   {
     Brick& b = *in.Bricks[p];
     b.Class = r.Class[p];
+    b.InteractiveClass = r.InteractiveClass[p];
     b.Resident = r.Resident[p] != 0;
     this->NumberOfResidentBricks += b.Resident ? 1 : 0;
     if (b.Grid->GetNumberOfCells() > 0)
@@ -1113,6 +1116,8 @@ bool vtkOpenGLHybridVolumeMapper::DrawBricks(
   vtkOpenGLState* state = window->GetState();
   this->LastNumberOfRenderedBricks = 0;
   this->LastNumberOfBoxMarchedBricks = 0;
+  this->LastNumberOfWalkedBricks = 0;
+  int interactiveResamples = 0;
   hv::BrickPasses passes(window, in.Targets, in.ColorMap, f.Sources, f.Uniforms);
   int drawnThisRender = 0;
   for (std::size_t position = firstBrick; position < f.Order.size(); ++position)
@@ -1130,19 +1135,29 @@ bool vtkOpenGLHybridVolumeMapper::DrawBricks(
       break;
     }
     ++drawnThisRender;
-    if (br.Class == 2 && !br.Volume)
+    // Interactive frames draw a brick that still frames walk structured once its
+    // structured form is made (InteractiveResampleLimit per frame; until then walked).
+    br.DrawClass = f.Preset == INTERACTIVE ? br.InteractiveClass : br.Class;
+    if (br.DrawClass == 2 && !br.Volume && br.Class == 1 &&
+      interactiveResamples++ >= this->InteractiveResampleLimit)
+    {
+      br.DrawClass = 1;
+    }
+    if (br.DrawClass == 2 && !br.Volume)
     {
       if (!this->UploadBrickVolume(brickIndex))
       {
         return false;
       }
-      this->StructuredTextureBytes += static_cast<vtkIdType>(br.VolumeBytes);
+      (br.Class == 1 ? this->UnstructuredTextureBytes : this->StructuredTextureBytes) +=
+        static_cast<vtkIdType>(br.VolumeBytes);
       this->TextureBytes += static_cast<vtkIdType>(br.VolumeBytes);
     }
     // Structured and empty bricks inside the mesh draw in one box march (boundary
     // samples only at walls on the box). Empty bricks draw only boundary samples.
-    const bool boxMarch = br.Class != 1 && br.Clip && br.Contact.Inside && !hv::EyeInCellBox(br, E);
-    if (br.Class == 0 &&
+    const bool boxMarch =
+      br.DrawClass != 1 && br.Clip && br.Contact.Inside && !hv::EyeInCellBox(br, E);
+    if (br.DrawClass == 0 &&
       (this->BoundaryMode == BOUNDARY_NONE || (boxMarch && br.Contact.WallFaces == 0)))
     {
       continue;
@@ -1166,6 +1181,7 @@ bool vtkOpenGLHybridVolumeMapper::DrawBricks(
     }
     this->LastNumberOfPeels += boxMarch ? 1 : peels;
     this->LastNumberOfBoxMarchedBricks += boxMarch ? 1 : 0;
+    this->LastNumberOfWalkedBricks += br.DrawClass == 1 ? 1 : 0;
   }
   return true;
 }

@@ -61,6 +61,26 @@ int main()
       r.Resident == std::vector<char>({ 0, 0, 0, 0 }),
     "nothing in view: nothing resident, nothing promoted");
 
+  // Interactive frames: promotions within a share of the room the structured forms
+  // leave (90 bytes here) are drawn cell by cell in both presets; the still frames'
+  // other promotions keep their structured form too (a whole 40 bytes each).
+  r = hv::AssignResidency(b, all, 30 + 90, 1.0);
+  Expect(r.Class == std::vector<int>({ 1, 0, 1, 1 }) && r.InteractiveClass == r.Class &&
+      r.Bytes == 120,
+    "share 1: both presets promote bricks 3, 0 and 2 (120 bytes)");
+  r = hv::AssignResidency(b, all, 30 + 90, 1.0 / 3.0);
+  Expect(r.Class == std::vector<int>({ 1, 0, 2, 1 }) &&
+      r.InteractiveClass == std::vector<int>({ 2, 0, 2, 1 }) && r.Bytes == 100,
+    "share 1/3 (30 bytes): brick 3 cell by cell in both presets, brick 0 in still frames "
+    "only, holding both forms (100 bytes); brick 2 no longer fits");
+  r = hv::AssignResidency(b, all, 30 + 90, 0.0);
+  Expect(r.Class == std::vector<int>({ 1, 0, 2, 1 }) &&
+      r.InteractiveClass == std::vector<int>({ 2, 0, 2, 2 }) && r.Bytes == 110,
+    "share 0: interactive frames draw every brick structured; still frames promote 3 and 0");
+  r = hv::AssignResidency(b, all, 20, 0.5);
+  Expect(r.Exceeded && r.InteractiveClass == std::vector<int>({ 2, 0, 2, 2 }),
+    "budget below the structured forms: every brick structured in both presets");
+
   std::printf("%d failures\n", failures);
   return failures == 0 ? 0 : 1;
 }

@@ -107,6 +107,21 @@ double TimeFrames(vtkRenderWindow* window, vtkRenderer* renderer, int frames)
   std::sort(times.begin(), times.end());
   return times[times.size() / 2];
 }
+
+// Renders until no brick is resampled any more (interactive frames resample
+// InteractiveResampleLimit bricks each), so that timed frames are steady ones.
+void WarmUp(vtkRenderWindow* window, vtkHybridVolumeMapper* mapper)
+{
+  for (int k = 0; k < 64; ++k)
+  {
+    const int resampled = mapper->GetNumberOfResampledBricks();
+    window->Render();
+    if (mapper->GetNumberOfResampledBricks() == resampled)
+    {
+      break;
+    }
+  }
+}
 }
 
 int main(int argc, char* argv[])
@@ -210,6 +225,7 @@ int main(int argc, char* argv[])
       t0 = Now();
       window->Render();
       const double first = Now() - t0;
+      WarmUp(window, mapper);
       const double error = RMSE(Grab(window), expected);
       const double frame = TimeFrames(window, renderer, frames);
       if (presets[p] == vtkHybridVolumeMapper::STILL)
@@ -217,9 +233,41 @@ int main(int argc, char* argv[])
         stillFrame = frame;
         stillCPU = LastCPUSeconds;
       }
-      std::printf("%-34s %10.3f %10.3f %12.5f   (%d bricks, %d peels, %.1f MB textures, cpu %.3f s)\n",
-        names[p], first, frame, error, mapper->GetLastNumberOfBricks(), mapper->GetLastNumberOfPeels(),
+      std::printf("%-34s %10.3f %10.3f %12.5f   (%d bricks, %d walked, %d peels, %.1f MB textures, "
+                  "cpu %.3f s)\n",
+        names[p], first, frame, error, mapper->GetLastNumberOfBricks(),
+        mapper->GetLastNumberOfWalkedBricks(), mapper->GetLastNumberOfPeels(),
         mapper->GetTextureBytes() / 1048576.0, LastCPUSeconds);
+    }
+    // HV_BENCH_INTERACTIVE_SHARES=S,S,...: the interactive preset again under each
+    // InteractiveUnstructuredShare (1: the still frames' classes), after its structured
+    // forms are made; the frame time as a ratio to the first share's.
+    if (const char* shares = std::getenv("HV_BENCH_INTERACTIVE_SHARES"))
+    {
+      mapper->SetQualityPreset(vtkHybridVolumeMapper::INTERACTIVE);
+      std::stringstream list(shares);
+      std::string item;
+      double baseline = 0.0;
+      while (std::getline(list, item, ','))
+      {
+        const double share = std::atof(item.c_str());
+        mapper->SetInteractiveUnstructuredShare(share);
+        t0 = Now();
+        window->Render();
+        const double first = Now() - t0;
+        WarmUp(window, mapper);
+        const double error = RMSE(Grab(window), expected);
+        const double frame = TimeFrames(window, renderer, frames);
+        baseline = baseline > 0.0 ? baseline : frame;
+        char name[64];
+        std::snprintf(name, sizeof(name), "hybrid mapper, interactive, share %g", share);
+        std::printf("%-34s %10.3f %10.3f %12.5f   (x%.2f; %d walked of %d; %.1f MB textures, "
+                    "cpu %.3f s)\n",
+          name, first, frame, error, frame / baseline, mapper->GetLastNumberOfWalkedBricks(),
+          mapper->GetLastNumberOfRenderedBricks(), mapper->GetTextureBytes() / 1048576.0,
+          LastCPUSeconds);
+      }
+      mapper->SetInteractiveUnstructuredShare(0.25);
     }
     // HV_BENCH_BUDGETS=MiB,MiB,...: the still preset again, bricked (64K cells per
     // brick unless HV_BENCH_CELLS_PER_BRICK says otherwise) and classified under each

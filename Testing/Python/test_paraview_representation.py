@@ -111,6 +111,12 @@ display.InteractiveSubsampling = 1
 view.InteractiveRender()
 check(mapper.GetInteractiveSubsampling() == 1, "the panel's InteractiveSubsampling reaches the mapper")
 display.InteractiveSubsampling = 2
+# More bricks structured during interaction: a quarter of the budget's room by default.
+check(abs(mapper.GetInteractiveUnstructuredShare() - 0.25) < 1e-12, "InteractiveUnstructuredShare is 0.25 by default")
+display.InteractiveUnstructuredShare = 1.0
+view.InteractiveRender()
+check(mapper.GetInteractiveUnstructuredShare() == 1.0, "the panel's InteractiveUnstructuredShare reaches the mapper")
+display.InteractiveUnstructuredShare = 0.25
 # The panel's bricking and texture budget reach the mapper: the defaults are the
 # mapper's (64K-cell bricks, 128 MiB); 10,000-cell bricks under budget 0 make every
 # brick structured, with the image within the structured bound of the still one

@@ -196,6 +196,8 @@ def _render_opengl(args, grid, scene, t_read):
                    # draws only the last batch, so the rendered count says nothing of culling).
                    "culled": m.GetLastNumberOfBricks() - m.GetNumberOfResidentBricks(),
                    "box_marched": m.GetLastNumberOfBoxMarchedBricks(),
+                   # Drawn cell by cell in the last render (interactive frames walk fewer).
+                   "walked": m.GetLastNumberOfWalkedBricks(),
                    "resampled": m.GetNumberOfResampledBricks(),
                    # The texture memory manager: bricks in view on the GPU, evictions so far.
                    "resident": m.GetNumberOfResidentBricks(), "evicted": m.GetNumberOfEvictedBricks()},

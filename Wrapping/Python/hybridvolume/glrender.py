@@ -73,6 +73,10 @@ class GLRenderer:
         self.mapper.SetQualityPreset(QUALITY_PRESETS[quality])
         self.mapper.SetAutoInteractive(False)
         self.mapper.SetCaptureImage(True)
+        # One image, not an interaction: the interactive preset's structured forms are all
+        # made in the first frame (its preparation), so that the image is the steady
+        # interactive one whatever the number of frames.
+        self.mapper.SetInteractiveResampleLimit(2 ** 31 - 1)
         if cells_per_brick is not None:
             self.mapper.SetMaxCellsPerBrick(int(cells_per_brick))
         if budget_bytes is not None:
