@@ -45,6 +45,63 @@ std::string MeshWarning(const MeshReport& report)
   return w.str();
 }
 
+namespace
+{
+// Whether a face of input cell n holds the points ids[0..2]. GetCellNeighbors gives
+// the cells that hold them anywhere: a non-convex cell wrapped around another's
+// corner holds three corners of its boundary face without sharing it, and taking it
+// for a neighbour would drop that boundary. Cells of other types (no face table)
+// are taken at GetCellNeighbors' word. Only reads the grid (parallel bricks).
+bool FaceHoldsPoints(vtkUnstructuredGrid* input, vtkIdType n, const vtkIdType ids[3], vtkIdList* scratch)
+{
+  auto holds = [ids](const vtkIdType* loop, vtkIdType count)
+  {
+    return std::all_of(ids, ids + 3,
+      [loop, count](vtkIdType id) { return std::find(loop, loop + count, id) != loop + count; });
+  };
+  const int type = input->GetCellType(n);
+  if (type == VTK_POLYHEDRON)
+  {
+    input->GetFaceStream(n, scratch); // nfaces, then (npts, ids...) per face
+    const vtkIdType size = scratch->GetNumberOfIds();
+    const vtkIdType* stream = scratch->GetPointer(0);
+    for (vtkIdType f = 0, at = 1; size > 0 && f < stream[0] && at < size; ++f, at += stream[at] + 1)
+    {
+      if (at + stream[at] < size && holds(stream + at + 1, stream[at]))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+  const std::vector<std::vector<int>>& faces = CellFaces(type);
+  if (faces.empty())
+  {
+    return true;
+  }
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  input->GetCellPoints(n, npts, pts, scratch);
+  vtkIdType loop[8];
+  for (const std::vector<int>& f : faces)
+  {
+    vtkIdType count = 0;
+    for (int k : f)
+    {
+      if (k < npts && count < 8)
+      {
+        loop[count++] = pts[k];
+      }
+    }
+    if (holds(loop, count))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+}
+
 bool BuildBrickMesh(
   GPUBrick& b, vtkUnstructuredGrid* input, bool interior, std::string& error, MeshReport& report)
 {
@@ -76,7 +133,7 @@ bool BuildBrickMesh(
   {
     return true;
   }
-  vtkNew<vtkIdList> face, neighbours;
+  vtkNew<vtkIdList> face, neighbours, scratch;
   // Boundary triangles of the brick whose cell has a neighbour across them in the
   // input are cut faces (neighbour -2): rays enter the brick's straddling cells
   // there, but they are no boundary of the mesh.
@@ -90,9 +147,12 @@ bool BuildBrickMesh(
     }
     const int cell = b.Mesh.TriangleCells[2 * static_cast<std::size_t>(t)];
     input->GetCellNeighbors(b.InputCell(b.Mesh.InputCells[cell]), face, neighbours);
-    if (neighbours->GetNumberOfIds() > 0)
+    for (vtkIdType n = 0; n < neighbours->GetNumberOfIds() && tr[3] != -2; ++n)
     {
-      tr[3] = -2;
+      if (FaceHoldsPoints(input, neighbours->GetId(n), face->GetPointer(0), scratch))
+      {
+        tr[3] = -2;
+      }
     }
   }
   b.Contact = BoxMeetsBoundary(b.Mesh, b.CellBox);

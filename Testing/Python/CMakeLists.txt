@@ -15,7 +15,7 @@ hybridvolume_python_test(python.reference_vs_vtk "${HYBRIDVOLUME_PYTHON}" test_r
 hybridvolume_python_test(python.readme_examples "${HYBRIDVOLUME_PYTHON}" test_readme_examples.py)
 hybridvolume_python_test(python.demo "${HYBRIDVOLUME_PYTHON}" test_demo.py)
 hybridvolume_python_test(python.brick_variants "${HYBRIDVOLUME_PYTHON}" test_brick_variants.py)
-hybridvolume_python_test(python.flat_cells "${HYBRIDVOLUME_PYTHON}" test_flat_cells.py)
+hybridvolume_python_test(python.cell_shapes "${HYBRIDVOLUME_PYTHON}" test_cell_shapes.py)
 if (HYBRIDVOLUME_USE_PARAVIEW)
   find_program(HYBRIDVOLUME_PVPYTHON pvpython REQUIRED)
   find_program(HYBRIDVOLUME_PVBATCH pvbatch REQUIRED)

@@ -1,12 +1,21 @@
-"""Zero-thickness cells with their own point ids (flat-cell meshes: a layer whose two
-sides are separate points at the same positions) are part of the mesh, not a wall.
-Their faces are matched to their neighbours by id, so a ray crosses them without a
+"""Cell shapes that CFD meshes have and the demo mesh lacks, with both backends
+(8-bit images, surfaces and silhouettes; the OpenGL backend in one brick and in kD
+bricks).
+
+Flat cells: zero-thickness cells with their own point ids (a layer whose two sides
+are separate points at the same positions) are part of the mesh, not a wall. Their
+faces are matched to their neighbours by id, so a ray crosses them without a
 boundary sample, and a zero-thickness layer on the mesh's floor leaves one floor.
-Each mesh renders, with both backends, as the same mesh without the layer: RMSE within
-1/255 and no pixel off by more than 0.05 (8-bit images, surfaces and silhouettes; the
-OpenGL backend in one brick and in bricks of 60 cells). Before, the layer's points were
-merged with the other side's by position, which made its faces boundary: the images
-differed by up to 0.19 in one brick and 0.54 in bricks (an inner surface)."""
+Each such mesh renders as the same mesh without the layer: RMSE within 1/255 and no
+pixel off by more than 0.05. Before, the layer's points were merged with the other
+side's by position, which made its faces boundary: the images differed by up to 0.19
+in one brick and 0.54 in bricks (an inner surface).
+
+Non-convex polyhedra: L-shaped cells (three cubes) around a hexahedron. In bricks,
+the OpenGL backend against the reference backend: RMSE within 1/255, no pixel off by
+more than 0.05. Before, a hexahedron's boundary triangle whose three corners the L
+holds (on three different faces) was taken for a face shared with it and dropped
+from the boundary in bricks (RMSE 0.0097, max 0.125)."""
 
 import json
 import os
@@ -109,4 +118,57 @@ for name, (flat, plain) in meshes.items():
             check(rmse <= 1 / 255 and worst <= 0.05,
                   "%s: as without the layer (RMSE %.5f, max %.3f)" % (what, rmse, worst))
             check("more than two cells" not in e1, "%s: no non-manifold faces reported" % what)
+
+# Non-convex polyhedra: blocks of 2 x 2 cubes (one high), three merged into an L
+# (its outer faces: squares), the fourth a hexahedron; the notch turns from block to
+# block.
+HEX_FACES = [[0, 4, 7, 3], [1, 2, 6, 5], [0, 1, 5, 4], [3, 7, 6, 2], [0, 3, 2, 1], [4, 5, 6, 7]]
+
+
+def l_blocks(blocks):
+    n = 2 * blocks
+    xs = np.linspace(0.0, 2.0, n + 1)
+    zs = np.linspace(0.0, 1.0, blocks + 1)
+    points = [(x, y, z) for z in zs for y in xs for x in xs]
+
+    def cube(i, j, k):
+        def idx(a, b, c):
+            return a + (n + 1) * (b + (n + 1) * c)
+        return [idx(i, j, k), idx(i + 1, j, k), idx(i + 1, j + 1, k), idx(i, j + 1, k),
+                idx(i, j, k + 1), idx(i + 1, j, k + 1), idx(i + 1, j + 1, k + 1), idx(i, j + 1, k + 1)]
+
+    cells = []
+    for k in range(blocks):
+        for bj in range(blocks):
+            for bi in range(blocks):
+                cubes = [(2 * bi + a, 2 * bj + b, k) for b in range(2) for a in range(2)]
+                notch = cubes[(bi + 2 * bj + k) % 4]
+                faces = {}
+                for c in cubes:
+                    if c != notch:
+                        ids = cube(*c)
+                        for f in HEX_FACES:
+                            loop = [ids[v] for v in f]
+                            faces.setdefault(frozenset(loop), []).append(loop)
+                cells.append((42, [v[0] for v in faces.values() if len(v) == 1]))
+                cells.append((12, cube(*notch)))
+    field = [300.0 + 30.0 * x + 25.0 * np.sin(3.0 * y) + 20.0 * z for x, y, z in points]
+    return grid_from(points, cells, point_arrays={"T": field})
+
+
+l_path = write(l_blocks(3), "l_blocks")
+for boundary in ("surface", "silhouette"):
+    ref = os.path.join(tmp, "ref.png")
+    c0, e0 = render(l_path, boundary, ref, "--backend", "reference")
+    for options in ([], ["--bricks", "10"], ["--bricks", "40"]):
+        what = "L-shaped polyhedra, %s, opengl %s" % (boundary, " ".join(options))
+        out = os.path.join(tmp, "gl.png")
+        c1, e1 = render(l_path, boundary, out, "--backend", "opengl", *options)
+        if c0 or c1:
+            check(False, "%s renders (%s %s)" % (what, e0.strip(), e1.strip()))
+            continue
+        d = load(out) - load(ref)
+        rmse, worst = float(np.sqrt((d ** 2).mean())), float(abs(d).max())
+        check(rmse <= 1 / 255 and worst <= 0.05,
+              "%s: as the reference (RMSE %.5f, max %.3f)" % (what, rmse, worst))
 finish()
