@@ -122,6 +122,25 @@ void WarmUp(vtkRenderWindow* window, vtkHybridVolumeMapper* mapper)
     }
   }
 }
+
+// One row of the mapper's table: the first frame, then (after the warm-up) the RMSE
+// against `expected` and the median frame.
+struct Row
+{
+  double First, Frame, Error;
+};
+Row MeasureMapper(vtkRenderWindow* window, vtkRenderer* renderer, vtkHybridVolumeMapper* mapper,
+  const std::vector<double>& expected, int frames)
+{
+  Row row;
+  const double t0 = Now();
+  window->Render();
+  row.First = Now() - t0;
+  WarmUp(window, mapper);
+  row.Error = RMSE(Grab(window), expected);
+  row.Frame = TimeFrames(window, renderer, frames);
+  return row;
+}
 }
 
 int main(int argc, char* argv[])
@@ -222,12 +241,8 @@ int main(int argc, char* argv[])
     for (int p = 0; p < (quick ? 1 : 3); ++p)
     {
       mapper->SetQualityPreset(presets[p]);
-      t0 = Now();
-      window->Render();
-      const double first = Now() - t0;
-      WarmUp(window, mapper);
-      const double error = RMSE(Grab(window), expected);
-      const double frame = TimeFrames(window, renderer, frames);
+      const Row row = MeasureMapper(window, renderer, mapper, expected, frames);
+      const double first = row.First, frame = row.Frame, error = row.Error;
       if (presets[p] == vtkHybridVolumeMapper::STILL)
       {
         stillFrame = frame;
@@ -252,12 +267,8 @@ int main(int argc, char* argv[])
       {
         const double share = std::atof(item.c_str());
         mapper->SetInteractiveUnstructuredShare(share);
-        t0 = Now();
-        window->Render();
-        const double first = Now() - t0;
-        WarmUp(window, mapper);
-        const double error = RMSE(Grab(window), expected);
-        const double frame = TimeFrames(window, renderer, frames);
+        const Row row = MeasureMapper(window, renderer, mapper, expected, frames);
+        const double first = row.First, frame = row.Frame, error = row.Error;
         baseline = baseline > 0.0 ? baseline : frame;
         char name[64];
         std::snprintf(name, sizeof(name), "hybrid mapper, interactive, share %g", share);
@@ -285,11 +296,8 @@ int main(int argc, char* argv[])
       {
         const double mib = std::atof(item.c_str());
         mapper->SetTextureBudget(static_cast<vtkIdType>(mib * 1048576.0));
-        t0 = Now();
-        window->Render();
-        const double first = Now() - t0;
-        const double error = RMSE(Grab(window), expected);
-        const double frame = TimeFrames(window, renderer, frames);
+        const Row row = MeasureMapper(window, renderer, mapper, expected, frames);
+        const double first = row.First, frame = row.Frame, error = row.Error;
         char name[64];
         std::snprintf(name, sizeof(name), "hybrid mapper, still, %g MiB", mib);
         std::printf("%-34s %10.3f %10.3f %12.5f   (%d bricks: %d unstructured, %d structured; "

@@ -893,6 +893,15 @@ void TestBricks()
   Configure = nullptr;
 }
 
+// demo_tf.json's transfer function (silhouettes) with the demo's DOI.
+std::string DemoTransferFunction()
+{
+  return "{\"colormap\": [[0.0, 0.23, 0.30, 0.75], [0.5, 0.87, 0.87, 0.87], [1.0, 0.71, 0.02, "
+         "0.15]], \"window\": [300.0, 400.0], \"focus_opacity\": 0.8, \"context_opacity\": 0.3, "
+         "\"boundary\": \"silhouette\", \"unit_distance\": 0.5, \"background\": [0.1, 0.1, "
+         "0.15], \"doi\": \"DOI\"}";
+}
+
 // Structured bricks: a texture budget of 0 makes every non-empty brick structured
 // (ray-marched in its resampled 3D texture); DOI 0 everywhere makes every brick
 // empty (boundary only).
@@ -903,11 +912,7 @@ void TestStructured()
   {
     return;
   }
-  const std::string tf = "{\"colormap\": [[0.0, 0.23, 0.30, 0.75], [0.5, 0.87, 0.87, 0.87], [1.0, "
-                         "0.71, 0.02, 0.15]], \"window\": [300.0, 400.0], \"focus_opacity\": 0.8, "
-                         "\"context_opacity\": 0.3, \"boundary\": \"silhouette\", "
-                         "\"unit_distance\": 0.5, \"background\": [0.1, 0.1, 0.15], \"doi\": "
-                         "\"DOI\"}";
+  const std::string tf = DemoTransferFunction();
   const double eye[3] = { -0.1, -6.7, 4.1 }, focal[3] = { 1.95, 0.5, 0.35 }, up[3] = { 0, 0, 1 };
   Images unstructured, structured;
   const bool ok = RenderBoth(demo, "Temperature", tf, Camera(eye, focal, up),
@@ -1089,11 +1094,7 @@ void TestInteractiveStructured()
   {
     return;
   }
-  const std::string tf = "{\"colormap\": [[0.0, 0.23, 0.30, 0.75], [0.5, 0.87, 0.87, 0.87], [1.0, "
-                         "0.71, 0.02, 0.15]], \"window\": [300.0, 400.0], \"focus_opacity\": 0.8, "
-                         "\"context_opacity\": 0.3, \"boundary\": \"silhouette\", "
-                         "\"unit_distance\": 0.5, \"background\": [0.1, 0.1, 0.15], \"doi\": "
-                         "\"DOI\"}";
+  const std::string tf = DemoTransferFunction();
   const double eye[3] = { -0.1, -6.7, 4.1 }, focal[3] = { 1.95, 0.5, 0.35 }, up[3] = { 0, 0, 1 };
   vtkNew<vtkHybridVolumeScene> scene;
   scene->ParseTransferFunction(tf.c_str());
