@@ -230,7 +230,14 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
       return 0;
     }
     bool doiOnCells = false;
-    vtkDataArray* doiArray = FindArray(input, doiFilter->GetInputDOIArrayName(), &doiOnCells);
+    const char* doiName = doiFilter->GetInputDOIArrayName();
+    vtkDataArray* doiArray = FindArray(input, doiName, &doiOnCells);
+    if (doiName && *doiName && !doiArray)
+    {
+      // The mapper's message for the same scene.
+      vtkErrorMacro("DOI array '" << doiName << "' not found (" << ListArrays(input) << ")");
+      return 0;
+    }
     vtkDataArray* cellDOI = doiOnCells ? doiArray : nullptr;
     if (cellDOI)
     {

@@ -40,6 +40,8 @@ errors = [
     ("unsupported type", ["render", write("mesh.xyz", "1 2 3"), "--array", "T", "-o", png], "unsupported file type"),
     ("unknown array", ["render", mesh, "--array", "Temperatur", "-o", png], "unknown array 'Temperatur'"),
     ("unknown DOI array", ["render", mesh, "--array", "Temperature", "--doi", "DIO", "-o", png], "unknown DOI array"),
+    ("unknown DOI array in the scene", ["render", mesh, "--array", "Temperature", "--tf",
+                                        write("tf6.json", '{"doi": "DIO"}'), "-o", png], "unknown DOI array 'DIO'"),
     ("unknown tf key", ["render", mesh, "--array", "Temperature", "--tf", write("tf1.json", '{"focus_opacty": 0.5}'), "-o", png],
      'unknown key "focus_opacty"'),
     ("unknown camera key", ["render", mesh, "--array", "Temperature", "--camera", write("c.json", '{"positon": [0, 0, 1]}'), "-o", png],

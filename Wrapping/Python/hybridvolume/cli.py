@@ -110,6 +110,11 @@ def cmd_render(args):
     scene = load_scene(args.tf, args.camera, args.doi, args.brush, args.size)
     if args.doi and args.doi != "none" and args.doi not in array_names(grid):
         raise UserError("unknown DOI array '%s' (arrays: %s)" % (args.doi, ", ".join(array_names(grid))))
+    # The same for the scene file's "doi" (an array name), before either backend is asked.
+    scene_doi = json.loads(scene.GetDOIJSON()) if scene.GetDOIJSON() else None
+    if isinstance(scene_doi, str) and scene_doi not in array_names(grid):
+        raise UserError("unknown DOI array '%s' named by the scene's \"doi\" (arrays: %s; --doi none "
+                        "renders a DOI of 1)" % (scene_doi, ", ".join(array_names(grid))))
     os.makedirs(os.path.dirname(os.path.abspath(args.output)), exist_ok=True)
     if args.backend == "opengl":
         stats = _render_opengl(args, grid, scene, t_read)
