@@ -216,6 +216,22 @@ public:
 
   ///@{
   /**
+   * Scheme samples only where the field is not linear: in a cell whose point scalars
+   * deviate from their least-squares linear fit by at most LinearCellTolerance times
+   * the scalar range (and whose DOI by at most LinearCellTolerance), the walk takes no
+   * mean value (or isoparametric) samples, since they would reproduce the linear
+   * samples up to about twice that deviation (linear precision). Default 1/1024: a
+   * smooth field on a fine mesh is walked at the linear scheme's cost. 0 (and the
+   * REFERENCE preset): scheme samples in every non-tetrahedral cell.
+   * NumberOfLinearCells: such cells in the bricks the last render walked.
+   */
+  vtkSetClampMacro(LinearCellTolerance, double, 0.0, 1.0);
+  vtkGetMacro(LinearCellTolerance, double);
+  vtkGetMacro(NumberOfLinearCells, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
    * Bricking: grids with more cells than this are split by
    * vtkHybridVolumeBrickPartition into kD bricks of at most this many cells (cached
    * until points or cells change); each brick is rendered with its own local origin
@@ -421,6 +437,8 @@ protected:
   bool InteractiveSinglePeel = false;
   double InteractiveUnstructuredShare = 0.25;
   int InteractiveResampleLimit = 2;
+  double LinearCellTolerance = 1.0 / 1024.0;
+  vtkIdType NumberOfLinearCells = 0;
   int MaximumNumberOfPeels = 256;
   bool CaptureImage = false;
 

@@ -1,6 +1,7 @@
 #include "hvBrickUpload.h"
 
 #include "hvBrickResample.h" // ResampleResolution: the structured bricks' texture sizes
+#include "hvLinearFit.h"      // LinearFitDeviation: cells the walk samples linearly
 #include "hvOpenGL.h"
 #include "hvVTKArrays.h"
 
@@ -95,8 +96,9 @@ vtkIdType HeldBytes(GPUBrick& b)
   return bytes;
 }
 
-void BrickValues(const GPUBrick& b, const FieldArrays& fields, int component,
-  std::vector<float>* pointValues, std::vector<float>* cellValues, double range[2])
+int BrickValues(const GPUBrick& b, const FieldArrays& fields, int component,
+  std::vector<float>* pointValues, std::vector<float>* cellValues, double range[2],
+  const double linearTolerance[2])
 {
   vtkDataArray* scalars = fields.Scalars;
   vtkDataArray* pointDOI = fields.PointDOI;
@@ -144,6 +146,45 @@ void BrickValues(const GPUBrick& b, const FieldArrays& fields, int component,
       (*cellValues)[4 * c + 2] = b.Mesh.CellSizes[c];
     }
   }
+  // Cells whose point fields are linear within the tolerances: the walk's linear
+  // samples are the scheme's there (linear precision), so it skips the scheme samples.
+  int linear = 0;
+  const bool pointFields = !scalarsOnCells && !(fields.DOI && doiOnCells);
+  if (!pointValues || !linearTolerance || !(linearTolerance[0] > 0.0) || !pointFields ||
+    !b.Mesh.HasInterior)
+  {
+    return linear;
+  }
+  const std::vector<float>& pv = *pointValues;
+  std::vector<glm::dvec3> corners;
+  std::vector<double> scalar, doi;
+  for (int c = 0; c < nc; ++c)
+  {
+    const int record = b.Mesh.Cells[4 * static_cast<std::size_t>(c) + 2];
+    if (record < 0)
+    {
+      continue; // a tetrahedron: no scheme samples anyway
+    }
+    const int npts = (b.Mesh.Cells[4 * static_cast<std::size_t>(c) + 3] >> 8) & 255;
+    const int* ids = &b.Mesh.CellPointIds[b.Mesh.Interior[4 * static_cast<std::size_t>(record) + 1]];
+    corners.resize(npts);
+    scalar.resize(npts);
+    doi.resize(npts);
+    for (int k = 0; k < npts; ++k)
+    {
+      const float* x = &b.Mesh.Points[4 * static_cast<std::size_t>(ids[k])];
+      corners[k] = glm::dvec3(x[0], x[1], x[2]);
+      scalar[k] = pv[2 * static_cast<std::size_t>(ids[k])];
+      doi[k] = pv[2 * static_cast<std::size_t>(ids[k]) + 1];
+    }
+    if (LinearFitDeviation(corners.data(), scalar.data(), npts) <= linearTolerance[0] &&
+      LinearFitDeviation(corners.data(), doi.data(), npts) <= linearTolerance[1])
+    {
+      (*cellValues)[4 * c + 3] = 1.0f;
+      ++linear;
+    }
+  }
+  return linear;
 }
 
 
@@ -232,7 +273,7 @@ bool UploadBrickVolume(
 
 
 bool UploadBrick(GPUBrick& b, vtkOpenGLRenderWindow* window, const FieldArrays& fields,
-  int component, const std::string& fieldKey, std::string& error)
+  int component, const std::string& fieldKey, const double linearTolerance[2], std::string& error)
 {
   if (b.Class != 2 && b.InteractiveClass != 2 && b.Volume)
   {
@@ -302,7 +343,8 @@ bool UploadBrick(GPUBrick& b, vtkOpenGLRenderWindow* window, const FieldArrays& 
     return true;
   }
   std::vector<float> pointValues, cellValues;
-  BrickValues(b, fields, component, &pointValues, &cellValues, b.ValueRange);
+  b.LinearCells =
+    BrickValues(b, fields, component, &pointValues, &cellValues, b.ValueRange, linearTolerance);
   b.RangeKey = fieldKey;
   if (b.Class == 1 &&
     (!b.PointValues.Upload(window, pointValues, 2, VTK_FLOAT, GL_RG32F) ||

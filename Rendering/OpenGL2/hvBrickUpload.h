@@ -51,11 +51,15 @@ vtkIdType HeldBytes(GPUBrick& b);
 
 /**
  * The field values of brick b as the walk reads them (when pointValues is given):
- * (scalar, doi) per point, (scalar, doi, diameter, 0) per cell; and the range of its
- * finite scalars.
+ * (scalar, doi) per point, (scalar, doi, diameter, linear) per cell; and the range of
+ * its finite scalars. `linear` is 1 for a cell with interior samples whose point
+ * scalars and DOI deviate from a linear field by at most linearTolerance[0] and [1]
+ * (hvLinearFit.h): the walk takes no scheme samples in it. Tolerances <= 0: none.
+ * Returns how many cells are linear.
  */
-void BrickValues(const GPUBrick& b, const FieldArrays& fields, int component,
-  std::vector<float>* pointValues, std::vector<float>* cellValues, double range[2]);
+int BrickValues(const GPUBrick& b, const FieldArrays& fields, int component,
+  std::vector<float>* pointValues, std::vector<float>* cellValues, double range[2],
+  const double linearTolerance[2] = nullptr);
 
 /** Structured brick b's resampled image (hvScalar, DOI, vtkValidPointMask) as its
  *  RGBA16 3D texture; false with error set on failure. */
@@ -68,7 +72,7 @@ bool UploadBrickVolume(
  * identity); what its class no longer needs is released. False with error set.
  */
 bool UploadBrick(GPUBrick& b, vtkOpenGLRenderWindow* window, const FieldArrays& fields,
-  int component, const std::string& fieldKey, std::string& error);
+  int component, const std::string& fieldKey, const double linearTolerance[2], std::string& error);
 
 /** A brick that is not resident holds nothing on the GPU; its scalar range is kept
  *  for fieldKey. True when it held something. */

@@ -102,6 +102,7 @@ struct GPUBrick
   vtkIdType ShellBytes = -1; // texture bytes of its boundary shell, once computed
   bool UploadedCells = false; // the walk's cell sets (unstructured bricks only)
   std::string FieldKey;
+  int LinearCells = 0; // cells without scheme samples (hvBrickUpload.h BrickValues)
   // The texture memory manager's choice for this view (AssignResidency): whether the
   // GPU holds the brick. A brick that is not resident holds nothing there.
   bool Resident = false;

@@ -646,6 +646,22 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
 {
   vtkInternals& in = *this->Internals;
   const hv::FieldArrays& fields = in.Frame.Fields;
+  // Linear cells (LinearCellTolerance): relative to the scalars' finite range; the
+  // values are uploaded again when the tolerance changes. Not in the REFERENCE preset,
+  // which converges to the continuous image.
+  double linearTolerance[2] = { 0.0, 0.0 };
+  if (this->LinearCellTolerance > 0.0 && fields.Scalars && !fields.ScalarsOnCells &&
+    in.Frame.Preset != REFERENCE)
+  {
+    double range[2] = { 0.0, 0.0 };
+    fields.Scalars->GetFiniteRange(range, this->ScalarComponent);
+    linearTolerance[0] = this->LinearCellTolerance * std::max(range[1] - range[0], 0.0);
+    linearTolerance[1] = this->LinearCellTolerance;
+  }
+  std::ostringstream valuesKey;
+  valuesKey.precision(17);
+  valuesKey << key << ":linear " << linearTolerance[0] << ' ' << linearTolerance[1];
+  this->NumberOfLinearCells = 0;
   for (auto& brick : in.Bricks)
   {
     std::string error;
@@ -653,13 +669,15 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
     {
       // Out of view: the GPU holds nothing of it.
       this->NumberOfEvictedBricks +=
-        hv::EvictBrick(*brick, window, fields, this->ScalarComponent, key) ? 1 : 0;
+        hv::EvictBrick(*brick, window, fields, this->ScalarComponent, valuesKey.str()) ? 1 : 0;
     }
-    else if (!hv::UploadBrick(*brick, window, fields, this->ScalarComponent, key, error))
+    else if (!hv::UploadBrick(*brick, window, fields, this->ScalarComponent, valuesKey.str(),
+               linearTolerance, error))
     {
       vtkErrorMacro(<< error);
       return false;
     }
+    this->NumberOfLinearCells += brick->Resident && brick->Class == 1 ? brick->LinearCells : 0;
   }
   in.ScalarRange[0] = VTK_DOUBLE_MAX;
   in.ScalarRange[1] = -VTK_DOUBLE_MAX;

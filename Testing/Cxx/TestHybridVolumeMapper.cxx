@@ -162,6 +162,7 @@ struct Images
   int Bricks = 0, RenderedBricks = 0, BoxMarched = 0, Resampled = 0;
   int Empty = 0, Unstructured = 0, Structured = 0;
   long long UnstructuredBytes = 0, StructuredBytes = 0;
+  long long LinearCells = 0;
   unsigned int GLError = 0;
 };
 
@@ -289,6 +290,7 @@ bool RenderBoth(vtkDataSet* grid, const char* array, const std::string& tf, cons
   out.UnstructuredBytes = mapper->GetUnstructuredTextureBytes();
   out.StructuredBytes = mapper->GetStructuredTextureBytes();
   out.GLError = mapper->GetLastOpenGLError();
+  out.LinearCells = mapper->GetNumberOfLinearCells();
   out.Mapper = CapturedImage(mapper);
   out.Mapper.resize(static_cast<std::size_t>(Size) * Size * 4, 0.0f);
   out.Window = WindowPixels(window);
@@ -1196,6 +1198,72 @@ void TestInteractiveStructured()
     "interactive structured: share 1 walks the still frames' bricks");
 }
 
+// Linear cells: where a cell's point values are linear within LinearCellTolerance
+// (of the scalar range), the walk takes no mean value samples (they would give the
+// linear samples' values). On a nearly linear field every hexahedron is linear and
+// the image stays within the reference's bound; on a rough field none is, and the
+// image is the one without the rule.
+void TestLinearCells()
+{
+  auto g = NewGrid();
+  const double lo[3] = { -1, -1, -0.5 }, hi[3] = { 1, 1, 0.5 };
+  const int n[3] = { 12, 12, 6 };
+  AddBox(g, lo, hi, n, [](int, int, int) { return std::string("hex"); });
+  vtkPoints* pts = g->GetPoints();
+  vtkNew<vtkDoubleArray> smooth, rough;
+  smooth->SetName("smooth");
+  rough->SetName("rough");
+  for (vtkIdType p = 0; p < pts->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    pts->GetPoint(p, x);
+    // Warped, so that the hexahedra are not parallelepipeds.
+    x[2] += 0.04 * std::sin(3.0 * x[0]) * std::cos(2.0 * x[1]);
+    pts->SetPoint(p, x);
+    smooth->InsertNextValue(0.5 + 0.2 * x[0] + 0.15 * x[1] - 0.1 * x[2] + 1e-4 * x[0] * x[1]);
+    rough->InsertNextValue(0.5 + 0.45 * std::sin(5.0 * x[0]) * std::cos(4.0 * x[1]));
+  }
+  g->GetPointData()->AddArray(smooth);
+  g->GetPointData()->AddArray(rough);
+  const vtkIdType cells = g->GetNumberOfCells();
+  const double eye[3] = { -2.6, -3.0, 2.2 }, focal[3] = { 0, 0, 0 }, up[3] = { 0, 0, 1 };
+  const std::string tf = TF(", \"boundary\": \"surface\", \"unit_distance\": 0.5");
+  for (const char* array : { "smooth", "rough" })
+  {
+    Images ruled, all;
+    const bool ok = RenderBoth(g, array, tf, Camera(eye, focal, up),
+      vtkHybridVolumeMapper::MEAN_VALUE, ruled, vtkHybridVolumeMapper::STILL, 0);
+    Configure = [](vtkHybridVolumeMapper* m) { m->SetLinearCellTolerance(0.0); };
+    const bool ok2 = ok &&
+      RenderBoth(g, array, tf, Camera(eye, focal, up), vtkHybridVolumeMapper::MEAN_VALUE, all,
+        vtkHybridVolumeMapper::STILL, 0);
+    Configure = nullptr;
+    if (!ok2)
+    {
+      hvtest::Check(false, std::string("linear cells: ") + array + " renders");
+      continue;
+    }
+    const double difference = MaxDifference(ruled.Mapper, all.Mapper);
+    std::printf("  linear cells, %s field: %lld of %lld cells linear (tolerance 0: %lld); "
+                "max difference to scheme samples everywhere %.3g\n",
+      array, ruled.LinearCells, static_cast<long long>(cells), all.LinearCells, difference);
+    hvtest::Check(all.LinearCells == 0, std::string("linear cells: tolerance 0 marks none (") + array + ")");
+    if (std::string(array) == "smooth")
+    {
+      hvtest::Check(ruled.LinearCells == cells && difference > 0.0 && difference < 1.0 / 255.0,
+        "linear cells: a nearly linear field skips the scheme samples in every cell, within "
+        "1/255 of the image with them");
+    }
+    else
+    {
+      hvtest::Check(ruled.LinearCells < cells / 10 && ruled.LinearCells < all.LinearCells + cells / 10,
+        "linear cells: a rough field keeps the scheme samples in most cells");
+    }
+    Compare(std::string("linear cells, ") + array + " field vs the reference", ruled, 1.0 / 255.0,
+      2.0 / 255.0);
+  }
+}
+
 // VTK's object factory: New() gives the OpenGL implementation (this executable
 // registers HybridVolume::RenderingOpenGL2 through vtk_module_autoinit).
 void TestFactory()
@@ -1786,6 +1854,7 @@ int main()
   TestBricks();
   TestStructured();
   TestInteractiveStructured();
+  TestLinearCells();
   TestOnDemandResampling();
   TestProgressive();
   TestResidency();

@@ -4,6 +4,7 @@
 // reduction to 2D barycentrics on faces, non-negativity in convex cells, agreement
 // of the schemes on linear fields, isoparametric reproduction of trilinear fields.
 #include "hvTestProperties.h"
+#include "hvLinearFit.h"
 
 #include <map>
 #include <set>
@@ -277,9 +278,45 @@ void Trilinear(Report& r)
 }
 }
 
+/// LinearFitDeviation (hvLinearFit.h): 0 for a linear field on a warped hexahedron,
+/// the known residual of x*y on the unit cube's corners (1/4 at every corner), and
+/// infinity without a unique fit (flat points, a NaN value).
+void LinearFit(Report& r)
+{
+  const double corners[8][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 },
+    { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
+  std::vector<glm::dvec3> p, flat;
+  std::vector<double> linear, product;
+  for (int i = 0; i < 8; ++i)
+  {
+    const glm::dvec3 x(corners[i][0], corners[i][1], corners[i][2]);
+    const glm::dvec3 w = x + 0.1 * glm::dvec3(std::sin(3.0 * i), std::cos(5.0 * i), std::sin(i));
+    p.push_back(1e3 * w + glm::dvec3(1e6, -2e6, 5e5)); // far from the origin, large
+    flat.push_back(glm::dvec3(x.x, x.y, 0.0));
+    linear.push_back(2.0 - 0.5 * p.back().x + 0.25 * p.back().y + 1e-3 * p.back().z);
+    product.push_back(x.x * x.y);
+  }
+  const double dLinear = hv::LinearFitDeviation(p.data(), linear.data(), 8);
+  std::vector<glm::dvec3> cube;
+  for (auto& c : corners)
+  {
+    cube.push_back(glm::dvec3(c[0], c[1], c[2]));
+  }
+  const double dProduct = hv::LinearFitDeviation(cube.data(), product.data(), 8);
+  std::vector<double> nan = product;
+  nan[3] = std::nan("");
+  r.Expect(dLinear < 1e-9 * 1e3, "linear fit: a linear field deviates by " + std::to_string(dLinear));
+  r.Expect(std::fabs(dProduct - 0.25) < 1e-12, "linear fit: x*y on the cube deviates by 1/4");
+  r.Expect(std::isinf(hv::LinearFitDeviation(flat.data(), product.data(), 8)) &&
+      std::isinf(hv::LinearFitDeviation(cube.data(), nan.data(), 8)) &&
+      std::isinf(hv::LinearFitDeviation(cube.data(), product.data(), 3)),
+    "linear fit: flat points, a NaN value or fewer than 4 points give no fit");
+}
+
 int main()
 {
   Report r;
+  LinearFit(r);
   Tables(r);
   Triangulation(r);
   Properties<double>(r);

@@ -21,7 +21,7 @@ uniform isamplerBuffer in_triangleCell; // (cell, local corners packed 3 x 8 bit
 uniform isamplerBuffer in_cells;        // (first triangle, count, interior record, type | npts << 8)
 uniform samplerBuffer in_points;        // brick-local positions
 uniform samplerBuffer in_pointValues;   // (scalar, doi) per point
-uniform samplerBuffer in_cellValues;    // (scalar, doi, diameter, 0) per cell
+uniform samplerBuffer in_cellValues;    // (scalar, doi, diameter, linear) per cell
 uniform isamplerBuffer in_interior;     // per interior cell: first texel, ids, edges, edge count
 uniform samplerBuffer in_cellPoints;    // per interior cell: frame (4 texels), local points
 uniform isamplerBuffer in_cellPointIds; // point id per cell point
@@ -1161,7 +1161,9 @@ void main()
         haveExit = true;
 #if HV_INTERIOR
         k = floor(tIn / ll) + 1.0;
-        interior = header.z >= 0 && k * ll < tOut;
+        // No scheme samples where the point fields are linear (the linear samples
+        // are the scheme's there: hvLinearFit.h).
+        interior = header.z >= 0 && k * ll < tOut && texelFetch(in_cellValues, cell).w < 0.5;
         if (interior)
         {
           LoadCell(header); // once per cell, not per sample

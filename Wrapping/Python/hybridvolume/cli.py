@@ -203,6 +203,8 @@ def _render_opengl(args, grid, scene, t_read):
                    "box_marched": m.GetLastNumberOfBoxMarchedBricks(),
                    # Drawn cell by cell in the last render (interactive frames walk fewer).
                    "walked": m.GetLastNumberOfWalkedBricks(),
+                   # Cells of the walked bricks without scheme samples (LinearCellTolerance).
+                   "linear_cells": m.GetNumberOfLinearCells(),
                    "resampled": m.GetNumberOfResampledBricks(),
                    # The texture memory manager: bricks in view on the GPU, evictions so far.
                    "resident": m.GetNumberOfResidentBricks(), "evicted": m.GetNumberOfEvictedBricks()},
