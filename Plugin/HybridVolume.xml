@@ -218,6 +218,13 @@
           raycast cell by cell (1: as in still renders; 0: none). Each brick is resampled
           once.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="LinearCellTolerance" command="SetLinearCellTolerance"
+        default_values="0.0009765625" number_of_elements="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>No mean value (or isoparametric) samples in cells whose point values
+          are linear within this fraction of the scalar range (they would reproduce the
+          linear samples there); 0: in every non-tetrahedral cell.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="MaxCellsPerBrick" command="SetMaxCellsPerBrick" default_values="65536"
         number_of_elements="1" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="65536"/>
@@ -257,6 +264,7 @@
             <Property name="InteractiveSinglePeel"/>
             <Property name="InteractiveSubsampling"/>
             <Property name="InteractiveUnstructuredShare"/>
+            <Property name="LinearCellTolerance"/>
             <Property name="MaxCellsPerBrick"/>
             <Property name="TextureBudget"/>
             <Hints>

@@ -200,6 +200,11 @@ void vtkHybridVolumeRepresentation::SetInteractiveUnstructuredShare(double share
   this->Mapper->SetInteractiveUnstructuredShare(share);
 }
 
+void vtkHybridVolumeRepresentation::SetLinearCellTolerance(double tolerance)
+{
+  this->Mapper->SetLinearCellTolerance(tolerance);
+}
+
 void vtkHybridVolumeRepresentation::SetMaxCellsPerBrick(int cells)
 {
   this->Mapper->SetMaxCellsPerBrick(cells);

@@ -55,6 +55,7 @@ public:
   void SetInteractiveSinglePeel(int single);
   void SetInteractiveSubsampling(int subsampling);
   void SetInteractiveUnstructuredShare(double share);
+  void SetLinearCellTolerance(double tolerance);
   void SetMaxCellsPerBrick(int cells);
   /** Texture memory budget in MiB (the mapper takes bytes). */
   void SetTextureBudgetMiB(double mib);

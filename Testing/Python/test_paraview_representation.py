@@ -117,6 +117,12 @@ display.InteractiveUnstructuredShare = 1.0
 view.InteractiveRender()
 check(mapper.GetInteractiveUnstructuredShare() == 1.0, "the panel's InteractiveUnstructuredShare reaches the mapper")
 display.InteractiveUnstructuredShare = 0.25
+# Linear cells: 1/1024 of the scalar range by default, as the mapper's.
+check(abs(mapper.GetLinearCellTolerance() - 1.0 / 1024) < 1e-15, "LinearCellTolerance is 1/1024 by default")
+display.LinearCellTolerance = 0.0
+view.StillRender()
+check(mapper.GetLinearCellTolerance() == 0.0, "the panel's LinearCellTolerance reaches the mapper")
+display.LinearCellTolerance = 1.0 / 1024
 # The panel's bricking and texture budget reach the mapper: the defaults are the
 # mapper's (64K-cell bricks, 128 MiB); 10,000-cell bricks under budget 0 make every
 # brick structured, with the image within the structured bound of the still one
