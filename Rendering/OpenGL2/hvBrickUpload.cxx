@@ -96,6 +96,55 @@ vtkIdType HeldBytes(GPUBrick& b)
   return bytes;
 }
 
+namespace
+{
+// Marks (4th cell value 1) the cells with scheme samples whose point scalars and DOI
+// are linear within the tolerances: the walk's linear samples are the scheme's there
+// (linear precision), so it skips the scheme samples. Returns how many.
+int MarkLinearCells(const GPUBrick& b, const FieldArrays& fields,
+  const std::vector<float>& pointValues, std::vector<float>& cellValues,
+  const double linearTolerance[2])
+{
+  const int nc = static_cast<int>(b.Mesh.CellSizes.size());
+  int linear = 0;
+  const bool pointFields = !fields.ScalarsOnCells && !(fields.DOI && fields.DOIOnCells);
+  if (!(linearTolerance[0] > 0.0) || !pointFields || !b.Mesh.HasInterior)
+  {
+    return linear;
+  }
+  const bool constantDOI = !fields.PointDOI; // DOI 1: linear everywhere
+  std::vector<glm::dvec3> corners;
+  std::vector<double> scalar, doi;
+  for (int c = 0; c < nc; ++c)
+  {
+    const int record = b.Mesh.Cells[4 * static_cast<std::size_t>(c) + 2];
+    if (record < 0)
+    {
+      continue; // a tetrahedron: no scheme samples anyway
+    }
+    const int npts = (b.Mesh.Cells[4 * static_cast<std::size_t>(c) + 3] >> 8) & 255;
+    const int* ids = &b.Mesh.CellPointIds[b.Mesh.Interior[4 * static_cast<std::size_t>(record) + 1]];
+    corners.resize(npts);
+    scalar.resize(npts);
+    doi.resize(npts);
+    for (int k = 0; k < npts; ++k)
+    {
+      const float* x = &b.Mesh.Points[4 * static_cast<std::size_t>(ids[k])];
+      corners[k] = glm::dvec3(x[0], x[1], x[2]);
+      scalar[k] = pointValues[2 * static_cast<std::size_t>(ids[k])];
+      doi[k] = pointValues[2 * static_cast<std::size_t>(ids[k]) + 1];
+    }
+    if (LinearFitDeviation(corners.data(), scalar.data(), npts) <= linearTolerance[0] &&
+      (constantDOI || LinearFitDeviation(corners.data(), doi.data(), npts) <= linearTolerance[1]))
+    {
+      cellValues[4 * c + 3] = 1.0f;
+      ++linear;
+    }
+  }
+  return linear;
+}
+}
+
 int BrickValues(const GPUBrick& b, const FieldArrays& fields, int component,
   std::vector<float>* pointValues, std::vector<float>* cellValues, double range[2],
   const double linearTolerance[2])
@@ -146,45 +195,9 @@ int BrickValues(const GPUBrick& b, const FieldArrays& fields, int component,
       (*cellValues)[4 * c + 2] = b.Mesh.CellSizes[c];
     }
   }
-  // Cells whose point fields are linear within the tolerances: the walk's linear
-  // samples are the scheme's there (linear precision), so it skips the scheme samples.
-  int linear = 0;
-  const bool pointFields = !scalarsOnCells && !(fields.DOI && doiOnCells);
-  if (!pointValues || !linearTolerance || !(linearTolerance[0] > 0.0) || !pointFields ||
-    !b.Mesh.HasInterior)
-  {
-    return linear;
-  }
-  const std::vector<float>& pv = *pointValues;
-  std::vector<glm::dvec3> corners;
-  std::vector<double> scalar, doi;
-  for (int c = 0; c < nc; ++c)
-  {
-    const int record = b.Mesh.Cells[4 * static_cast<std::size_t>(c) + 2];
-    if (record < 0)
-    {
-      continue; // a tetrahedron: no scheme samples anyway
-    }
-    const int npts = (b.Mesh.Cells[4 * static_cast<std::size_t>(c) + 3] >> 8) & 255;
-    const int* ids = &b.Mesh.CellPointIds[b.Mesh.Interior[4 * static_cast<std::size_t>(record) + 1]];
-    corners.resize(npts);
-    scalar.resize(npts);
-    doi.resize(npts);
-    for (int k = 0; k < npts; ++k)
-    {
-      const float* x = &b.Mesh.Points[4 * static_cast<std::size_t>(ids[k])];
-      corners[k] = glm::dvec3(x[0], x[1], x[2]);
-      scalar[k] = pv[2 * static_cast<std::size_t>(ids[k])];
-      doi[k] = pv[2 * static_cast<std::size_t>(ids[k]) + 1];
-    }
-    if (LinearFitDeviation(corners.data(), scalar.data(), npts) <= linearTolerance[0] &&
-      LinearFitDeviation(corners.data(), doi.data(), npts) <= linearTolerance[1])
-    {
-      (*cellValues)[4 * c + 3] = 1.0f;
-      ++linear;
-    }
-  }
-  return linear;
+  return pointValues && linearTolerance
+    ? MarkLinearCells(b, fields, *pointValues, *cellValues, linearTolerance)
+    : 0;
 }
 
 

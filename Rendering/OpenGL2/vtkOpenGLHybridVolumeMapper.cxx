@@ -1156,10 +1156,16 @@ bool vtkOpenGLHybridVolumeMapper::DrawBricks(
     // Interactive frames draw a brick that still frames walk structured once its
     // structured form is made (InteractiveResampleLimit per frame; until then walked).
     br.DrawClass = f.Preset == INTERACTIVE ? br.InteractiveClass : br.Class;
-    if (br.DrawClass == 2 && !br.Volume && br.Class == 1 &&
-      interactiveResamples++ >= this->InteractiveResampleLimit)
+    if (br.DrawClass == 2 && !br.Volume && br.Class == 1)
     {
-      br.DrawClass = 1;
+      if (interactiveResamples == this->InteractiveResampleLimit)
+      {
+        br.DrawClass = 1;
+      }
+      else
+      {
+        ++interactiveResamples;
+      }
     }
     if (br.DrawClass == 2 && !br.Volume)
     {

@@ -75,6 +75,13 @@ def load(path):
     return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).astype(float)[:, :3] / 255.0
 
 
+def match(what, image, expected):
+    """The bound of this file: RMSE within 1/255 and no pixel off by more than 0.05."""
+    d = load(image) - load(expected)
+    rmse, worst = float(np.sqrt((d ** 2).mean())), float(abs(d).max())
+    check(rmse <= 1 / 255 and worst <= 0.05, "%s (RMSE %.5f, max %.3f)" % (what, rmse, worst))
+
+
 camera = {"position": [2.6, -2.0, 1.9], "focal_point": [0.5, 0.5, 0.45], "view_up": [0, 0, 1],
           "view_angle": 30.0}
 json.dump(camera, open(os.path.join(tmp, "camera.json"), "w"))
@@ -113,10 +120,7 @@ for name, (flat, plain) in meshes.items():
             if c1 or c2:
                 check(False, "%s renders (%s %s)" % (what, e1.strip(), e2.strip()))
                 continue
-            d = load(a) - load(b)
-            rmse, worst = float(np.sqrt((d ** 2).mean())), float(abs(d).max())
-            check(rmse <= 1 / 255 and worst <= 0.05,
-                  "%s: as without the layer (RMSE %.5f, max %.3f)" % (what, rmse, worst))
+            match(what + ": as without the layer", a, b)
             check("more than two cells" not in e1, "%s: no non-manifold faces reported" % what)
 
 # Non-convex polyhedra: blocks of 2 x 2 cubes (one high), three merged into an L
@@ -167,8 +171,5 @@ for boundary in ("surface", "silhouette"):
         if c0 or c1:
             check(False, "%s renders (%s %s)" % (what, e0.strip(), e1.strip()))
             continue
-        d = load(out) - load(ref)
-        rmse, worst = float(np.sqrt((d ** 2).mean())), float(abs(d).max())
-        check(rmse <= 1 / 255 and worst <= 0.05,
-              "%s: as the reference (RMSE %.5f, max %.3f)" % (what, rmse, worst))
+        match(what + ": as the reference", out, ref)
 finish()
