@@ -30,6 +30,64 @@ vtkHybridVolumeMapper::~vtkHybridVolumeMapper()
   }
 }
 
+void vtkHybridVolumeMapper::SetScalarArray(int fieldAssociation, const char* name)
+{
+  this->SetScalarArrayName(name && *name ? name : nullptr);
+  this->SelectScalarArray(this->ScalarArrayName);
+  if (fieldAssociation == vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    this->SetScalarModeToUsePointFieldData();
+  }
+  else if (fieldAssociation == vtkDataObject::FIELD_ASSOCIATION_CELLS)
+  {
+    this->SetScalarModeToUseCellFieldData();
+  }
+  else
+  {
+    this->SetScalarModeToDefault();
+  }
+}
+
+vtkDataArray* vtkHybridVolumeMapper::FindScalarArray(vtkDataSet* input, bool* onCells)
+{
+  if (onCells)
+  {
+    *onCells = false;
+  }
+  if (!input)
+  {
+    return nullptr;
+  }
+  if (!this->ScalarArrayName)
+  {
+    // VTK's own selection (active scalars by default), as other volume mappers read it.
+    int cellFlag = 0;
+    vtkDataArray* a = vtkAbstractMapper::GetScalars(input, this->ScalarMode,
+      this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+    if (onCells)
+    {
+      *onCells = a && cellFlag == 1;
+    }
+    return a && cellFlag <= 1 ? a : nullptr;
+  }
+  // A named array of one association is looked up there only: a cell array may share
+  // its name with a point array.
+  if (this->ScalarMode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA)
+  {
+    return input->GetPointData()->GetArray(this->ScalarArrayName);
+  }
+  if (this->ScalarMode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA)
+  {
+    vtkDataArray* a = input->GetCellData()->GetArray(this->ScalarArrayName);
+    if (onCells)
+    {
+      *onCells = a != nullptr;
+    }
+    return a;
+  }
+  return hv::FindArray(input, this->ScalarArrayName, onCells);
+}
+
 void vtkHybridVolumeMapper::Render(vtkRenderer*, vtkVolume*)
 {
   vtkErrorMacro("no rendering backend: link (or import) HybridVolume::RenderingOpenGL2, whose "
@@ -115,7 +173,7 @@ bool vtkHybridVolumeMapper::ApplyScene(
     else
     {
       vtkDataSet* input = this->GetDataSetInput();
-      vtkDataArray* a = input ? hv::FindArray(input, this->ScalarArrayName) : nullptr;
+      vtkDataArray* a = this->FindScalarArray(input);
       if (!a)
       {
         vtkErrorMacro("ApplyScene: the scene has no window; set the input and the scalar array "

@@ -103,12 +103,32 @@ public:
   };
 
   ///@{
-  /** Point or cell array rendered; component -1 (default) means the magnitude of a vector. */
+  /**
+   * Point or cell array rendered; component -1 (default) means the magnitude of a vector.
+   * A name is looked up in the point data, then in the cell data; without a name the
+   * array is the one vtkAbstractVolumeMapper's selection gives (ScalarMode,
+   * SelectScalarArray; by default the active point scalars).
+   */
   vtkSetStringMacro(ScalarArrayName);
   vtkGetStringMacro(ScalarArrayName);
   vtkSetMacro(ScalarComponent, int);
   vtkGetMacro(ScalarComponent, int);
   ///@}
+
+  /**
+   * Renders the array `name` of the point (vtkDataObject::FIELD_ASSOCIATION_POINTS) or
+   * cell (FIELD_ASSOCIATION_CELLS) data, whether or not it is the active one. Also
+   * selects it in vtkAbstractVolumeMapper's terms (SelectScalarArray and the field-data
+   * scalar mode), which hosts such as ParaView's vtkPVLODVolume check before they
+   * render a volume. Other associations look in the point, then the cell data.
+   */
+  void SetScalarArray(int fieldAssociation, const char* name);
+
+  /**
+   * The array rendered for `input` (see SetScalarArrayName and SetScalarArray), or
+   * nullptr; onCells (optional) says whether it is cell data.
+   */
+  vtkDataArray* FindScalarArray(vtkDataSet* input, bool* onCells = nullptr);
 
   ///@{
   /**

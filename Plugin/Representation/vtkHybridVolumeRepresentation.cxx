@@ -1,6 +1,7 @@
 #include "vtkHybridVolumeRepresentation.h"
 
 #include "vtkAppendFilter.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataObject.h"
@@ -108,9 +109,19 @@ int vtkHybridVolumeRepresentation::ProcessViewRequest(
   else if (request_type == vtkPVView::REQUEST_RENDER())
   {
     this->Mapper->SetInputDataObject(vtkPVView::GetDeliveredPiece(inInfo, this));
+    this->UpdateMapperParameters();
     this->Actor->SetMapper(this->Mapper);
   }
   return 1;
+}
+
+void vtkHybridVolumeRepresentation::UpdateMapperParameters()
+{
+  // A vector array is rendered as the colour map's vector mode says: one component or
+  // the magnitude, as ParaView colours it.
+  vtkColorTransferFunction* ctf = this->Property->GetRGBTransferFunction(0);
+  this->Mapper->SetScalarComponent(
+    ctf && ctf->GetVectorMode() == vtkScalarsToColors::COMPONENT ? ctf->GetVectorComponent() : -1);
 }
 
 bool vtkHybridVolumeRepresentation::AddToView(vtkView* view)
@@ -137,7 +148,10 @@ void vtkHybridVolumeRepresentation::SetInputArrayToProcess(
   int idx, int port, int connection, int fieldAssociation, const char* name)
 {
   this->Superclass::SetInputArrayToProcess(idx, port, connection, fieldAssociation, name);
-  this->Mapper->SetScalarArrayName(name && *name ? name : nullptr);
+  // By name and association: ParaView colours by arrays that are not the active
+  // scalars, and vtkPVLODVolume renders nothing unless the mapper's own selection
+  // finds the array.
+  this->Mapper->SetScalarArray(fieldAssociation, name);
 }
 
 void vtkHybridVolumeRepresentation::SetDOIArrayName(const char* name)

@@ -71,6 +71,8 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   bool AddToView(vtkView* view) override;
   bool RemoveFromView(vtkView* view) override;
+  /** What the mapper reads from the colour map at each render (the vector component). */
+  void UpdateMapperParameters();
 
   vtkHybridVolumeMapper* Mapper;
   vtkSmartPointer<vtkUnstructuredGrid> Cache;

@@ -745,13 +745,14 @@ bool vtkOpenGLHybridVolumeMapper::UploadColorMap(
 bool vtkOpenGLHybridVolumeMapper::FindFields(vtkUnstructuredGrid* input)
 {
   hv::FieldArrays& fields = this->Internals->Frame.Fields;
-  const char* name = this->ScalarArrayName;
   bool scalarsOnCells = false;
-  vtkDataArray* scalars = hv::FindArray(input, name, &scalarsOnCells);
+  vtkDataArray* scalars = this->FindScalarArray(input, &scalarsOnCells);
+  const char* name = scalars ? scalars->GetName() : this->ScalarArrayName;
   if (!scalars)
   {
-    vtkErrorMacro("scalar array '" << (name ? name : "(none: call SetScalarArrayName)")
-                                   << "' not found (" << hv::ListArrays(input) << ")");
+    vtkErrorMacro("scalar array '"
+      << (name ? name : "(none: no active scalars; call SetScalarArrayName)") << "' not found ("
+      << hv::ListArrays(input) << ")");
     return false;
   }
   if (this->ScalarComponent >= scalars->GetNumberOfComponents())
