@@ -37,7 +37,35 @@ struct OpticalParameters
   double WindowMin = 0.0, WindowMax = 1.0;
   // Piecewise linear colour map on the normalised window axis: rows (x, r, g, b).
   std::vector<std::array<double, 4>> ColorMap;
+  // With OpacityDOI, the DOI is this function of the scalar at every sample,
+  // d = opacity((s - WindowMin) / (WindowMax - WindowMin)) (ParaView's opacity editor):
+  // piecewise linear rows (x, d) on the same axis, constant beyond the first and last.
+  bool OpacityDOI = false;
+  std::vector<std::array<double, 2>> OpacityMap;
 };
+
+/** The opacity map at window position x (unclamped), piecewise linear, constant beyond. */
+inline double EvaluateOpacityMap(const std::vector<std::array<double, 2>>& map, double x)
+{
+  if (map.empty() || std::isnan(x))
+  {
+    return map.empty() ? 1.0 : 0.0;
+  }
+  if (x <= map.front()[0])
+  {
+    return map.front()[1];
+  }
+  for (std::size_t i = 1; i < map.size(); ++i)
+  {
+    if (x <= map[i][0])
+    {
+      const auto& a = map[i - 1];
+      const auto& b = map[i];
+      return b[0] > a[0] ? a[1] + (x - a[0]) / (b[0] - a[0]) * (b[1] - a[1]) : b[1];
+    }
+  }
+  return map.back()[1];
+}
 
 /** tf(x) for x in [0,1], piecewise linear through the control points (constant beyond). */
 inline glm::dvec3 EvaluateColorMap(const std::vector<std::array<double, 4>>& map, double x)
@@ -73,8 +101,13 @@ inline void EvaluateOptics(
     c = glm::dvec3(0.0);
     return;
   }
+  const double x = (s - p.WindowMin) / (p.WindowMax - p.WindowMin);
+  if (p.OpacityDOI)
+  {
+    d = EvaluateOpacityMap(p.OpacityMap, x);
+  }
   d = std::isnan(d) ? 0.0 : std::min(1.0, std::max(0.0, d));
-  const double v = std::min(1.0, std::max(0.0, (s - p.WindowMin) / (p.WindowMax - p.WindowMin)));
+  const double v = std::min(1.0, std::max(0.0, x));
   const glm::dvec3 tf = EvaluateColorMap(p.ColorMap, v);
   double weight = d; // eq. 5-6: a = d f_alpha, c = d tf + (1 - d) c_l
   if (p.OpticalModel == OpticalParameters::Iso)

@@ -11,6 +11,7 @@
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkVolumeProperty.h"
@@ -140,6 +141,7 @@ bool vtkHybridVolumeMapper::ApplyScene(
     ++this->DOIGeneration;
   }
   this->SetDOIArrayName(nullptr);
+  this->SetScalarOpacityDOI(scene->GetOpacityDOI());
   if (!scene->GetDOIJSON().empty())
   {
     vtkNew<vtkHybridVolumeDOIFilter> filter;
@@ -214,7 +216,19 @@ bool vtkHybridVolumeMapper::ApplyScene(
       ctf->AddRGBPoint(window[1], 1.0, 1.0, 1.0);
     }
     property->SetColor(ctf);
-    property->SetScalarOpacityUnitDistance(scene->GetUnitDistance());
+    // The opacity map on the window axis becomes the property's scalar opacity
+    // function in data units, which ScalarOpacityDOI reads (as ParaView's editor sets it).
+    vtkNew<vtkPiecewiseFunction> pwf;
+    vtkPiecewiseFunction* opacity = scene->GetOpacityMap();
+    for (int i = 0; i < opacity->GetSize(); ++i)
+    {
+      double node[4];
+      opacity->GetNodeValue(i, node);
+      pwf->AddPoint(window[0] + node[0] * (window[1] - window[0]), node[1]);
+    }
+    property->SetScalarOpacity(pwf);
+    property->SetScalarOpacityUnitDistance(
+      scene->GetUnitDistanceSet() ? scene->GetUnitDistance() : this->ComputeUnitDistance(property));
   }
   if (renderer)
   {
@@ -238,12 +252,66 @@ bool vtkHybridVolumeMapper::ApplyScene(
   return true;
 }
 
+double vtkHybridVolumeMapper::ComputeUnitDistance(vtkVolumeProperty* property)
+{
+  vtkDataSet* input = this->GetDataSetInput();
+  bool onCells = false;
+  vtkDataArray* scalars = this->FindScalarArray(input, &onCells);
+  if (!scalars || !property)
+  {
+    return 1.0;
+  }
+  // The mapper's settings as a scene, whose rule the reference renderer also applies.
+  vtkNew<vtkHybridVolumeScene> scene;
+  scene->SetOpticalModel(this->OpticalModel == ISO ? vtkHybridVolumeScene::ISO
+                                                   : vtkHybridVolumeScene::EMISSION_ABSORPTION);
+  scene->SetFocusOpacity(this->FocusOpacity);
+  vtkColorTransferFunction* ctf = property->GetRGBTransferFunction(0);
+  double window[2] = { 0.0, 1.0 };
+  if (ctf && ctf->GetSize() > 0 && ctf->GetRange()[1] > ctf->GetRange()[0])
+  {
+    window[0] = ctf->GetRange()[0];
+    window[1] = ctf->GetRange()[1];
+    scene->SetWindow(window);
+    scene->SetWindowSet(true);
+  }
+  else
+  {
+    double range[2];
+    hv::FiniteRange(scalars, this->ScalarComponent, range);
+    scene->GetEffectiveWindow(range, window);
+  }
+  scene->SetOpacityDOI(this->UsesOpacityDOI());
+  vtkPiecewiseFunction* pwf = this->UsesOpacityDOI() ? property->GetScalarOpacity(0) : nullptr;
+  for (int i = 0; pwf && i < pwf->GetSize(); ++i)
+  {
+    double node[4];
+    pwf->GetNodeValue(i, node);
+    scene->GetOpacityMap()->AddPoint((node[0] - window[0]) / (window[1] - window[0]), node[1]);
+  }
+  // The DOI at the scalars' points or cells: an array, or the brushes computed there.
+  vtkSmartPointer<vtkDataArray> doi = hv::FindArray(input, this->DOIArrayName);
+  if (!doi && this->DOIFilter && !this->DOIArrayName)
+  {
+    vtkSmartPointer<vtkDataSet> shallow;
+    shallow.TakeReference(input->NewInstance());
+    shallow->ShallowCopy(input);
+    this->DOIFilter->SetInputData(shallow);
+    this->DOIFilter->Update();
+    vtkDataSet* out = vtkDataSet::SafeDownCast(this->DOIFilter->GetOutput());
+    doi = out ? out->GetPointData()->GetArray(this->DOIFilter->GetOutputArrayName()) : nullptr;
+    this->DOIFilter->SetInputData(static_cast<vtkDataObject*>(nullptr));
+  }
+  return scene->GetEffectiveUnitDistance(input, scalars, this->ScalarComponent, doi);
+}
+
 void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ScalarArrayName: " << (this->ScalarArrayName ? this->ScalarArrayName : "(none)")
      << "\n";
   os << indent << "DOIArrayName: " << (this->DOIArrayName ? this->DOIArrayName : "(none)") << "\n";
+  os << indent << "ScalarOpacityDOI: " << this->ScalarOpacityDOI << "\n";
   os << indent << "OpticalModel: " << this->OpticalModel << "\n";
   os << indent << "BoundaryMode: " << this->BoundaryMode << "\n";
   os << indent << "InterpolationScheme: " << this->InterpolationScheme << "\n";

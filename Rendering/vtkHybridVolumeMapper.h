@@ -20,8 +20,9 @@
  * [tf_min, tf_max], and node x maps to the normalised position
  * (x - x_first) / (x_last - x_first) of tf.json, interpolated linearly in RGB
  * (midpoint/sharpness and colour spaces other than RGB are ignored). The unit
- * distance u is the property's ScalarOpacityUnitDistance. The scalar opacity function
- * is not used: opacity is the focus opacity times the degree of interest (DOI).
+ * distance u is the property's ScalarOpacityUnitDistance. Opacity is the focus
+ * opacity times the degree of interest (DOI); with ScalarOpacityDOI the property's
+ * scalar opacity function of the scalar is the DOI where no DOI array or brushes are set.
  * ApplyScene fills mapper, property and camera from a vtkHybridVolumeScene, so both
  * renderers draw the identical scene.
  *
@@ -137,6 +138,17 @@ public:
    */
   vtkSetStringMacro(DOIArrayName);
   vtkGetStringMacro(DOIArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * With no DOI array and no brushes, the DOI is the vtkVolumeProperty's scalar opacity
+   * function of the rendered scalar, evaluated at every sample: d(x) = PWF(s(x))
+   * (clamped to [0,1]; ParaView's opacity editor). Off (default): DOI = 1 there.
+   */
+  vtkSetMacro(ScalarOpacityDOI, bool);
+  vtkGetMacro(ScalarOpacityDOI, bool);
+  vtkBooleanMacro(ScalarOpacityDOI, bool);
   ///@}
 
   ///@{
@@ -421,6 +433,14 @@ public:
   vtkGetMacro(TextureBudgetExceeded, bool);
   ///@}
 
+  /**
+   * The unit distance that gives a typical ray through the input an optical depth of 1
+   * with these settings and the property's colour window and scalar opacity function
+   * (vtkHybridVolumeScene::GetEffectiveUnitDistance): ApplyScene's for a scene without
+   * one, and ParaView's default. 1 without input or scalars.
+   */
+  double ComputeUnitDistance(vtkVolumeProperty* property);
+
   /** Reports an error: rendering is the OpenGL implementation's (see New). */
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
 
@@ -438,9 +458,16 @@ protected:
   vtkHybridVolumeMapper();
   ~vtkHybridVolumeMapper() override;
 
+  /** Whether the scalar opacity function is the DOI (no DOI array, no brushes). */
+  bool UsesOpacityDOI() const
+  {
+    return this->ScalarOpacityDOI && !this->DOIArrayName && !this->DOIFilter;
+  }
+
   char* ScalarArrayName = nullptr;
   int ScalarComponent = -1;
   char* DOIArrayName = nullptr;
+  bool ScalarOpacityDOI = false;
   double FocusOpacity = 0.8;
   double ContextOpacity = 0.3;
   double ContextLuminance = 0.0;

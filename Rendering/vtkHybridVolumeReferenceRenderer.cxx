@@ -20,10 +20,12 @@
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPNGWriter.h"
 #include "vtkPointData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTimerLog.h"
 #include "vtkUnsignedCharArray.h"
@@ -215,6 +217,7 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
   }
 
   hv::Field doi;
+  vtkSmartPointer<vtkDataArray> doiSamples; // for the default unit distance
   const std::string doiJSON = this->Scene->GetDOIJSON();
   if (doiJSON.empty())
   {
@@ -243,6 +246,7 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
     {
       // A per-cell DOI stays per cell (constant in each cell).
       doi.OnCells = true;
+      doiSamples = cellDOI;
       doi.Values.resize(cellDOI->GetNumberOfTuples());
       for (vtkIdType i = 0; i < cellDOI->GetNumberOfTuples(); ++i)
       {
@@ -263,6 +267,7 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
         vtkErrorMacro("the degree of interest could not be computed (" << ListArrays(input) << ")");
         return 0;
       }
+      doiSamples = d;
       doi.Values.resize(d->GetNumberOfTuples());
       for (vtkIdType i = 0; i < d->GetNumberOfTuples(); ++i)
       {
@@ -283,7 +288,17 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
     static_cast<hv::OpticalParameters::Boundary>(this->Scene->GetBoundaryMode());
   const double* bc = this->Scene->GetBoundaryColor();
   optics.BoundaryColor = glm::dvec3(bc[0], bc[1], bc[2]);
-  optics.UnitDistance = this->Scene->GetUnitDistance();
+  optics.UnitDistance =
+    this->Scene->GetEffectiveUnitDistance(input, scalars, this->ScalarComponent, doiSamples);
+  // The opacity map is the DOI only where the scene sets no DOI array or brushes.
+  optics.OpacityDOI = doiJSON.empty() && this->Scene->GetOpacityDOI();
+  vtkPiecewiseFunction* opacity = this->Scene->GetOpacityMap();
+  for (int i = 0; i < opacity->GetSize(); ++i)
+  {
+    double node[4];
+    opacity->GetNodeValue(i, node);
+    optics.OpacityMap.push_back({ node[0], node[1] });
+  }
   double window[2];
   this->Scene->GetEffectiveWindow(range, window);
   optics.WindowMin = window[0];

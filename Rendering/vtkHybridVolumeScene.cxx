@@ -1,7 +1,10 @@
 #include "vtkHybridVolumeScene.h"
+#include "hvOptics.h"
+#include "hvVTKArrays.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkDataSet.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkHybridVolumeDOIFilter.h"
 #include "vtkMath.h"
@@ -85,7 +88,8 @@ bool IsUnitColor(const Json::Value& v)
 }
 
 vtkHybridVolumeScene::vtkHybridVolumeScene()
-  : ColorMap(vtkColorTransferFunction::New())
+  : OpacityMap(vtkPiecewiseFunction::New())
+  , ColorMap(vtkColorTransferFunction::New())
   , Camera(vtkCamera::New())
 {
   // The default colour map of scene-files.md (cool to warm).
@@ -100,6 +104,7 @@ vtkHybridVolumeScene::vtkHybridVolumeScene()
 
 vtkHybridVolumeScene::~vtkHybridVolumeScene()
 {
+  this->OpacityMap->Delete();
   this->ColorMap->Delete();
   this->Camera->Delete();
 }
@@ -210,6 +215,35 @@ bool vtkHybridVolumeScene::ParseTransferFunction(const char* jsonText)
         return false;
       }
     }
+    else if (key == "opacity")
+    {
+      if (root.isMember("doi"))
+      {
+        vtkErrorMacro("tf.json: give either \"doi\" or \"opacity\", not both");
+        return false;
+      }
+      if (!v.isArray() || v.empty())
+      {
+        vtkErrorMacro("tf.json: opacity must be a non-empty list of [x, d]");
+        return false;
+      }
+      double last = -VTK_DOUBLE_MAX;
+      for (const auto& row : v)
+      {
+        if (!IsNumberVector(row, 2) || !std::isfinite(row[0].asDouble()) ||
+          row[1].asDouble() < 0.0 || row[1].asDouble() > 1.0)
+        {
+          vtkErrorMacro("tf.json: opacity rows must be [x, d] numbers with d in [0, 1]");
+          return false;
+        }
+        if (!(row[0].asDouble() > last))
+        {
+          vtkErrorMacro("tf.json: opacity positions must increase");
+          return false;
+        }
+        last = row[0].asDouble();
+      }
+    }
     else if (key == "doi")
     {
       // Validate with the DOI filter's own parser, and report its message as ours.
@@ -268,10 +302,17 @@ bool vtkHybridVolumeScene::ParseTransferFunction(const char* jsonText)
       root.isMember("boundary_color") ? root["boundary_color"][c].asDouble() : 1.0;
     this->Background[c] = root.isMember("background") ? root["background"][c].asDouble() : 0.0;
   }
+  this->UnitDistanceSet = root.isMember("unit_distance");
   this->UnitDistance = root.get("unit_distance", 1.0).asDouble();
   Json::StreamWriterBuilder w;
   w["indentation"] = "";
   this->DOIJSON = root.isMember("doi") ? Json::writeString(w, root["doi"]) : std::string();
+  this->OpacityDOI = root.isMember("opacity");
+  this->OpacityMap->RemoveAllPoints();
+  for (const auto& row : root["opacity"])
+  {
+    this->OpacityMap->AddPoint(row[0].asDouble(), row[1].asDouble());
+  }
   this->Modified();
   return true;
 }
@@ -436,6 +477,76 @@ void vtkHybridVolumeScene::GetEffectiveWindow(const double range[2], double wind
   }
 }
 
+void vtkHybridVolumeScene::SetUnitDistance(double u)
+{
+  if (u != this->UnitDistance || !this->UnitDistanceSet)
+  {
+    this->UnitDistance = u;
+    this->UnitDistanceSet = true;
+    this->Modified();
+  }
+}
+
+double vtkHybridVolumeScene::DefaultUnitDistance(const double bounds[6], double meanExtinction)
+{
+  const double a = bounds[1] - bounds[0], b = bounds[3] - bounds[2], c = bounds[5] - bounds[4];
+  const double faces = a * b + b * c + c * a;
+  // A flat box (one side 0) has chords of length 0: its largest side instead.
+  const double chord = a > 0.0 && b > 0.0 && c > 0.0 ? 2.0 * a * b * c / faces
+                                                     : std::max({ a, b, c, 0.0 });
+  const double u = chord * meanExtinction;
+  return u > 0.0 && std::isfinite(u) ? u : 1.0;
+}
+
+double vtkHybridVolumeScene::GetEffectiveUnitDistance(
+  vtkDataSet* mesh, vtkDataArray* scalars, int component, vtkDataArray* doi) const
+{
+  if (this->UnitDistanceSet)
+  {
+    return this->UnitDistance;
+  }
+  if (!mesh || !scalars || mesh->GetNumberOfPoints() == 0)
+  {
+    return 1.0;
+  }
+  double range[2];
+  hv::FiniteRange(scalars, component, range);
+  hv::OpticalParameters optics;
+  optics.OpticalModel =
+    this->OpticalModel == ISO ? hv::OpticalParameters::Iso : hv::OpticalParameters::EmissionAbsorption;
+  optics.FocusOpacity = this->FocusOpacity;
+  optics.UnitDistance = 1.0;
+  double window[2];
+  this->GetEffectiveWindow(range, window);
+  optics.WindowMin = window[0];
+  optics.WindowMax = window[1];
+  optics.OpacityDOI = !doi && this->DOIJSON.empty() && this->OpacityDOI;
+  for (int i = 0; i < this->OpacityMap->GetSize(); ++i)
+  {
+    double node[4];
+    this->OpacityMap->GetNodeValue(i, node);
+    optics.OpacityMap.push_back({ node[0], node[1] });
+  }
+  const vtkIdType n = scalars->GetNumberOfTuples();
+  const bool doiAlong = doi && doi->GetNumberOfTuples() == n;
+  double sum = 0.0;
+  vtkIdType count = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double s = hv::TupleValue(scalars, i, component);
+    if (std::isnan(s) || std::isinf(s))
+    {
+      continue;
+    }
+    double sigma;
+    glm::dvec3 color;
+    hv::EvaluateOptics(optics, s, doiAlong ? doi->GetComponent(i, 0) : 1.0, sigma, color);
+    sum += sigma;
+    ++count;
+  }
+  return DefaultUnitDistance(mesh->GetBounds(), count > 0 ? sum / count : 0.0);
+}
+
 void vtkHybridVolumeScene::SetDOIJSON(const std::string& json)
 {
   if (json != this->DOIJSON)
@@ -457,15 +568,16 @@ bool vtkHybridVolumeScene::ConfigureDOIFilter(vtkHybridVolumeDOIFilter* filter) 
 }
 
 bool vtkHybridVolumeScene::FillVolumeProperty(vtkVolumeProperty* property, const double range[2],
-  const char* scalarArrayName, bool extinctionOpacity, int samples) const
+  const char* scalarArrayName, bool extinctionOpacity, double unitDistance, int samples) const
 {
   vtkNew<vtkHybridVolumeDOIFilter> doi;
   if (!this->ConfigureDOIFilter(doi))
   {
     return false;
   }
-  const bool constantDOI = this->DOIJSON.empty();
-  if (!constantDOI && !doi->IsFunctionOfArray(scalarArrayName))
+  const bool opacityDOI = this->DOIJSON.empty() && this->OpacityDOI;
+  const bool constantDOI = this->DOIJSON.empty() && !this->OpacityDOI;
+  if (!constantDOI && !opacityDOI && !doi->IsFunctionOfArray(scalarArrayName))
   {
     vtkErrorMacro("the DOI is not a function of '" << (scalarArrayName ? scalarArrayName : "")
                                                    << "' alone: VTK's mappers cannot render it");
@@ -484,8 +596,11 @@ bool vtkHybridVolumeScene::FillVolumeProperty(vtkVolumeProperty* property, const
   for (int i = 0; i < samples; ++i)
   {
     const double s = range[0] + (range[1] - range[0]) * i / (samples - 1.0);
-    const double d = constantDOI ? 1.0 : doi->EvaluateBrushes(s);
-    const double v = std::min(1.0, std::max(0.0, (s - window[0]) / (window[1] - window[0])));
+    const double x = (s - window[0]) / (window[1] - window[0]);
+    const double d = constantDOI ? 1.0
+                                 : (opacityDOI ? this->OpacityMap->GetValue(x)
+                                               : doi->EvaluateBrushes(s));
+    const double v = std::min(1.0, std::max(0.0, x));
     double tf[3];
     this->ColorMap->GetColor(v, tf);
     const double a = d * this->FocusOpacity;
@@ -495,7 +610,7 @@ bool vtkHybridVolumeScene::FillVolumeProperty(vtkVolumeProperty* property, const
   }
   property->SetColor(color);
   property->SetScalarOpacity(opacity);
-  property->SetScalarOpacityUnitDistance(this->UnitDistance);
+  property->SetScalarOpacityUnitDistance(unitDistance);
   property->ShadeOff();
   property->SetInterpolationTypeToLinear();
   return true;
@@ -510,9 +625,13 @@ void vtkHybridVolumeScene::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ContextOpacity: " << this->ContextOpacity << "\n";
   os << indent << "ContextLuminance: " << this->ContextLuminance << "\n";
   os << indent << "BoundaryMode: " << this->BoundaryMode << "\n";
-  os << indent << "UnitDistance: " << this->UnitDistance << "\n";
+  os << indent << "UnitDistance: " << this->UnitDistance
+     << (this->UnitDistanceSet ? "" : " (from the mesh bounds)") << "\n";
   os << indent << "Window: " << this->Window[0] << " " << this->Window[1]
      << (this->WindowSet ? "" : " (array range)") << "\n";
-  os << indent << "DOI: " << (this->DOIJSON.empty() ? "1 everywhere" : this->DOIJSON) << "\n";
+  os << indent << "DOI: "
+     << (!this->DOIJSON.empty() ? this->DOIJSON
+                                : (this->OpacityDOI ? "the opacity map" : "1 everywhere"))
+     << "\n";
   os << indent << "Camera: " << (this->CameraSet ? "set" : "reset to bounds") << "\n";
 }

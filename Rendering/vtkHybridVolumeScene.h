@@ -21,8 +21,10 @@
 
 class vtkCamera;
 class vtkColorTransferFunction;
+class vtkDataArray;
 class vtkDataSet;
 class vtkHybridVolumeDOIFilter;
+class vtkPiecewiseFunction;
 class vtkVolumeProperty;
 
 class HYBRIDVOLUMERENDERING_EXPORT vtkHybridVolumeScene : public vtkObject
@@ -84,9 +86,42 @@ public:
   ///@}
 
   ///@{
-  /** Opacity unit distance u (as vtkVolumeProperty's ScalarOpacityUnitDistance). */
-  vtkSetMacro(UnitDistance, double);
+  /**
+   * Opacity unit distance u (as vtkVolumeProperty's ScalarOpacityUnitDistance). When
+   * UnitDistanceSet is false (tf.json without "unit_distance"), renderers use
+   * DefaultUnitDistance of the mesh bounds (GetEffectiveUnitDistance).
+   */
+  void SetUnitDistance(double u);
   vtkGetMacro(UnitDistance, double);
+  vtkSetMacro(UnitDistanceSet, bool);
+  vtkGetMacro(UnitDistanceSet, bool);
+  /**
+   * The unit distance to render `mesh` with: UnitDistance when set, else the one that
+   * gives a typical ray an optical depth of 1 (DefaultUnitDistance): the mean chord of
+   * the mesh's bounding box, 2abc / (ab + bc + ca) for sides a, b, c (Cauchy's 4V/S),
+   * times the mean extinction at unit distance 1 of the scene's optical model over
+   * the values of `scalars` (component `component`, -1 the magnitude). `doi` holds the
+   * DOI at the same points or cells (nullptr: the opacity map with OpacityDOI, else 1).
+   * So the first image is neither an opaque box nor empty whatever the mesh's size,
+   * units and value distribution; ParaView's representation uses the same rule.
+   */
+  double GetEffectiveUnitDistance(
+    vtkDataSet* mesh, vtkDataArray* scalars, int component, vtkDataArray* doi) const;
+  /** The rule above for a box and a mean extinction; 1 if either is degenerate. */
+  static double DefaultUnitDistance(const double bounds[6], double meanExtinction);
+  ///@}
+
+  ///@{
+  /**
+   * The DOI as a function of the rendered scalar, evaluated at every sample:
+   * d = opacity(x), x = (s - tf_min) / (tf_max - tf_min), piecewise linear through
+   * tf.json's "opacity" rows [x, d] (ParaView's scalar opacity function on the window
+   * axis; constant beyond its first and last rows). Used when OpacityDOI is on and no
+   * "doi" is set (a DOI array or brushes rule over it).
+   */
+  vtkPiecewiseFunction* GetOpacityMap() { return this->OpacityMap; }
+  vtkSetMacro(OpacityDOI, bool);
+  vtkGetMacro(OpacityDOI, bool);
   ///@}
 
   ///@{
@@ -140,15 +175,17 @@ public:
    * Fills a vtkVolumeProperty so that VTK's own mappers render the same continuous
    * image (optical-model.md, "Comparing with VTK's own mappers"): colour
    * d(s) tf_w(s) + (1 - d(s)) c_l and opacity d(s) f_alpha sampled at `samples`
-   * points over `range`, unit distance u. Valid only for the emission-absorption
-   * model with a DOI that is 1 or brushes on the rendered array `scalarArrayName`;
+   * points over `range`, unit distance `unitDistance`. Valid only for the
+   * emission-absorption model with a DOI that is 1, the opacity map, or brushes on the
+   * rendered array `scalarArrayName`;
    * returns false with an error otherwise. With `extinctionOpacity`, opacities are
    * written as -ln(1 - a) for VTK's CPU mappers that read them as extinction, and
    * every opacity point is also a colour point (their integrators read only the
    * first opacity point otherwise).
    */
   bool FillVolumeProperty(vtkVolumeProperty* property, const double range[2],
-    const char* scalarArrayName, bool extinctionOpacity, int samples = 256) const;
+    const char* scalarArrayName, bool extinctionOpacity, double unitDistance,
+    int samples = 256) const;
 
 protected:
   vtkHybridVolumeScene();
@@ -161,6 +198,9 @@ protected:
   int BoundaryMode = BOUNDARY_SILHOUETTE;
   double BoundaryColor[3] = { 1.0, 1.0, 1.0 };
   double UnitDistance = 1.0;
+  bool UnitDistanceSet = false;
+  vtkPiecewiseFunction* OpacityMap;
+  bool OpacityDOI = false;
   double Background[3] = { 0.0, 0.0, 0.0 };
   double Window[2] = { 0.0, 1.0 };
   bool WindowSet = false;

@@ -170,7 +170,7 @@ void BrickPasses::BindMesh(vtkShaderProgram* program, GPUBrick& br, const BrickV
     { "in_cellValues", &br.CellValues }, { "in_interior", &br.Interior },
     { "in_cellPoints", &br.CellPoints }, { "in_cellPointIds", &br.CellPointIds },
     { "in_cellEdges", &br.CellEdges }, { "in_colorMap", &this->ColorMap },
-    { "in_boundary", &br.Boundary } };
+    { "in_opacityMap", &this->OpacityMap }, { "in_boundary", &br.Boundary } };
   for (auto& b : buffers)
   {
     if (b.second->Texture && program->IsUniformUsed(b.first))
@@ -201,6 +201,10 @@ void BrickPasses::UnbindMesh(GPUBrick& br)
     }
   }
   this->ColorMap.Texture->Deactivate();
+  if (this->OpacityMap.Texture)
+  {
+    this->OpacityMap.Texture->Deactivate();
+  }
 }
 
 void BrickPasses::DrawEntries(
@@ -290,6 +294,7 @@ bool BrickPasses::DrawRays(const std::string& fs, bool fromEntries, GPUBrick& br
   }
   const FrameUniforms& u = this->Uniforms;
   walk->SetUniformi("in_colorMapSize", u.ColorMapNodes);
+  walk->SetUniformi("in_opacityMapSize", u.OpacityMapNodes);
   walk->SetUniformf("in_ll", u.MeanValueSpacing);
   walk->SetUniformf("in_lc", u.LinearSpacing);
   walk->SetUniform2f("in_window", u.Window);

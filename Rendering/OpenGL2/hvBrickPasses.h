@@ -71,6 +71,7 @@ struct FrameUniforms
   float BoundaryColor[3];
   int MaxSteps;
   int ColorMapNodes;
+  int OpacityMapNodes; // the scalar opacity function as the DOI (HV_DOI_MODE 3)
 };
 
 /**
@@ -84,10 +85,11 @@ class BrickPasses
 {
 public:
   BrickPasses(vtkOpenGLRenderWindow* window, PeelTargets& targets, TextureBuffer& colorMap,
-    const PassSources& sources, const FrameUniforms& uniforms)
+    TextureBuffer& opacityMap, const PassSources& sources, const FrameUniforms& uniforms)
     : Window(window)
     , Targets(targets)
     , ColorMap(colorMap)
+    , OpacityMap(opacityMap)
     , Sources(sources)
     , Uniforms(uniforms)
   {
@@ -125,6 +127,7 @@ private:
   vtkOpenGLRenderWindow* Window;
   PeelTargets& Targets;
   TextureBuffer& ColorMap;
+  TextureBuffer& OpacityMap;
   const PassSources& Sources;
   const FrameUniforms& Uniforms;
   std::string Error;

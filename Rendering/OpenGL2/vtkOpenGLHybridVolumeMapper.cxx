@@ -28,6 +28,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPartitionedDataSet.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
@@ -209,13 +210,16 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
   const void* MeshCells = nullptr;
   bool MeshInterior = false;
   bool ScalarOnCells = false;
-  int DOIMode = 0; // 0 constant 1, 1 points, 2 cells
+  int DOIMode = 0; // 0 constant 1, 1 points, 2 cells, 3 the scalar opacity function of s
   double ScalarRange[2] = { 0.0, 0.0 };
 
   vtkOpenGLRenderWindow* Window = nullptr; // the context the resources live in
   TextureBuffer ColorMap;
   std::vector<float> ColorMapValues; // what ColorMap holds
   int ColorMapNodes = 0;
+  TextureBuffer OpacityMap; // ScalarOpacityDOI: (x, d) nodes on the window axis
+  std::vector<float> OpacityMapValues;
+  int OpacityMapNodes = 0;
   hv::PeelTargets Targets;
   // The frame being rendered: what Render's steps (PrepareFrame, PrepareView,
   // DrawBricks) share.
@@ -255,6 +259,8 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
       b->Release(window);
     }
     this->ColorMap.Release(window);
+    this->OpacityMap.Release(window);
+    this->OpacityMapValues.clear();
     this->Targets.Release(window);
     this->Magnifier.Release(window);
     this->Window = nullptr;
@@ -542,7 +548,7 @@ void vtkOpenGLHybridVolumeMapper::FindEye(const double eye[3])
 void vtkOpenGLHybridVolumeMapper::CountTextureBytes(int w, int h, int rw, int rh, int scale)
 {
   vtkInternals& in = *this->Internals;
-  this->TextureBytes = static_cast<vtkIdType>(in.ColorMap.Bytes);
+  this->TextureBytes = static_cast<vtkIdType>(in.ColorMap.Bytes + in.OpacityMap.Bytes);
   this->UnstructuredTextureBytes = 0;
   this->StructuredTextureBytes = 0;
   for (auto& b : in.Bricks)
@@ -691,7 +697,7 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
     in.ScalarRange[0] = in.ScalarRange[1] = 0.0;
   }
   in.ScalarOnCells = fields.ScalarsOnCells;
-  in.DOIMode = fields.DOIOnCells ? 2 : ((fields.DOI || this->DOIFilter) ? 1 : 0);
+  in.DOIMode = fields.DOIOnCells ? 2 : ((fields.DOI || this->DOIFilter) ? 1 : (this->UsesOpacityDOI() ? 3 : 0));
 
   return true;
 }
@@ -738,6 +744,48 @@ bool vtkOpenGLHybridVolumeMapper::UploadColorMap(
     return false;
   }
   in.ColorMapValues.swap(nodes);
+  return true;
+}
+
+// ScalarOpacityDOI: the scalar opacity function's nodes on the colour map's window axis
+// (the shader evaluates it at each sample's unclamped window position).
+bool vtkOpenGLHybridVolumeMapper::UploadOpacityMap(
+  vtkOpenGLRenderWindow* window, vtkVolumeProperty* property, const double scalarWindow[2])
+{
+  vtkInternals& in = *this->Internals;
+  std::vector<float> nodes;
+  vtkPiecewiseFunction* pwf =
+    in.DOIMode == 3 && property ? property->GetScalarOpacity(0) : nullptr;
+  if (!pwf)
+  {
+    in.OpacityMapNodes = 0;
+    return true;
+  }
+  const double span = scalarWindow[1] - scalarWindow[0];
+  for (int i = 0; i < pwf->GetSize(); ++i)
+  {
+    double node[4];
+    pwf->GetNodeValue(i, node);
+    nodes.push_back(static_cast<float>((node[0] - scalarWindow[0]) / span));
+    nodes.push_back(static_cast<float>(std::min(1.0, std::max(0.0, node[1]))));
+    nodes.push_back(0.0f);
+    nodes.push_back(0.0f);
+  }
+  if (nodes.empty())
+  {
+    nodes = { 0.0f, 1.0f, 0.0f, 0.0f }; // no nodes: DOI 1
+  }
+  in.OpacityMapNodes = static_cast<int>(nodes.size() / 4);
+  if (in.OpacityMap.Texture && nodes == in.OpacityMapValues)
+  {
+    return true;
+  }
+  if (!in.OpacityMap.Upload(window, nodes, 4, VTK_FLOAT, GL_RGBA32F))
+  {
+    vtkErrorMacro("cannot upload the scalar opacity function");
+    return false;
+  }
+  in.OpacityMapValues.swap(nodes);
   return true;
 }
 
@@ -833,10 +881,13 @@ bool vtkOpenGLHybridVolumeMapper::EnsureFields(
   vtkDataArray* doiArray = fields.DOI;
   const bool doiOnCells = fields.DOIOnCells;
   std::ostringstream fieldKey;
+  // The scalar opacity function as the DOI: the classes weigh its values.
+  vtkPiecewiseFunction* opacityDOI =
+    this->UsesOpacityDOI() && in.Frame.Property ? in.Frame.Property->GetScalarOpacity(0) : nullptr;
   fieldKey << scalars << ':' << scalars->GetMTime() << ':' << this->ScalarComponent << ':' << doiArray
       << ':' << (doiArray ? doiArray->GetMTime() : 0) << ':' << this->DOIGeneration << ':'
-      << meshTime << ':'
-      << input->GetMTime();
+      << meshTime << ':' << input->GetMTime() << ':' << opacityDOI << ':'
+      << (opacityDOI ? opacityDOI->GetMTime() : 0);
   // Classification needs point fields and bricks.
   // PRESENTATION and REFERENCE resample nothing: every non-empty brick cell by cell.
   const bool classify = in.Parts && in.Bricks.size() > 1 && !scalarsOnCells && !doiOnCells;
@@ -877,7 +928,21 @@ bool vtkOpenGLHybridVolumeMapper::EnsureFields(
       }
     }
   }
-  if (reclassify && !this->ClassifyBricks(scalars, pointDOI, classify, scheme, budget))
+  vtkSmartPointer<vtkDataArray> classDOI = pointDOI;
+  if (opacityDOI && !doiArray && reclassify && classify)
+  {
+    // Only the classification reads it at the points: the samples evaluate the function
+    // of their own scalar (HV_DOI_MODE 3), so the uploads carry no DOI.
+    vtkNew<vtkFloatArray> d;
+    d->SetNumberOfTuples(scalars->GetNumberOfTuples());
+    for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+    {
+      const double s = hv::TupleValue(scalars, i, this->ScalarComponent);
+      d->SetValue(i, std::isnan(s) ? 0.0f : static_cast<float>(opacityDOI->GetValue(s)));
+    }
+    classDOI = d;
+  }
+  if (reclassify && !this->ClassifyBricks(scalars, classDOI, classify, scheme, budget))
   {
     return false;
   }
@@ -1062,7 +1127,8 @@ bool vtkOpenGLHybridVolumeMapper::PrepareView(
   // Transfer function: the CTF's node range is the window.
   f.Property = vol->GetProperty();
   double scalarWindow[2];
-  if (!this->UploadColorMap(window, f.Property, scalarWindow))
+  if (!this->UploadColorMap(window, f.Property, scalarWindow) ||
+    !this->UploadOpacityMap(window, f.Property, scalarWindow))
   {
     return false;
   }
@@ -1121,6 +1187,7 @@ void vtkOpenGLHybridVolumeMapper::SetFrameUniforms(const double scalarWindow[2])
     static_cast<float>(f.Property ? f.Property->GetScalarOpacityUnitDistance(0) : 1.0);
   u.MaxSteps = static_cast<int>(std::min<long long>(8LL * f.MaxBrickCells + 16, 1LL << 30));
   u.ColorMapNodes = in.ColorMapNodes;
+  u.OpacityMapNodes = in.OpacityMapNodes;
 }
 
 // Render's third step: the bricks front to back into the accumulation, from position
@@ -1137,7 +1204,7 @@ bool vtkOpenGLHybridVolumeMapper::DrawBricks(
   this->LastNumberOfBoxMarchedBricks = 0;
   this->LastNumberOfWalkedBricks = 0;
   int interactiveResamples = 0;
-  hv::BrickPasses passes(window, in.Targets, in.ColorMap, f.Sources, f.Uniforms);
+  hv::BrickPasses passes(window, in.Targets, in.ColorMap, in.OpacityMap, f.Sources, f.Uniforms);
   int drawnThisRender = 0;
   for (std::size_t position = firstBrick; position < f.Order.size(); ++position)
   {
@@ -1251,6 +1318,7 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return; // nothing to draw
   }
+  f.Property = vol->GetProperty(); // PrepareFrame's classes may read its opacity function
   if (!this->PrepareFrame(window, input) || !this->PrepareView(ren, vol, window))
   {
     return;

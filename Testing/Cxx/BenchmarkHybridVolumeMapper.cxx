@@ -335,8 +335,7 @@ int main(int argc, char* argv[])
     const double a = -std::log(1.0 - std::min(scene->GetFocusOpacity(), 1.0 - 1e-6));
     opacity->AddPoint(range[0], a);
     opacity->AddPoint(range[1], a);
-    property->SetScalarOpacity(opacity);
-    property->SetScalarOpacityUnitDistance(scene->GetUnitDistance());
+    property->SetScalarOpacity(opacity); // the unit distance stays ApplyScene's
     vtkNew<vtkVolume> volume;
     volume->SetMapper(mapper);
     volume->SetProperty(property);

@@ -27,9 +27,11 @@ uniform samplerBuffer in_cellPoints;    // per interior cell: frame (4 texels), 
 uniform isamplerBuffer in_cellPointIds; // point id per cell point
 uniform isamplerBuffer in_cellEdges;    // per interior cell: edges, then triangle edge codes
 uniform samplerBuffer in_colorMap;      // (x, r, g, b) control points
+uniform samplerBuffer in_opacityMap;    // (x, d, 0, 0): the DOI as a function of s (HV_DOI_MODE 3)
 uniform isampler2D in_entry;            // entry triangle of this peel, -1 none
 
 uniform int in_colorMapSize;
+uniform int in_opacityMapSize;
 uniform vec3 in_eye; // brick-local
 uniform vec3 in_forward;
 uniform vec3 in_right;
@@ -103,6 +105,28 @@ vec3 ColorMap(float x)
   return a.yzw;
 }
 
+#if HV_DOI_MODE == 3
+// The DOI at window position x (unclamped): piecewise linear, constant beyond the ends.
+float OpacityMap(float x)
+{
+  vec4 a = texelFetch(in_opacityMap, 0);
+  if (x <= a.x)
+  {
+    return a.y;
+  }
+  for (int i = 1; i < in_opacityMapSize; ++i)
+  {
+    vec4 b = texelFetch(in_opacityMap, i);
+    if (x <= b.x)
+    {
+      return b.x > a.x ? a.y + (x - a.x) / (b.x - a.x) * (b.y - a.y) : b.y;
+    }
+    a = b;
+  }
+  return a.y;
+}
+#endif
+
 // Extinction (x) and colour (yzw) of a sample; NaN scalars are transparent.
 vec4 Optics(float s, float d)
 {
@@ -110,8 +134,12 @@ vec4 Optics(float s, float d)
   {
     return vec4(0.0);
   }
+  float x = (s - in_window.x) / (in_window.y - in_window.x);
+#if HV_DOI_MODE == 3
+  d = OpacityMap(x);
+#endif
   d = isnan(d) ? 0.0 : clamp(d, 0.0, 1.0);
-  float v = clamp((s - in_window.x) / (in_window.y - in_window.x), 0.0, 1.0);
+  float v = clamp(x, 0.0, 1.0);
   vec3 tf = ColorMap(v);
 #if HV_MODEL == 1
   float weight = d * max(0.0, 1.0 - abs(2.0 * v - 1.0));

@@ -23,6 +23,22 @@ from .scene import QUALITY, make_reference_renderer
 VTK_MAPPERS = ("projected-tetra", "bunyk", "zsweep", "resample-gpu")
 
 
+def _unit_distance(grid, array, scene):
+    """The unit distance the hybrid renderers use for this scene (tf.json's, or the mesh's default)."""
+    if scene.GetUnitDistanceSet():
+        return scene.GetUnitDistance()
+    from vtkmodules.vtkRenderingCore import vtkVolumeProperty
+
+    from . import vtkHybridVolumeMapper
+
+    helper = vtkHybridVolumeMapper()
+    helper.SetInputData(grid)
+    helper.SetScalarArrayName(array)
+    prop = vtkVolumeProperty()
+    if not helper.ApplyScene(scene, prop, None):
+        return scene.GetUnitDistance()
+    return prop.GetScalarOpacityUnitDistance()
+
 def _composite(rgba, background):
     rgb = rgba[..., :3] + (1.0 - rgba[..., 3:4]) * np.asarray(background)[None, None, :]
     return np.clip(rgb, 0.0, 1.0)
@@ -63,7 +79,7 @@ def _vtk_mapper_frames(grid, array, scene, method, frames):
     rng = data.GetRange(-1 if data.GetNumberOfComponents() > 1 else 0)
     prop = vtkVolumeProperty()
     cpu = method in ("bunyk", "zsweep", "projected-tetra")
-    if not scene.FillVolumeProperty(prop, rng, array, cpu):
+    if not scene.FillVolumeProperty(prop, rng, array, cpu, _unit_distance(grid, array, scene)):
         raise UserError("VTK's mappers cannot render this scene (DOI or optical model)")
     t = time.perf_counter()
     source = grid

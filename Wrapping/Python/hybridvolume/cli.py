@@ -285,7 +285,7 @@ def cmd_bench(args):
     if not args.no_vtk:
         from vtkmodules.vtkRenderingCore import vtkVolumeProperty
 
-        if not scene.FillVolumeProperty(vtkVolumeProperty(), [0.0, 1.0], args.array, False):
+        if not scene.FillVolumeProperty(vtkVolumeProperty(), [0.0, 1.0], args.array, False, 1.0):
             raise UserError("VTK's mappers need a DOI that is 1 or brushes on '%s' (try --doi none "
                             "or --brush %s:LO:HI), or --no-vtk" % (args.array, args.array))
     rows = bench.run(grid, args.array, scene, frames=args.frames, log=log,

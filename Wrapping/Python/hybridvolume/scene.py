@@ -52,6 +52,8 @@ def load_scene(tf=None, camera=None, doi=None, brushes=None, size=None):
             raise UserError(where + first_line(errors.errors[-1]))
     if doi and brushes:
         raise UserError("give either a DOI array or brushes, not both")
+    if doi or brushes:
+        scene.SetOpacityDOI(False)  # a DOI given on the command line rules over tf.json's opacity
     if doi == "none":
         scene.SetDOIJSON("")  # DOI = 1 everywhere, whatever tf.json says
     elif doi:
