@@ -6,7 +6,7 @@
  * classification of the hybrid renderer. It is either an existing point or cell
  * array passed through (clamped to [0,1]) or the fuzzy combination (OR = max,
  * AND = min) of smooth brushes on any point or cell arrays, exactly as
- * shared/design/scene-files.md defines them.
+ * Documentation/scene-files.md defines them.
  *
  * Caveats: brushes on multi-component arrays use the magnitude (as ParaView's
  * colouring does). Values given per cell (cell arrays) are turned into point

@@ -121,14 +121,20 @@
         <ProxyGroupDomain name="groups">
           <Group name="piecewise_functions"/>
         </ProxyGroupDomain>
+        <Documentation>The opacity editor's function of the coloured array. Without a
+          Degree Of Interest Array it is the degree of interest d = PWF(s), evaluated at
+          every sample: opacity f_alpha * d, colour d * LUT(s) + (1 - d) * context
+          luminance.</Documentation>
       </ProxyProperty>
-      <DoubleVectorProperty name="ScalarOpacityUnitDistance" command="SetScalarOpacityUnitDistance"
-        default_values="1" number_of_elements="1">
-        <BoundsDomain mode="approximate_cell_length" name="bounds">
-          <RequiredProperties>
-            <Property function="Input" name="Input"/>
-          </RequiredProperties>
-        </BoundsDomain>
+      <DoubleVectorProperty name="OpacityUnitDistance" command="SetOpacityUnitDistance"
+        default_values="0" number_of_elements="1" label="Opacity Unit Distance">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>The length over which the focus opacity accumulates (as the volume
+          representation's Scalar Opacity Unit Distance). 0: automatic, the distance that
+          gives a typical ray through the mesh an optical depth of about 1 (the mean chord
+          of its bounding box times the mean extinction of its values), computed when the
+          data or the coloured array change; edits of the opacity function then act on
+          it as d = PWF(s) says.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MapScalars" command="SetMapScalars" default_values="1"
         number_of_elements="1">
@@ -136,18 +142,21 @@
       </IntVectorProperty>
       <StringVectorProperty name="DOIArray" command="SetDOIArrayName" number_of_elements="1"
         default_values="" label="Degree Of Interest Array">
-        <ArrayListDomain name="array_list" attribute_type="Scalars" none_string="None (DOI = 1)"
-          input_domain_name="input_array_point">
+        <ArrayListDomain name="array_list" attribute_type="Scalars"
+          none_string="None (opacity editor)" input_domain_name="input_array_point">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
-        <Documentation>Point array in [0,1] of the degree of interest (e.g. from the Degree
-          Of Interest filter); None gives DOI = 1 everywhere.</Documentation>
+        <Documentation>Which degree of interest (DOI) rules. An array: this point array in
+          [0,1] (clamped; e.g. from the Degree Of Interest filter) is the DOI, and the
+          opacity editor's function is not used. None: the opacity editor's function of
+          the coloured array is the DOI, d = PWF(s) at every sample.</Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="FocusOpacity" command="SetFocusOpacity" default_values="0.8"
         number_of_elements="1">
         <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>f_alpha: the opacity (per unit distance) where the DOI is 1.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="ContextOpacity" command="SetContextOpacity"
         default_values="0.3" number_of_elements="1">
@@ -254,6 +263,7 @@
           <PropertyGroup label="Hybrid Volume">
             <Property name="DOIArray"/>
             <Property name="FocusOpacity"/>
+            <Property name="OpacityUnitDistance"/>
             <Property name="ContextOpacity"/>
             <Property name="ContextLuminance"/>
             <Property name="BoundaryMode"/>

@@ -1,4 +1,4 @@
-// The optical model of shared/design/optical-model.md as plain C++: the transfer
+// The optical model of Documentation/optical-model.md as plain C++: the transfer
 // function, both optical models, the extinction conversion and the boundary
 // samples. One definition shared by the reference renderer and the tests; the GLSL
 // of the OpenGL mapper mirrors it.

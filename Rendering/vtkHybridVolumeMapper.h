@@ -10,7 +10,7 @@
  *
  * Renders a vtkUnstructuredGrid of linear 3D cells (tetra, pyramid, wedge, hexahedron,
  * voxel, pentagonal/hexagonal prism, polyhedron) in a vtkVolume with the optical model
- * of shared/design/optical-model.md, the same image vtkHybridVolumeReferenceRenderer
+ * of Documentation/optical-model.md, the same image vtkHybridVolumeReferenceRenderer
  * computes in double on the CPU.
  *
  * How it renders: see vtkOpenGLHybridVolumeMapper.

@@ -5,7 +5,7 @@
  * Renders a vtkUnstructuredGrid of linear 3D cells (tetra, pyramid, wedge,
  * hexahedron, voxel, pentagonal and hexagonal prism, polyhedron) with the scene of
  * a vtkHybridVolumeScene into a float RGBA vtkImageData (linear, premultiplied,
- * with alpha), as shared/design/optical-model.md defines it. Every other renderer of
+ * with alpha), as Documentation/optical-model.md defines it. Every other renderer of
  * the project is measured against this one.
  *
  * Rays start at the camera, find their crossings with the mesh boundary (triangles

@@ -4,8 +4,8 @@
  *
  * Every HybridVolume renderer (the CPU reference renderer, the OpenGL mapper, the
  * command line and the ParaView representation) draws the same continuous image,
- * defined in shared/design/optical-model.md, from the parameters held here. They
- * are read from the JSON scene files of shared/design/scene-files.md (tf.json and
+ * defined in Documentation/optical-model.md, from the parameters held here. They
+ * are read from the JSON scene files of Documentation/scene-files.md (tf.json and
  * camera.json); unknown keys and malformed values are errors, never silently
  * replaced by defaults.
  *

@@ -1,5 +1,5 @@
 // Smooth brushes of the degree of interest (DOI), as defined in
-// shared/design/scene-files.md. Plain C++ so that the CPU reference renderer, the
+// Documentation/scene-files.md. Plain C++ so that the CPU reference renderer, the
 // DOI filter and the unit tests share exactly one definition.
 #ifndef hvBrush_h
 #define hvBrush_h

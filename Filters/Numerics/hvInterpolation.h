@@ -13,7 +13,7 @@
  *   float w[8];
  *   hv::Weights(hv::Scheme::MeanValue, cell, hv::ToLocal(cell, x), w);
  * @endcode
- * See shared/design/numerics.md for the rules these follow.
+ * See Documentation/numerics.md for the rules these follow.
  */
 #ifndef hvInterpolation_h
 #define hvInterpolation_h

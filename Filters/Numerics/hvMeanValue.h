@@ -2,7 +2,7 @@
 /**
  * @file hvMeanValue.h
  * @brief Mean value coordinates over a closed triangle mesh (Ju, Schaefer, Warren
- * 2005) with the robustness rules of shared/design/numerics.md.
+ * 2005) with the robustness rules of Documentation/numerics.md.
  *
  * Per vertex u_j = (p_j - x) / d_j. Per edge (once, shared by its two triangles):
  * theta = 2 atan2(|u_a - u_b|, |u_a + u_b|) (accurate on [0, pi]), sin theta =

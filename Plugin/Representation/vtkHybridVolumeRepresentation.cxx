@@ -4,6 +4,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
+#include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkHybridVolumeMapper.h"
 #include "vtkInformation.h"
@@ -18,6 +19,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <sstream>
 
 vtkStandardNewMacro(vtkHybridVolumeRepresentation);
 
@@ -29,6 +31,9 @@ vtkHybridVolumeRepresentation::vtkHybridVolumeRepresentation()
   // ParaView's interactive renders raise the window's desired update rate: the mapper
   // then takes its interactive preset, and still renders the chosen quality.
   this->Mapper->SetAutoInteractive(true);
+  // The opacity editor shapes the image: its function of the coloured array is the DOI
+  // wherever no DOI array is chosen.
+  this->Mapper->SetScalarOpacityDOI(true);
   vtkMath::UninitializeBounds(this->DataBounds);
 }
 
@@ -122,6 +127,34 @@ void vtkHybridVolumeRepresentation::UpdateMapperParameters()
   vtkColorTransferFunction* ctf = this->Property->GetRGBTransferFunction(0);
   this->Mapper->SetScalarComponent(
     ctf && ctf->GetVectorMode() == vtkScalarsToColors::COMPONENT ? ctf->GetVectorComponent() : -1);
+  double u = this->OpacityUnitDistance;
+  if (!(u > 0.0))
+  {
+    vtkDataSet* input = this->Mapper->GetDataSetInput();
+    vtkDataArray* scalars = this->Mapper->FindScalarArray(input);
+    std::ostringstream key;
+    key << input << ':' << (input ? input->GetMTime() : 0) << ':' << scalars << ':'
+        << (scalars ? scalars->GetMTime() : 0) << ':' << this->Mapper->GetScalarComponent()
+        << ':' << (this->Mapper->GetDOIArrayName() ? this->Mapper->GetDOIArrayName() : "");
+    if (key.str() != this->AutoUnitDistanceKey)
+    {
+      this->AutoUnitDistanceKey = key.str();
+      this->EffectiveUnitDistance = this->Mapper->ComputeUnitDistance(this->Property);
+    }
+    u = this->EffectiveUnitDistance;
+  }
+  this->EffectiveUnitDistance = u;
+  this->Property->SetScalarOpacityUnitDistance(u);
+}
+
+void vtkHybridVolumeRepresentation::SetOpacityUnitDistance(double u)
+{
+  if (u != this->OpacityUnitDistance)
+  {
+    this->OpacityUnitDistance = u;
+    this->AutoUnitDistanceKey.clear();
+    this->MarkModified();
+  }
 }
 
 bool vtkHybridVolumeRepresentation::AddToView(vtkView* view)

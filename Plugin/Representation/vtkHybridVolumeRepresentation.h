@@ -23,6 +23,8 @@
 #include "vtkSmartPointer.h"                  // for ivars
 #include "vtkVolumeRepresentation.h"
 
+#include <string> // for std::string
+
 class vtkHybridVolumeMapper;
 class vtkUnstructuredGrid;
 
@@ -61,6 +63,19 @@ public:
   void SetTextureBudgetMiB(double mib);
   ///@}
 
+  ///@{
+  /**
+   * Opacity unit distance; 0 (default): the one that gives a typical ray an optical
+   * depth of 1 (vtkHybridVolumeMapper::ComputeUnitDistance), computed when the data,
+   * the coloured array or its component change (not when the opacity function does,
+   * so that its edits act on the image as d = PWF(s) says).
+   */
+  void SetOpacityUnitDistance(double u);
+  double GetOpacityUnitDistance() const { return this->OpacityUnitDistance; }
+  /** The unit distance of the last render (the automatic one when 0 is set). */
+  double GetEffectiveUnitDistance() const { return this->EffectiveUnitDistance; }
+  ///@}
+
   vtkHybridVolumeMapper* GetMapper() { return this->Mapper; }
 
 protected:
@@ -77,6 +92,9 @@ protected:
   vtkHybridVolumeMapper* Mapper;
   vtkSmartPointer<vtkUnstructuredGrid> Cache;
   double DataBounds[6];
+  double OpacityUnitDistance = 0.0;
+  double EffectiveUnitDistance = 1.0;
+  std::string AutoUnitDistanceKey; // what the automatic unit distance was computed for
 
 private:
   vtkHybridVolumeRepresentation(const vtkHybridVolumeRepresentation&) = delete;

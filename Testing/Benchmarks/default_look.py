@@ -1,26 +1,26 @@
 """The first image a new user gets: mean alpha over the covered pixels of the default
-scene (no tf.json: window = the array's range, unit distance from the mesh bounds) for
-each mesh and point array, with DOI 1 (the command line's default) and with
-ParaView's default opacity function as the DOI (tf.json "opacity" [[0, 0], [1, 1]]).
-The issue's bound: between 0.2 and 0.8.
+scene (no tf.json: window = the array's range, unit distance from the mesh) for each
+mesh and point array, with DOI 1 (the command line's default) and with ParaView's
+default opacity function as the DOI (tf.json "opacity" [[0, 0], [1, 1]]).
+The bound of the ParaView coloring issue: between 0.2 and 0.8.
 
   PYTHONPATH=$(cat build/python_dir.txt) /usr/bin/python3 Testing/Benchmarks/default_look.py MESH.vtu ...
 """
 import sys
 
-import numpy as np
-
 import hybridvolume
 
 SIZE = 128
+SCENES = (("DOI 1", {}), ("opacity ramp", {"opacity": [[0.0, 0.0], [1.0, 1.0]]}))
 
 
-def mean_alpha(grid, array, tf):
-    scene = hybridvolume.load_scene(tf, None, size=(SIZE, SIZE))
+def mean_alpha(grid, array, tf, size=SIZE):
+    """(mean alpha over the covered pixels, covered fraction) of the still preset's image."""
+    scene = hybridvolume.load_scene(tf, None, size=(size, size))
     rgba = hybridvolume.render_array(grid, array, scene, quality="still")
     alpha = rgba[..., 3]
     covered = alpha > 1.0 / 255
-    return float(alpha[covered].mean()) if covered.any() else 0.0, float(covered.mean())
+    return (float(alpha[covered].mean()) if covered.any() else 0.0), float(covered.mean())
 
 
 def point_arrays(grid):
@@ -28,16 +28,19 @@ def point_arrays(grid):
     return [pd.GetArrayName(i) for i in range(pd.GetNumberOfArrays())]
 
 
-print("| mesh | array | DOI 1: mean alpha (covered) | opacity ramp: mean alpha (covered) |")
-print("|---|---|---|---|")
-worst = [1.0, 0.0]
-for path in sys.argv[1:]:
+def measure(path, size=SIZE):
+    """Rows (mesh, array, scene name, mean alpha, covered fraction)."""
     grid, _ = hybridvolume.read_mesh(path)
-    for array in point_arrays(grid):
-        one = mean_alpha(grid, array, {})
-        ramp = mean_alpha(grid, array, {"opacity": [[0.0, 0.0], [1.0, 1.0]]})
-        for a in (one[0], ramp[0]):
-            worst = [min(worst[0], a), max(worst[1], a)]
-        print("| %s | %s | %.2f (%.0f%%) | %.2f (%.0f%%) |" % (
-            path.split("/")[-1], array, one[0], 100 * one[1], ramp[0], 100 * ramp[1]))
-print("range of mean alpha: %.2f - %.2f (bound 0.2 - 0.8)" % tuple(worst))
+    return [(path.split("/")[-1], array, name) + mean_alpha(grid, array, tf, size)
+            for array in point_arrays(grid) for name, tf in SCENES]
+
+
+if __name__ == "__main__":
+    print("| mesh | array | scene | mean alpha over covered pixels | covered |")
+    print("|---|---|---|---|---|")
+    alphas = []
+    for path in sys.argv[1:]:
+        for mesh, array, name, alpha, covered in measure(path):
+            alphas.append(alpha)
+            print("| %s | %s | %s | %.2f | %.0f%% |" % (mesh, array, name, alpha, 100 * covered))
+    print("range of mean alpha: %.2f - %.2f (bound 0.2 - 0.8)" % (min(alphas), max(alphas)))

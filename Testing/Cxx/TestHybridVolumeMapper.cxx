@@ -48,12 +48,15 @@ const int Size = 128;
 // against the unstructured image; see TestStructured for the measured values.
 const double StructuredBound = 0.01;
 
+// The scenes' bounds were measured with unit distance 1 where they set none (before
+// the mesh's default unit distance): they keep it.
 std::string TF(const std::string& extra)
 {
+  const bool unit = extra.find("unit_distance") != std::string::npos;
   return std::string("{\"colormap\": [[0.0, 0.23, 0.30, 0.75], [0.5, 0.87, 0.87, 0.87], "
                      "[1.0, 0.71, 0.02, 0.15]], \"window\": [0.0, 1.0], "
                      "\"background\": [0.1, 0.1, 0.15]") +
-    extra + "}";
+    extra + (unit ? "" : ", \"unit_distance\": 1.0") + "}";
 }
 
 std::string Camera(const double eye[3], const double focal[3], const double up[3])

@@ -1,4 +1,4 @@
-// Scene files (shared/design/scene-files.md): defaults, full files, and that every
+// Scene files (Documentation/scene-files.md): defaults, full files, and that every
 // malformed or unknown key is an error that leaves the scene unchanged.
 #include "hvTestUtilities.h"
 

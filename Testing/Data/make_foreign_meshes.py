@@ -26,7 +26,7 @@ import time
 
 import numpy as np
 from vtkmodules.util import numpy_support as ns
-from vtkmodules.vtkCommonCore import vtkPoints, vtkUnsignedCharArray
+from vtkmodules.vtkCommonCore import vtkObject, vtkPoints, vtkUnsignedCharArray
 from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, VTK_PYRAMID, VTK_TETRA, VTK_WEDGE,
                                            vtkCellArray, vtkPolyData, vtkUnstructuredGrid)
 from vtkmodules.vtkFiltersCore import vtkDelaunay3D
@@ -40,9 +40,9 @@ POINT_ARRAYS = ("smooth", "steep", "velocity", "pressure")
 # Per size: duct bulk size h, delaunay lattice spacing s, twobody air size h.
 # Calibrated for cell counts of about 30K / 125K / 1M per mesh.
 SIZES = {
-    "small": {"duct": 0.062, "delaunay": 0.082, "twobody": 0.07},
-    "medium": {"duct": 0.04, "delaunay": 0.052, "twobody": 0.044},
-    "large": {"duct": 0.02, "delaunay": 0.026, "twobody": 0.022},
+    "small": {"duct": 0.068, "delaunay": 0.082, "twobody": 0.115},
+    "medium": {"duct": 0.042, "delaunay": 0.053, "twobody": 0.072},
+    "large": {"duct": 0.021, "delaunay": 0.0265, "twobody": 0.036},
 }
 
 # VTK's face tables (vtkCell::GetFace), outward for a valid cell; the wedge's base
@@ -242,11 +242,20 @@ def duct_mesh(h):
 def make_duct(h):
     d = DUCT
     points, blocks = in_child(duct_mesh, h)
+    # gmsh extrudes the layer along averaged triangle normals, which lean a little out
+    # of the walls z=0 and z=W at the cylinder's ends (about 1e-3 at h=0.068): put the
+    # nodes of boundary faces that lie within h/10 of a wall back on it.
+    points = points.copy()
+    singles = [single for _, _, single, _ in face_pairs(blocks)]
+    for wall in (0.0, d["W"]):
+        for single in singles:
+            near = np.all(np.abs(points[single][:, :, 2] - wall) < 0.1 * h, 1)
+            points[np.unique(single[near]), 2] = wall
 
     def on_boundary(f):
         r = np.hypot(f[:, 0] - d["cx"], f[:, 1] - d["cy"])
-        walls = [f[:, 0] < 1e-9, f[:, 0] > d["Lt"] + d["Lh"] - 1e-9, f[:, 1] < 1e-9,
-                 f[:, 1] > d["H"] - 1e-9, f[:, 2] < 1e-9, f[:, 2] > d["W"] - 1e-9]
+        walls = [np.abs(f[:, axis] - x) < 1e-9 for axis, hi in ((0, d["Lt"] + d["Lh"]), (1, d["H"]), (2, d["W"]))
+                 for x in (0.0, hi)]
         # Face centroids on the cylinder lie on chords, inside the circle by < 1.5 %.
         return np.logical_or.reduce(walls + [(r < d["R"] * (1 + 1e-9)) & (r > 0.985 * d["R"])])
 
@@ -282,7 +291,9 @@ def make_delaunay(s):
         nth = int(round(2 * np.pi * rho / s))
         th = (np.arange(nth) + 0.5 * (i % 2) + rng.uniform(-0.15, 0.15, nth)) * 2 * np.pi / nth
         surf.append(np.stack([rho * np.cos(th), rho * np.sin(th), np.full(nth, r * np.sin(phi))], 1))
+    # Shuffled: vtkDelaunay3D inserts a random order about 1.5x faster than the lattice's.
     p = np.vstack([p] + surf)
+    p = p[rng.permutation(len(p))]
 
     pd = vtkPolyData()
     pts = vtkPoints()
@@ -298,7 +309,12 @@ def make_delaunay(s):
     dl.AlphaLinesOff()
     dl.AlphaVertsOff()
     dl.SetTolerance(1e-4)
+    # It warns of "degenerate triangles" on near-cospherical points; the checks below
+    # (conformity, boundary on the torus, volumes) are what tells whether the mesh is sound.
+    warn = vtkObject.GetGlobalWarningDisplay()
+    vtkObject.GlobalWarningDisplayOff()
     dl.Update()
+    vtkObject.SetGlobalWarningDisplay(warn)
     out = dl.GetOutput()
     types = ns.vtk_to_numpy(out.GetCellTypesArray())
     check(np.all(types == VTK_TETRA), "vtkDelaunay3D made cells other than tets")
@@ -349,7 +365,7 @@ def boundary_cells(tets):
 # --- two bodies ------------------------------------------------------------------------
 
 TWOBODY = dict(lo=(0.0, 0.0, 0.0), hi=(2.0, 1.2, 1.0), centre=(1.0, 0.6, 0.5),
-               half=(0.45, 0.25, 0.2), tilt_z=0.35, tilt_x=0.2)
+               half=(0.6, 0.3, 0.25), tilt_z=0.35, tilt_x=0.2)
 
 
 def twobody_mesh(h, body):
@@ -357,7 +373,8 @@ def twobody_mesh(h, body):
     gmsh = import_gmsh()
     d = TWOBODY
     c = d["centre"]
-    n = [max(2, int(round(2 * a / (0.75 * h)))) + 1 for a in d["half"]]  # nodes per block edge
+    # Block edges at h/2: the solid is finer than the air, as a meshed part would be.
+    n = [max(2, int(round(2 * a / (0.5 * h)))) + 1 for a in d["half"]]
     gmsh_start(gmsh, body)
     try:
         g = gmsh.model.geo
@@ -437,32 +454,34 @@ def make_grid(points, blocks):
     return grid
 
 
+def face_tets(points, vtype, conn):
+    """Per cell, for each outward face (VTK's tables) and face edge, the volume of the tet
+    (edge, face centroid, cell centroid) over the cell's bbox size cubed: all > 0 for a
+    valid cell, twisted quads included, all < 0 for a reversed one."""
+    p = points[conn]
+    cc = p.mean(1)
+    vols = []
+    for face in FACES[vtype]:
+        f = p[:, face]
+        fc = f.mean(1)
+        for i in range(len(face)):
+            a, b = f[:, i], f[:, (i + 1) % len(face)]
+            vols.append(-np.einsum("ij,ij->i", np.cross(b - a, fc - a), cc - a) / 6)
+    return np.stack(vols, 1) / (np.ptp(p, 1).max(1) ** 3)[:, None]
+
+
 def orient(points, blocks):
-    """Check every cell with VTK's outward faces: for each face edge, the tet (edge, face
-    centroid, cell centroid) must be positive. A cell whose tets are all negative came
-    reversed and is mirrored; one with mixed signs is folded and fails. Returns the
-    blocks, the mirrored count per type and the smallest tet over its cell's bbox^3."""
+    """Mirror the cells that come reversed (all face tets negative); fail on folded ones
+    (mixed signs). Returns the blocks, the mirrored count per type and the smallest
+    face tet over its cell's bbox^3."""
     out, mirrored, worst = [], {}, np.inf
     for vtype, conn in blocks:
-        def signs(conn):
-            p = points[conn]
-            cc = p.mean(1)
-            vols = []
-            for face in FACES[vtype]:
-                f = p[:, face]
-                fc = f.mean(1)
-                for i in range(len(face)):
-                    a, b = f[:, i], f[:, (i + 1) % len(face)]
-                    vols.append(-np.einsum("ij,ij->i", np.cross(b - a, fc - a), cc - a) / 6)
-            scale = np.ptp(p, 1).max(1) ** 3
-            return np.stack(vols, 1) / scale[:, None]
-
-        v = signs(conn)
+        v = face_tets(points, vtype, conn)
         reversed_ = np.all(v < 0, 1)
         if reversed_.any():
             conn = conn.copy()
             conn[reversed_] = conn[reversed_][:, MIRROR[vtype]]
-            v = signs(conn)
+            v = face_tets(points, vtype, conn)
         bad = ~np.all(v > 0, 1)
         if bad.any():
             raise CheckError("%d folded %s cells (mixed face orientations), e.g. cell %d of them" % (
@@ -486,35 +505,111 @@ def faces_of(blocks):
             for group in (tri, quad) if group]
 
 
-def conformity(points, blocks, on_boundary):
-    """Each face is used at most twice, twice with opposite orientations; a face used
-    once lies on the domain's boundary (so no quad meets two triangles). Returns the
-    boundary faces (vertex ids) as one list per face size."""
-    boundary = []
-    for faces, _ in faces_of(blocks):
+def face_pairs(blocks):
+    """Per face size: (cells on both sides of each face used twice, whether the two
+    orientations are opposite as they should be, faces used once, their cells). Fails on
+    a face used by more than two cells."""
+    out = []
+    for faces, ids in faces_of(blocks):
         k = faces.shape[1]
         # Orientation: rotate the smallest id first; then second < last or not.
         rot = np.take_along_axis(faces, (np.argmin(faces, 1)[:, None] + np.arange(k)) % k, 1)
         flag = rot[:, 1] < rot[:, -1]
         key = np.sort(faces, 1)
         order = np.lexsort(key.T[::-1])
-        key, flag, faces = key[order], flag[order], faces[order]
+        key, flag, faces, ids = key[order], flag[order], faces[order], ids[order]
         start = np.concatenate([[True], np.any(key[1:] != key[:-1], 1)])
-        group = np.cumsum(start) - 1
-        count = np.bincount(group)
+        count = np.bincount(np.cumsum(start) - 1)
         check(count.max() <= 2, "a face is used by %d cells" % count.max())
         first = np.flatnonzero(start)
-        pair = count[group[first]] == 2
-        check(np.all(flag[first[pair]] != flag[first[pair] + 1]),
-              "%d interior faces with the same orientation on both sides" %
-              np.sum(flag[first[pair]] == flag[first[pair] + 1]))
-        single = faces[first[~pair]]
+        pair = count == 2
+        f2 = first[pair]
+        out.append((np.stack([ids[f2], ids[f2 + 1]], 1), flag[f2] != flag[f2 + 1],
+                    faces[first[~pair]], ids[first[~pair]]))
+    return out
+
+
+def conformity(points, blocks, on_boundary):
+    """Each face is used at most twice, twice with opposite orientations; a face used
+    once lies on the domain's boundary (so no quad meets two triangles). Returns the
+    boundary faces (vertex ids) as one list per face size."""
+    boundary = []
+    for _, opposite, single, _ in face_pairs(blocks):
+        check(opposite.all(), "%d interior faces with the same orientation on both sides" % np.sum(~opposite))
         off = ~on_boundary(points[single].mean(1))
         if off.any():
             raise CheckError("%d faces used once inside the domain (non-conforming), e.g. at %s" % (
                 off.sum(), points[single[off][0]].mean(0)))
         boundary.append(single)
     return boundary
+
+
+def untangle(points, blocks):
+    """gmsh 4.8 makes every volume positive by reordering nodes (setAllVolumesPositive)
+    while it builds its pyramids, so a tet that was inverted comes out with a positive
+    volume, overlapping its neighbours: the faces it shares have the same orientation
+    on both sides. Mirror those tets back (inverted, but consistent) and move their free
+    nodes (not on a boundary face, in tets and pyramids only) towards the mean of their
+    neighbours until every cell is valid. Returns points, blocks, (tets, nodes moved,
+    largest move)."""
+    pairs = face_pairs(blocks)
+    types = np.concatenate([np.full(len(c), t) for t, c in blocks])
+    n = len(types)
+    bad = np.zeros(n, np.int64)
+    good = np.zeros(n, np.int64)
+    for cells, opposite, _, _ in pairs:
+        np.add.at(bad, cells[~opposite].ravel(), 1)
+        np.add.at(good, cells[opposite].ravel(), 1)
+    if not bad.any():
+        return points, blocks, (0, 0, 0.0)
+    # An inverted cell shares more same-orientation faces than good ones.
+    inverted = np.flatnonzero(bad > good)
+    check(np.all(types[inverted] == VTK_TETRA), "overlapping cells that are not tets")
+    first = np.concatenate([[0], np.cumsum([len(c) for _, c in blocks])])
+    blocks = [(t, c.copy()) for t, c in blocks]
+    k = int(np.flatnonzero([t == VTK_TETRA for t, _ in blocks])[0])
+    local = inverted - first[k]
+    check(np.all((local >= 0) & (local < len(blocks[k][1]))), "overlapping tets outside gmsh's tet block")
+    tets = blocks[k][1]
+    tets[local] = tets[local][:, MIRROR[VTK_TETRA]]
+    for _, opposite, _, _ in face_pairs(blocks):
+        check(opposite.all(), "overlapping cells that mirroring does not explain")
+    fixed = np.zeros(len(points), bool)
+    for _, _, single, _ in pairs:
+        fixed[single.ravel()] = True
+    for t, c in blocks:
+        if t not in (VTK_TETRA, VTK_PYRAMID):
+            fixed[c.ravel()] = True
+    points = points.copy()
+    start = points.copy()
+
+    def star(v):
+        return [(t, c[np.any(c == v, 1)]) for t, c in blocks]
+
+    def quality(cells):
+        return min(face_tets(points, t, c).min() if len(c) else np.inf for t, c in cells)
+
+    moved = set()
+    for _ in range(50):
+        negative = [v for v in np.unique(tets[local]) if not fixed[v] and quality(star(v)) <= 0]
+        if not negative:
+            break
+        for v in negative:
+            cells = star(v)
+            q0, p0 = quality(cells), points[v].copy()
+            target = np.unique(np.concatenate([c.ravel() for _, c in cells]))
+            target = points[target[target != v]].mean(0)
+            for step in (1.0, 0.5, 0.25, 0.125):
+                points[v] = p0 + step * (target - p0)
+                if quality(cells) > q0:
+                    moved.add(int(v))
+                    break
+            else:
+                points[v] = p0
+    for t, c in blocks:
+        check(face_tets(points, t, c).min() > 0, "cannot untangle gmsh's overlapping tets")
+    shift = np.linalg.norm(points - start, axis=1).max()
+    return points, blocks, (len(inverted), len(moved), shift)
 
 
 def vtk_volumes(grid):
@@ -616,7 +711,9 @@ def build(name, size, outdir, active):
     points, blocks, info = MAKERS[name](SIZES[size][name])
     t_gen = time.time() - t0
     points, blocks = compact(points, blocks)
-    blocks, mirrored, worst = orient(points, blocks)
+    blocks, mirrored, _ = orient(points, blocks)
+    points, blocks, tangles = untangle(points, blocks)
+    worst = min(face_tets(points, t, c).min() for t, c in blocks)
     boundary = conformity(points, blocks, info["on_boundary"])
     grid = make_grid(points, blocks)
     vol = vtk_volumes(grid)
@@ -625,6 +722,8 @@ def build(name, size, outdir, active):
     check(abs(total / info["volume"] - 1) < info.get("volume_rtol", 0.01),
           "total volume %g, expected about %g" % (total, info["volume"]))
     notes = []
+    if tangles[0]:
+        notes.append("untangled %d overlapping gmsh tets by moving %d nodes (at most %.2g)" % tangles)
     if "solid_blocks" in info:
         quads = [b for b in boundary if b.shape[1] == 4][0]
         matched, dup = interface(points, blocks, info["solid_blocks"], quads)

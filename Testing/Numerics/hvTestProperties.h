@@ -3,7 +3,7 @@
  * @file hvTestProperties.h
  * @brief Property checks shared by several numerics tests: partition of unity,
  * linear precision, the Lagrange property and non-negativity on one cell, with
- * the tolerances of shared/design/numerics.md.
+ * the tolerances of Documentation/numerics.md.
  */
 #ifndef hvTestProperties_h
 #define hvTestProperties_h

@@ -60,8 +60,10 @@
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand"
     arguments="hv_gui_step('first')" />
 
-  <!-- Change FocusOpacity in its line edit, Apply. -->
+  <!-- Change FocusOpacity in its line edit. A display property is applied at once (Apply
+       stays disabled, checked here); pressing Apply anyway is a no-op. -->
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/DisplayFrame/ProxyPanel/FocusOpacity/DoubleRangeWidget/DoubleLineEdit" command="set_string" arguments="0.2" />
+  <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" property="enabled" arguments="false" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" command="activate" arguments="" />
 
   <!-- Second screenshot. -->

@@ -32,11 +32,11 @@ def _hv_mapper(display):
 def _hv_state(display):
     mapper = _hv_mapper(display)
     state = {
-        "representation": str(display.Representation),
+        "representation": display.SMProxy.GetProperty("Representation").GetElement(0),
         "color_array": list(display.ColorArrayName),
         "focus_opacity": display.FocusOpacity,
-        "boundary_mode": str(display.BoundaryMode),
-        "doi_array": str(display.DOIArray),
+        "boundary_mode": display.SMProxy.GetProperty("BoundaryMode").GetElement(0),
+        "doi_array": display.SMProxy.GetProperty("DOIArray").GetElement(0),
         "mapper_class": mapper.GetClassName(),
         "mapper_focus_opacity": mapper.GetFocusOpacity(),
     }

@@ -55,7 +55,7 @@ def configure(display):
     display.ContextLuminance = tf["context_luminance"]
     display.BoundaryMode = 1
     display.BoundaryColor = tf["boundary_color"]
-    display.ScalarOpacityUnitDistance = tf["unit_distance"]
+    display.OpacityUnitDistance = tf["unit_distance"]
     display.Quality = 1
 
 

@@ -132,7 +132,7 @@ def cmd_render(args):
 
 def _render_reference(args, grid, scene, t_read):
     renderer = make_reference_renderer(grid, args.array, scene, args.quality, args.scheme,
-                                       Progress("rendering", args.quiet))
+                                       Progress("rendering", args.quiet), component=args.component)
     errors = ErrorCollector()
     errors.watch(renderer)
     t1 = time.perf_counter()
@@ -154,7 +154,8 @@ def _render_opengl(args, grid, scene, t_read):
     from .glrender import GLRenderer, write_exr, write_png
 
     budget = None if args.budget is None else int(args.budget * 1024 * 1024)
-    gl = GLRenderer(grid, args.array, scene, args.quality, args.scheme, args.bricks, budget)
+    gl = GLRenderer(grid, args.array, scene, args.quality, args.scheme, args.bricks, budget,
+                    component=args.component)
     ok, message = gl.supported()
     if not ok:
         raise UserError("the OpenGL backend cannot run here: %s (use --backend reference)" % message)
@@ -307,6 +308,8 @@ def build_parser():
     r = sub.add_parser("render", help="render a mesh to PNG (and EXR)")
     r.add_argument("mesh", help=".vtu, .pvtu, .vtm, .vtk, Exodus (.e/.ex2/.exo) or an OpenFOAM case")
     r.add_argument("--array", required=True, help="point or cell array to render")
+    r.add_argument("--component", type=int, default=-1, metavar="N",
+                   help="component N of a vector array (default -1: its magnitude)")
     r.add_argument("--doi", help="point or cell array used as degree of interest ('none': 1 everywhere)")
     r.add_argument("--brush", action="append", help="ARRAY:LO:HI[:SMOOTH], repeatable (fuzzy OR)")
     r.add_argument("--tf", help="tf.json")

@@ -40,11 +40,20 @@ def finite_range(values):
     return float(good.min()), float(good.max()), bad
 
 
+def check_component(grid, array, component):
+    """component (-1: the magnitude), or UserError when the array has no such component."""
+    a = grid.GetPointData().GetArray(array) or grid.GetCellData().GetArray(array)
+    if a is not None and component >= a.GetNumberOfComponents():
+        raise UserError("array '%s' has %d component%s; there is no component %d" % (
+            array, a.GetNumberOfComponents(), "" if a.GetNumberOfComponents() == 1 else "s", component))
+    return component
+
+
 class GLRenderer:
     """An off-screen window with one vtkVolume drawn by vtkHybridVolumeMapper."""
 
     def __init__(self, grid, array, scene, quality="still", scheme="mvc", cells_per_brick=None,
-                 budget_bytes=None):
+                 budget_bytes=None, component=-1):
         from vtkmodules.vtkRenderingCore import vtkRenderer, vtkVolume, vtkVolumeProperty
         import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
         from . import vtkHybridVolumeMapper
@@ -69,6 +78,7 @@ class GLRenderer:
         self.errors.watch(self.mapper)
         self.mapper.SetInputData(grid)
         self.mapper.SetScalarArrayName(array)
+        self.mapper.SetScalarComponent(check_component(grid, array, component))
         self.mapper.SetInterpolationScheme(SCHEMES[scheme])
         self.mapper.SetQualityPreset(QUALITY_PRESETS[quality])
         self.mapper.SetAutoInteractive(False)

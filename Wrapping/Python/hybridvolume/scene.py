@@ -1,4 +1,4 @@
-"""Scenes (shared/design/scene-files.md) and rendering to numpy arrays."""
+"""Scenes (Documentation/scene-files.md) and rendering to numpy arrays."""
 
 import json
 
@@ -74,7 +74,7 @@ def array_names(grid):
             [cd.GetArrayName(i) for i in range(cd.GetNumberOfArrays())])
 
 
-def make_reference_renderer(grid, array, scene, quality="still", scheme="mvc", progress=None):
+def make_reference_renderer(grid, array, scene, quality="still", scheme="mvc", progress=None, component=-1):
     """A configured vtkHybridVolumeReferenceRenderer (not yet updated)."""
     from . import vtkHybridVolumeReferenceRenderer
 
@@ -87,6 +87,9 @@ def make_reference_renderer(grid, array, scene, quality="still", scheme="mvc", p
     r = vtkHybridVolumeReferenceRenderer()
     r.SetScene(scene)
     r.SetScalarArrayName(array)
+    from .glrender import check_component
+
+    r.SetScalarComponent(check_component(grid, array, component))
     r.SetInterpolationScheme(SCHEMES[scheme])
     ll, lc, converge = QUALITY[quality]
     r.SetMeanValueSpacing(ll)
