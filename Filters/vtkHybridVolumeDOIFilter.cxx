@@ -12,6 +12,7 @@
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
 
@@ -140,6 +141,21 @@ double vtkHybridVolumeDOIFilter::EvaluateBrushes(double value) const
   }
   return hv::CombineBrushes(d.data(), d.size(),
     this->CombineMode == COMBINE_AND ? hv::BrushCombine::And : hv::BrushCombine::Or);
+}
+
+void vtkHybridVolumeDOIFilter::FillBrushFunction(vtkPiecewiseFunction* function, int segments) const
+{
+  function->RemoveAllPoints();
+  std::vector<hv::Brush> brushes;
+  for (const auto& nb : this->Internals->Brushes)
+  {
+    brushes.push_back(nb.Brush);
+  }
+  for (const auto& node : hv::BrushFunctionNodes(brushes,
+         this->CombineMode == COMBINE_AND ? hv::BrushCombine::And : hv::BrushCombine::Or, segments))
+  {
+    function->AddPoint(node[0], node[1]);
+  }
 }
 
 bool vtkHybridVolumeDOIFilter::SetDOIFromJSON(const char* json)

@@ -21,6 +21,8 @@
 
 #include <memory> // for std::unique_ptr
 
+class vtkPiecewiseFunction;
+
 class HYBRIDVOLUMEFILTERS_EXPORT vtkHybridVolumeDOIFilter : public vtkDataSetAlgorithm
 {
 public:
@@ -80,6 +82,12 @@ public:
    */
   bool IsFunctionOfArray(const char* arrayName) const;
   double EvaluateBrushes(double value) const;
+  /**
+   * EvaluateBrushes as a piecewise linear function of the value (nodes at every kink,
+   * `segments` per smooth flank; within 2e-4 of the smoothstep for 64): what the
+   * renderers evaluate at every sample when the brushes are on the rendered array.
+   */
+  void FillBrushFunction(vtkPiecewiseFunction* function, int segments = 64) const;
   ///@}
 
   /** Number of NaN input values met in the last execution. */

@@ -141,7 +141,8 @@
         <BooleanDomain name="bool"/>
       </IntVectorProperty>
       <StringVectorProperty name="DOIArray" command="SetDOIArrayName" number_of_elements="1"
-        default_values="" label="Degree Of Interest Array">
+        default_values="None (opacity editor)" no_custom_default="1"
+        label="Degree Of Interest Array">
         <ArrayListDomain name="array_list" attribute_type="Scalars"
           none_string="None (opacity editor)" input_domain_name="input_array_point">
           <RequiredProperties>

@@ -218,6 +218,10 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
 
   hv::Field doi;
   vtkSmartPointer<vtkDataArray> doiSamples; // for the default unit distance
+  // Brushes on the rendered array: the DOI is their function of the scalar at every
+  // sample (as the mapper evaluates it), not interpolated from the points.
+  vtkNew<vtkPiecewiseFunction> brushFunction;
+  bool brushesPerSample = false;
   const std::string doiJSON = this->Scene->GetDOIJSON();
   if (doiJSON.empty())
   {
@@ -268,6 +272,12 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
         return 0;
       }
       doiSamples = d;
+      brushesPerSample = doiFilter->IsFunctionOfArray(name) &&
+        (this->ScalarComponent < 0 || scalars->GetNumberOfComponents() == 1);
+      if (brushesPerSample)
+      {
+        doiFilter->FillBrushFunction(brushFunction);
+      }
       doi.Values.resize(d->GetNumberOfTuples());
       for (vtkIdType i = 0; i < d->GetNumberOfTuples(); ++i)
       {
@@ -290,19 +300,28 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
   optics.BoundaryColor = glm::dvec3(bc[0], bc[1], bc[2]);
   optics.UnitDistance =
     this->Scene->GetEffectiveUnitDistance(input, scalars, this->ScalarComponent, doiSamples);
+  double window[2];
+  this->Scene->GetEffectiveWindow(range, window);
+  optics.WindowMin = window[0];
+  optics.WindowMax = window[1];
   // The opacity map is the DOI only where the scene sets no DOI array or brushes.
-  optics.OpacityDOI = doiJSON.empty() && this->Scene->GetOpacityDOI();
+  optics.OpacityDOI = brushesPerSample || (doiJSON.empty() && this->Scene->GetOpacityDOI());
+  if (brushesPerSample)
+  {
+    for (int i = 0; i < brushFunction->GetSize(); ++i)
+    {
+      double node[4];
+      brushFunction->GetNodeValue(i, node); // data units: to the window axis
+      optics.OpacityMap.push_back({ (node[0] - window[0]) / (window[1] - window[0]), node[1] });
+    }
+  }
   vtkPiecewiseFunction* opacity = this->Scene->GetOpacityMap();
-  for (int i = 0; i < opacity->GetSize(); ++i)
+  for (int i = 0; !brushesPerSample && i < opacity->GetSize(); ++i)
   {
     double node[4];
     opacity->GetNodeValue(i, node);
     optics.OpacityMap.push_back({ node[0], node[1] });
   }
-  double window[2];
-  this->Scene->GetEffectiveWindow(range, window);
-  optics.WindowMin = window[0];
-  optics.WindowMax = window[1];
   vtkColorTransferFunction* cmap = this->Scene->GetColorMap();
   for (int i = 0; i < cmap->GetSize(); ++i)
   {

@@ -19,6 +19,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <cstring>
 #include <sstream>
 
 vtkStandardNewMacro(vtkHybridVolumeRepresentation);
@@ -189,7 +190,9 @@ void vtkHybridVolumeRepresentation::SetInputArrayToProcess(
 
 void vtkHybridVolumeRepresentation::SetDOIArrayName(const char* name)
 {
-  this->Mapper->SetDOIArrayName(name && *name ? name : nullptr);
+  // The panel's "none" entry arrives as its text (the XML's none_string).
+  const bool none = !name || !*name || std::strcmp(name, NoDOIArray) == 0;
+  this->Mapper->SetDOIArrayName(none ? nullptr : name);
 }
 
 void vtkHybridVolumeRepresentation::SetFocusOpacity(double value)

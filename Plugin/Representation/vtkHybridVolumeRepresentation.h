@@ -43,8 +43,11 @@ public:
   void SetInputArrayToProcess(
     int idx, int port, int connection, int fieldAssociation, const char* name) override;
 
+  /** The DOI array list's entry for no array (HybridVolume.xml's none_string). */
+  static constexpr const char* NoDOIArray = "None (opacity editor)";
+
   ///@{
-  /** Forwarded to vtkHybridVolumeMapper. */
+  /** Forwarded to vtkHybridVolumeMapper (NoDOIArray or empty: none). */
   void SetDOIArrayName(const char* name);
   void SetFocusOpacity(double value);
   void SetContextOpacity(double value);

@@ -18,9 +18,15 @@
 #include <string>
 #include <vector>
 
+class vtkPiecewiseFunction;
+
 namespace hv
 {
-/** The arrays a frame renders (DOI: nullptr for DOI 1; PointDOI: the point DOI). */
+/**
+ * The arrays a frame renders (DOI: nullptr for DOI 1; PointDOI: the point DOI the
+ * uploads carry). DOIFunction: the DOI as a function of the scalar, evaluated at every
+ * sample instead (the scalar opacity function, or brushes on the rendered array).
+ */
 struct FieldArrays
 {
   vtkDataArray* Scalars;
@@ -28,6 +34,7 @@ struct FieldArrays
   vtkDataArray* DOI;
   bool DOIOnCells;
   vtkDataArray* PointDOI;
+  vtkPiecewiseFunction* DOIFunction;
 };
 
 /** A DOI value as optical-model.md defines it: the data are clamped to [0,1] (before

@@ -217,7 +217,9 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
   TextureBuffer ColorMap;
   std::vector<float> ColorMapValues; // what ColorMap holds
   int ColorMapNodes = 0;
-  TextureBuffer OpacityMap; // ScalarOpacityDOI: (x, d) nodes on the window axis
+  vtkNew<vtkPiecewiseFunction> BrushFunction; // brushes on the rendered array
+  unsigned long BrushFunctionGeneration = ~0UL; // the DOIGeneration it was filled for
+  TextureBuffer OpacityMap; // FieldArrays::DOIFunction: (x, d) nodes on the window axis
   std::vector<float> OpacityMapValues;
   int OpacityMapNodes = 0;
   hv::PeelTargets Targets;
@@ -697,7 +699,9 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
     in.ScalarRange[0] = in.ScalarRange[1] = 0.0;
   }
   in.ScalarOnCells = fields.ScalarsOnCells;
-  in.DOIMode = fields.DOIOnCells ? 2 : ((fields.DOI || this->DOIFilter) ? 1 : (this->UsesOpacityDOI() ? 3 : 0));
+  in.DOIMode = fields.DOIOnCells
+    ? 2
+    : (fields.DOIFunction ? 3 : ((fields.DOI || this->DOIFilter) ? 1 : 0));
 
   return true;
 }
@@ -747,15 +751,14 @@ bool vtkOpenGLHybridVolumeMapper::UploadColorMap(
   return true;
 }
 
-// ScalarOpacityDOI: the scalar opacity function's nodes on the colour map's window axis
+// The DOI function's nodes (FieldArrays::DOIFunction) on the colour map's window axis
 // (the shader evaluates it at each sample's unclamped window position).
 bool vtkOpenGLHybridVolumeMapper::UploadOpacityMap(
-  vtkOpenGLRenderWindow* window, vtkVolumeProperty* property, const double scalarWindow[2])
+  vtkOpenGLRenderWindow* window, const double scalarWindow[2])
 {
   vtkInternals& in = *this->Internals;
   std::vector<float> nodes;
-  vtkPiecewiseFunction* pwf =
-    in.DOIMode == 3 && property ? property->GetScalarOpacity(0) : nullptr;
+  vtkPiecewiseFunction* pwf = in.DOIMode == 3 ? in.Frame.Fields.DOIFunction : nullptr;
   if (!pwf)
   {
     in.OpacityMapNodes = 0;
@@ -822,6 +825,25 @@ bool vtkOpenGLHybridVolumeMapper::FindFields(vtkUnstructuredGrid* input)
   fields.ScalarsOnCells = scalarsOnCells;
   fields.DOI = doiArray;
   fields.DOIOnCells = doiOnCells;
+  // The DOI as a function of the rendered scalar, evaluated at every sample (as the
+  // continuous image defines it, not interpolated from the points): brushes on the
+  // rendered array (the filter reads a vector's magnitude), or the scalar opacity function.
+  vtkInternals& in = *this->Internals;
+  fields.DOIFunction = nullptr;
+  if (!doiArray && this->DOIFilter && this->DOIFilter->IsFunctionOfArray(scalars->GetName()) &&
+    (this->ScalarComponent < 0 || scalars->GetNumberOfComponents() == 1))
+  {
+    if (in.BrushFunctionGeneration != this->DOIGeneration)
+    {
+      this->DOIFilter->FillBrushFunction(in.BrushFunction);
+      in.BrushFunctionGeneration = this->DOIGeneration;
+    }
+    fields.DOIFunction = in.BrushFunction;
+  }
+  else if (!doiArray && this->UsesOpacityDOI() && in.Frame.Property)
+  {
+    fields.DOIFunction = in.Frame.Property->GetScalarOpacity(0);
+  }
   return true;
 }
 
@@ -881,9 +903,8 @@ bool vtkOpenGLHybridVolumeMapper::EnsureFields(
   vtkDataArray* doiArray = fields.DOI;
   const bool doiOnCells = fields.DOIOnCells;
   std::ostringstream fieldKey;
-  // The scalar opacity function as the DOI: the classes weigh its values.
-  vtkPiecewiseFunction* opacityDOI =
-    this->UsesOpacityDOI() && in.Frame.Property ? in.Frame.Property->GetScalarOpacity(0) : nullptr;
+  // The DOI as a function of the scalar: the classes weigh its values.
+  vtkPiecewiseFunction* opacityDOI = fields.DOIFunction;
   fieldKey << scalars << ':' << scalars->GetMTime() << ':' << this->ScalarComponent << ':' << doiArray
       << ':' << (doiArray ? doiArray->GetMTime() : 0) << ':' << this->DOIGeneration << ':'
       << meshTime << ':' << input->GetMTime() << ':' << opacityDOI << ':'
@@ -929,7 +950,7 @@ bool vtkOpenGLHybridVolumeMapper::EnsureFields(
     }
   }
   vtkSmartPointer<vtkDataArray> classDOI = pointDOI;
-  if (opacityDOI && !doiArray && reclassify && classify)
+  if (opacityDOI && !pointDOI && reclassify && classify)
   {
     // Only the classification reads it at the points: the samples evaluate the function
     // of their own scalar (HV_DOI_MODE 3), so the uploads carry no DOI.
@@ -947,7 +968,7 @@ bool vtkOpenGLHybridVolumeMapper::EnsureFields(
     return false;
   }
   in.ClassKey = classKey.str();
-  fields.PointDOI = pointDOI;
+  fields.PointDOI = fields.DOIFunction ? nullptr : pointDOI.GetPointer();
   key = fieldKey.str();
   return true;
 }
@@ -1035,7 +1056,7 @@ bool vtkOpenGLHybridVolumeMapper::PrepareFrame(
 {
   vtkInternals& in = *this->Internals;
   vtkInternals::FrameState& f = in.Frame;
-  f.Fields = hv::FieldArrays{ nullptr, false, nullptr, false, nullptr };
+  f.Fields = hv::FieldArrays{ nullptr, false, nullptr, false, nullptr, nullptr };
   if (!this->FindFields(input))
   {
     return false;
@@ -1128,7 +1149,7 @@ bool vtkOpenGLHybridVolumeMapper::PrepareView(
   f.Property = vol->GetProperty();
   double scalarWindow[2];
   if (!this->UploadColorMap(window, f.Property, scalarWindow) ||
-    !this->UploadOpacityMap(window, f.Property, scalarWindow))
+    !this->UploadOpacityMap(window, scalarWindow))
   {
     return false;
   }

@@ -73,9 +73,8 @@ private:
   vtkOpenGLHybridVolumeMapper(const vtkOpenGLHybridVolumeMapper&) = delete;
   void operator=(const vtkOpenGLHybridVolumeMapper&) = delete;
 
-  /** ScalarOpacityDOI's function on the window axis, for HV_DOI_MODE 3; false on error. */
-  bool UploadOpacityMap(
-    vtkOpenGLRenderWindow* window, vtkVolumeProperty* property, const double scalarWindow[2]);
+  /** The DOI function of the scalar on the window axis (HV_DOI_MODE 3); false on error. */
+  bool UploadOpacityMap(vtkOpenGLRenderWindow* window, const double scalarWindow[2]);
   /** Bricks (or the one brick) of the input, their GPU meshes built; false on error. */
   bool PrepareBricks(vtkUnstructuredGrid* input, bool interior);
   /**

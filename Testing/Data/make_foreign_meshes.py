@@ -20,6 +20,7 @@ Writes OUTDIR/NAME.vtu and prints one line per mesh. Exits 2 if gmsh's Python AP
 (python3-gmsh) is missing, 1 if a check fails (then that mesh is not written).
 """
 import argparse
+import itertools
 import os
 import sys
 import time
@@ -515,10 +516,21 @@ def face_pairs(blocks):
         # Orientation: rotate the smallest id first; then second < last or not.
         rot = np.take_along_axis(faces, (np.argmin(faces, 1)[:, None] + np.arange(k)) % k, 1)
         flag = rot[:, 1] < rot[:, -1]
-        key = np.sort(faces, 1)
-        order = np.lexsort(key.T[::-1])
-        key, flag, faces, ids = key[order], flag[order], faces[order], ids[order]
-        start = np.concatenate([[True], np.any(key[1:] != key[:-1], 1)])
+        # The sorted ids as one or two int64 keys (fast to sort; ids < 2M).
+        s = np.sort(faces, 1).astype(np.int64)
+        n = int(s.max()) + 1
+        check(n < 2 ** 21, "too many points for the face keys")
+        if k == 3:
+            key = (s[:, 0] * n + s[:, 1]) * n + s[:, 2]
+            order = np.argsort(key, kind="stable")
+            key = key[order]
+            start = np.concatenate([[True], key[1:] != key[:-1]])
+        else:
+            k1, k2 = s[:, 0] * n + s[:, 1], s[:, 2] * n + s[:, 3]
+            order = np.lexsort((k2, k1))
+            k1, k2 = k1[order], k2[order]
+            start = np.concatenate([[True], (k1[1:] != k1[:-1]) | (k2[1:] != k2[:-1])])
+        flag, faces, ids = flag[order], faces[order], ids[order]
         count = np.bincount(np.cumsum(start) - 1)
         check(count.max() <= 2, "a face is used by %d cells" % count.max())
         first = np.flatnonzero(start)
@@ -548,66 +560,102 @@ def untangle(points, blocks):
     """gmsh 4.8 makes every volume positive by reordering nodes (setAllVolumesPositive)
     while it builds its pyramids, so a tet that was inverted comes out with a positive
     volume, overlapping its neighbours: the faces it shares have the same orientation
-    on both sides. Mirror those tets back (inverted, but consistent) and move their free
-    nodes (not on a boundary face, in tets and pyramids only) towards the mean of their
-    neighbours until every cell is valid. Returns points, blocks, (tets, nodes moved,
-    largest move)."""
+    on both sides. Mirror those tets back (inverted, but consistent), then move free
+    nodes (in tets only, not on a boundary face) to the centre of the largest ball in
+    the kernel of their star, until every tet is positive. Returns points, blocks,
+    (tets, nodes moved, largest move)."""
     pairs = face_pairs(blocks)
     types = np.concatenate([np.full(len(c), t) for t, c in blocks])
-    n = len(types)
-    bad = np.zeros(n, np.int64)
-    good = np.zeros(n, np.int64)
+    bad = np.zeros(len(types), np.int64)
+    good = np.zeros(len(types), np.int64)
     for cells, opposite, _, _ in pairs:
         np.add.at(bad, cells[~opposite].ravel(), 1)
         np.add.at(good, cells[opposite].ravel(), 1)
     if not bad.any():
         return points, blocks, (0, 0, 0.0)
-    # An inverted cell shares more same-orientation faces than good ones.
+    # An inverted tet shares more same-orientation faces than good ones.
     inverted = np.flatnonzero(bad > good)
-    check(np.all(types[inverted] == VTK_TETRA), "overlapping cells that are not tets")
-    first = np.concatenate([[0], np.cumsum([len(c) for _, c in blocks])])
+    k = [t for t, _ in blocks].index(VTK_TETRA)
+    first = sum(len(c) for _, c in blocks[:k])
+    local = inverted - first
+    check(np.all((local >= 0) & (local < len(blocks[k][1]))), "overlapping cells that are not tets")
     blocks = [(t, c.copy()) for t, c in blocks]
-    k = int(np.flatnonzero([t == VTK_TETRA for t, _ in blocks])[0])
-    local = inverted - first[k]
-    check(np.all((local >= 0) & (local < len(blocks[k][1]))), "overlapping tets outside gmsh's tet block")
     tets = blocks[k][1]
     tets[local] = tets[local][:, MIRROR[VTK_TETRA]]
     for _, opposite, _, _ in face_pairs(blocks):
         check(opposite.all(), "overlapping cells that mirroring does not explain")
-    fixed = np.zeros(len(points), bool)
+
+    free = np.ones(len(points), bool)
     for _, _, single, _ in pairs:
-        fixed[single.ravel()] = True
+        free[single.ravel()] = False
     for t, c in blocks:
-        if t not in (VTK_TETRA, VTK_PYRAMID):
-            fixed[c.ravel()] = True
-    points = points.copy()
-    start = points.copy()
+        if t != VTK_TETRA:
+            free[c.ravel()] = False
+    # The tets around each node (CSR).
+    order = np.argsort(tets.ravel(), kind="stable")
+    ptr = np.searchsorted(tets.ravel()[order], np.arange(len(points) + 1))
+    points, start = points.copy(), points.copy()
 
-    def star(v):
-        return [(t, c[np.any(c == v, 1)]) for t, c in blocks]
+    def heights(v):
+        """Per tet around v: (gradient, offset) of v's signed height over its opposite face."""
+        around = order[ptr[v]:ptr[v + 1]] // 4
+        q = points[tets[around]]
+        at = tets[around] == v
 
-    def quality(cells):
-        return min(face_tets(points, t, c).min() if len(c) else np.inf for t, c in cells)
+        def det(x):
+            r = q.copy()
+            r[at] = x
+            return np.linalg.det(r[:, 1:] - r[:, :1])
+
+        f0 = det(np.zeros(3))
+        g = np.stack([det(e) - f0 for e in np.eye(3)], 1)
+        norm = np.linalg.norm(g, axis=1)
+        return around, g / norm[:, None], f0 / norm
+
+    def centre(v):
+        """Maximise t with g.x + f >= t over the star: the best of the LP's vertices."""
+        _, g, f = heights(v)
+        rows = np.array(list(itertools.combinations(range(len(f)), 4)))
+        A = np.concatenate([g[rows], -np.ones(rows.shape + (1,))], 2)
+        ok = np.abs(np.linalg.det(A)) > 1e-12
+        sol = np.linalg.solve(A[ok], -f[rows[ok]][..., None])[..., 0]
+        x, t = sol[:, :3], sol[:, 3]
+        feasible = np.all(x @ g.T + f >= t[:, None] - 1e-12, 1)
+        if not feasible.any():
+            return None, -np.inf
+        best = np.argmax(np.where(feasible, t, -np.inf))
+        return x[best], t[best]
+
+    def volumes(ids):
+        return np.linalg.det(points[tets[ids, 1:]] - points[tets[ids, :1]])
+
+    def star(nodes):
+        return np.unique(order[np.concatenate([np.arange(ptr[v], ptr[v + 1]) for v in nodes])] // 4)
 
     moved = set()
-    for _ in range(50):
-        negative = [v for v in np.unique(tets[local]) if not fixed[v] and quality(star(v)) <= 0]
-        if not negative:
+    negative = np.flatnonzero(volumes(slice(None)) <= 0)
+    for _ in range(20):
+        if not len(negative):
             break
-        for v in negative:
-            cells = star(v)
-            q0, p0 = quality(cells), points[v].copy()
-            target = np.unique(np.concatenate([c.ravel() for _, c in cells]))
-            target = points[target[target != v]].mean(0)
-            for step in (1.0, 0.5, 0.25, 0.125):
-                points[v] = p0 + step * (target - p0)
-                if quality(cells) > q0:
+        # The negative tets' free nodes; where none of them can move alone, their free
+        # neighbours make room first.
+        nodes = np.unique(tets[negative])
+        for candidates in (nodes, np.setdiff1d(np.unique(tets[star(nodes)]), nodes)):
+            progress = False
+            for v in candidates[free[candidates]]:
+                _, g, f = heights(v)
+                now = (g @ points[v] + f).min()
+                x, t = centre(v)
+                if t > now and (now <= 0 or candidates is not nodes):
+                    points[v] = x
                     moved.add(int(v))
-                    break
-            else:
-                points[v] = p0
-    for t, c in blocks:
-        check(face_tets(points, t, c).min() > 0, "cannot untangle gmsh's overlapping tets")
+                    progress = True
+            if progress:
+                break
+        around = star(nodes)
+        negative = np.union1d(around[volumes(around) <= 0], negative[volumes(negative) <= 0])
+    check(np.linalg.det(points[tets[:, 1:]] - points[tets[:, :1]]).min() > 0,
+          "cannot untangle gmsh's overlapping tets")
     shift = np.linalg.norm(points - start, axis=1).max()
     return points, blocks, (len(inverted), len(moved), shift)
 
