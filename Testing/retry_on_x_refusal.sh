@@ -10,7 +10,8 @@ while :; do
   rc=$?
   printf '%s\n' "$out"
   if [ "$rc" -eq 0 ] || [ "$attempt" -ge 3 ] ||
-    ! printf '%s' "$out" | grep -q -e "bad X server connection" -e "cannot open display" -e "Can't open display"; then
+    ! printf '%s' "$out" | grep -q -e "bad X server connection" -e "cannot open display" -e "Can't open display" \
+    -e "could not connect to display"; then
     exit "$rc"
   fi
   echo "[retry_on_x_refusal] the X server refused a connection (attempt $attempt): running the test again"

@@ -22,7 +22,9 @@ Writes OUTDIR/NAME.vtu and prints one line per mesh. Exits 2 if gmsh's Python AP
 import argparse
 import itertools
 import os
+import pickle
 import sys
+import tempfile
 import time
 
 import numpy as np
@@ -103,9 +105,6 @@ def in_child(mesher, *args):
     """Run one gmsh session in a forked process and return its (points, blocks). gmsh
     4.8's extrudeBoundaryLayer aborts (an Eigen assertion) in every session of a process
     but the first; a child also turns any abort into a check failure."""
-    import pickle
-    import tempfile
-
     sys.stdout.flush()
     with tempfile.TemporaryFile() as f:
         pid = os.fork()
@@ -216,16 +215,13 @@ def duct_mesh(h):
         S["zlo"] = g.addPlaneSurface([loops["zlo"], g.addCurveLoop(hole_lo)])
         S["zhi"] = g.addPlaneSurface([loops["zhi"], g.addCurveLoop(hole_hi)])
         g.addVolume([g.addSurfaceLoop(list(S.values()) + [t[1] for t in tops])])
-        Q = dict(P)
+        Q = {}
         for j in (0, 1):
             for k in (0, 1):
                 Q[0, j, k] = P[1, j, k]
                 Q[1, j, k] = g.addPoint(d["Lt"] + d["Lh"], [0, d["H"]][j], [0, d["W"]][k], h)
-        hex_lines = {}
-        hex_lines.update({key: v for key, v in lines.items()
-                          if key[0] in (P[1, 0, 0], P[1, 1, 0], P[1, 0, 1], P[1, 1, 1])
-                          and key[1] in (P[1, 0, 0], P[1, 1, 0], P[1, 0, 1], P[1, 1, 1])})
-        qloops, hex_lines = box_loops(g, Q, hex_lines)
+        face = set(Q[0, j, k] for j in (0, 1) for k in (0, 1))
+        qloops, hex_lines = box_loops(g, Q, {key: v for key, v in lines.items() if set(key) <= face})
         SQ = {k: (S["xhi"] if k == "xlo" else g.addPlaneSurface([qloops[k]])) for k in qloops}
         vh = g.addVolume([g.addSurfaceLoop(list(SQ.values()))])
         g.synchronize()
@@ -335,7 +331,9 @@ def make_delaunay(s):
         tets, q = tets[~drop], q[~drop]
 
     def on_boundary(f):
-        return np.abs(torus_distance(f)) < 1.5 * s
+        # Surface triangles' centroids are within a sagitta of the torus; a pit or void
+        # would bring an interior point (at least s/2 deep) into a boundary face.
+        return np.abs(torus_distance(f)) < 0.1 * s
 
     volume = 2 * np.pi ** 2 * R * r ** 2
     return points, [(VTK_TETRA, tets)], dict(on_boundary=on_boundary, volume=volume, width=1.5 * s,
@@ -353,14 +351,7 @@ def radius_ratio(points, tets):
 
 def boundary_cells(tets):
     """Indices of the tets with a face used once."""
-    faces = np.sort(tets[:, FACES[VTK_TETRA]].reshape(-1, 3), 1)
-    order = np.lexsort(faces.T[::-1])
-    f = faces[order]
-    same = np.all(f[1:] == f[:-1], 1)
-    single = np.ones(len(f), bool)
-    single[1:] &= ~same
-    single[:-1] &= ~same
-    return order[single] // 4
+    return face_pairs([(VTK_TETRA, tets)])[0][3]
 
 
 # --- two bodies ------------------------------------------------------------------------

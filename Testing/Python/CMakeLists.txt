@@ -26,4 +26,12 @@ if (HYBRIDVOLUME_USE_PARAVIEW)
   hybridvolume_python_test(pvpython.representation "${HYBRIDVOLUME_PVPYTHON}" test_paraview_representation.py)
   hybridvolume_python_test(pvbatch.representation "${HYBRIDVOLUME_PVBATCH}" test_paraview_representation.py)
   hybridvolume_python_test(pvbatch.coloring "${HYBRIDVOLUME_PVBATCH}" test_paraview_coloring.py)
+  find_program(HYBRIDVOLUME_PARAVIEW paraview REQUIRED)
+  # The real GUI client (--dr) under the test display plays test_paraview_gui.xml (QtTesting).
+  hybridvolume_python_test(paraview.gui "${HYBRIDVOLUME_PYTHON}" test_paraview_gui.py "${HYBRIDVOLUME_PARAVIEW}")
+  # The same scenario without the plugin, or with a change that changes nothing, must fail.
+  hybridvolume_python_test(paraview.gui.fails_without_plugin "${HYBRIDVOLUME_PYTHON}" test_paraview_gui.py
+    "${HYBRIDVOLUME_PARAVIEW}" --expect-failure no-plugin)
+  hybridvolume_python_test(paraview.gui.fails_without_change "${HYBRIDVOLUME_PYTHON}" test_paraview_gui.py
+    "${HYBRIDVOLUME_PARAVIEW}" --expect-failure no-change)
 endif ()

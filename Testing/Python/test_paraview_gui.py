@@ -118,9 +118,6 @@ except subprocess.TimeoutExpired as e:
     log, rc = (e.stdout or b"").decode(errors="replace"), None
 print(log.rstrip())
 print("paraview ran %.1f s" % (time.time() - t0))
-if "could not connect to display" in log:
-    # Qt's words for a refused X connection; retry_on_x_refusal.sh looks for these:
-    print("[test_paraview_gui] cannot open display (the X server refused paraview's connection)")
 check(rc == 0, "GUI playback succeeded (every widget found, every pqcheck held): exit status %s" % (
     "timeout after %d s" % TIMEOUT if rc is None else rc))
 check("Success =  true" in log or "Success = true" in log, "playback reports success")
@@ -144,7 +141,9 @@ for name, s in (("first", first), ("second", second)):
     check(s["color_array"] == ["POINTS", "Pressure"], "%s: coloured by %r" % (name, s["color_array"]))
     check(s["mapper_array"] == "Pressure", "%s: the mapper renders array %r" % (name, s["mapper_array"]))
     check(s["mapper_class"] == "vtkOpenGLHybridVolumeMapper", "%s: mapper %s" % (name, s["mapper_class"]))
-    print("     %s: DOIArray %s, BoundaryMode %s" % (name, s.get("doi_array"), s.get("boundary_mode")))
+    check(s.get("doi_array") == "None (opacity editor)",
+          "%s: DOIArray %r by default (the opacity editor rules), BoundaryMode %s" % (
+              name, s.get("doi_array"), s.get("boundary_mode")))
 if "focus_opacity" in first:
     check(abs(first["focus_opacity"] - 0.8) < 1e-9 and abs(first["mapper_focus_opacity"] - 0.8) < 1e-9,
           "first: FocusOpacity 0.8 (default) on the proxy and the mapper")

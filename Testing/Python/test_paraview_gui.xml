@@ -43,6 +43,7 @@
 
   <!-- The Hybrid Volume panel's widgets exist and are shown. -->
   <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/DisplayFrame/ProxyPanel/DOIArray/ComboBox" property="visible" arguments="true" />
+  <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/DisplayFrame/ProxyPanel/DOIArray/ComboBox" property="currentText" arguments="None (opacity editor)" />
   <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/DisplayFrame/ProxyPanel/FocusOpacity/DoubleRangeWidget/DoubleLineEdit" property="visible" arguments="true" />
   <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/DisplayFrame/ProxyPanel/FocusOpacity/DoubleRangeWidget/Slider" property="visible" arguments="true" />
   <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/DisplayFrame/ProxyPanel/ContextOpacity/DoubleRangeWidget/DoubleLineEdit" property="visible" arguments="true" />
