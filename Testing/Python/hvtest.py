@@ -176,3 +176,14 @@ def cell_planes(grid, cell_id=0):
             n, c = -n, -c
         planes.append((n, c))
     return planes
+
+
+def read_png(path):
+    """RGB in [0, 1] (height, width, 3) of an 8-bit PNG."""
+    from vtkmodules.vtkIOImage import vtkPNGReader
+
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    d = r.GetOutput().GetDimensions()
+    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).reshape(d[1], d[0], -1)[..., :3].astype(float) / 255
