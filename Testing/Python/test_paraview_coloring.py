@@ -9,7 +9,7 @@ RGB (8-bit screenshots, the mapper's still preset against the CPU reference, as
 test_paraview_representation.py). Switching back to earlier arrays gives their images
 again (RMSE at most 1/255). An edited opacity function acts as d = PWF(s): a
 brush-shaped PWF gives the command line's image of the brush (RMSE at most 4/255),
-and differs from the ramp's image. The first image with ParaView's defaults (the
+and differs from the ramp's image. A new time step renders its own values. The first image with ParaView's defaults (the
 default opacity function, the automatic unit distance) has a mean alpha over the
 covered pixels between 0.2 and 0.8 (alpha from screenshots on black and on white).
 
@@ -206,6 +206,52 @@ for mesh in meshes:
               % (tag, rmse(edited, b), 4 / 255))
     pvs.Delete(reader)
     del reader, display
+
+# A time step re-renders with its values: a two-step file series whose second step has
+# another 'smooth' (1 - smooth), against the command line's image of that step's file.
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter  # noqa: E402
+
+first = meshes[0]
+r = vtkXMLUnstructuredGridReader()
+r.SetFileName(first)
+r.Update()
+g = r.GetOutput()
+v = g.GetPointData().GetArray("smooth")
+for i in range(v.GetNumberOfTuples()):
+    v.SetValue(i, 1.0 - v.GetValue(i))
+second = os.path.join(tmp, "step1.vtu")
+w = vtkXMLUnstructuredGridWriter()
+w.SetFileName(second)
+w.SetInputData(g)
+w.Write()
+series = pvs.XMLUnstructuredGridReader(FileName=[first, second])
+display = pvs.Show(series, view)
+display.SetRepresentationType("Hybrid Volume")
+bounds = series.GetDataInformation().GetBounds()
+u = 0.25 * max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
+display.OpacityUnitDistance = u
+scene = pvs.GetAnimationScene()
+scene.UpdateAnimationUsingDataTimeSteps()
+lut, pwf = color_by(display, "POINTS", "smooth", -1)
+lut.AutomaticRescaleRangeMode = "Never"
+lo, hi = window_of(lut)
+lut.RGBPoints = [x for x0, rr, gg, bb in COLORMAP for x in (lo + x0 * (hi - lo), rr, gg, bb)]
+pwf.Points = [lo, 0.0, 0.5, 0.0, hi, 1.0, 0.5, 0.0]
+pvs.ResetCamera(view)
+camera = camera_json()
+steps = []
+for t, path in zip(series.TimestepValues, (first, second)):
+    scene.AnimationTime = t
+    a = shot(view, "step%g" % t)
+    tf = {"colormap": COLORMAP, "window": [lo, hi], "opacity": [[0, 0], [1, 1]], "unit_distance": u,
+          "focus_opacity": 0.8, "boundary": "silhouette"}
+    b = cli_render(path, "smooth", tf, camera, "step%g" % t)
+    steps.append(a)
+    if b is not None:
+        check(rmse(a, b) <= 4 / 255, "time %g: ParaView vs the command line on that step's file: RMSE %.4f (bound %.4f)"
+              % (t, rmse(a, b), 4 / 255))
+check(len(steps) == 2 and rmse(steps[0], steps[1]) > 2 / 255,
+      "the two time steps give different images (RMSE %.4f)" % (rmse(steps[0], steps[1]) if len(steps) == 2 else 0))
 
 print("%d failures" % len(failures))
 sys.stdout.flush()
