@@ -12,7 +12,6 @@
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
 
@@ -143,18 +142,12 @@ double vtkHybridVolumeDOIFilter::EvaluateBrushes(double value) const
     this->CombineMode == COMBINE_AND ? hv::BrushCombine::And : hv::BrushCombine::Or);
 }
 
-void vtkHybridVolumeDOIFilter::FillBrushFunction(vtkPiecewiseFunction* function, int segments) const
+void vtkHybridVolumeDOIFilter::GetBrushList(std::vector<hv::Brush>& brushes) const
 {
-  function->RemoveAllPoints();
-  std::vector<hv::Brush> brushes;
+  brushes.clear();
   for (const auto& nb : this->Internals->Brushes)
   {
     brushes.push_back(nb.Brush);
-  }
-  for (const auto& node : hv::BrushFunctionNodes(brushes,
-         this->CombineMode == COMBINE_AND ? hv::BrushCombine::And : hv::BrushCombine::Or, segments))
-  {
-    function->AddPoint(node[0], node[1]);
   }
 }
 

@@ -20,8 +20,12 @@
 #include "vtkDataSetAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
+#include <vector> // for std::vector
 
-class vtkPiecewiseFunction;
+namespace hv
+{
+struct Brush;
+}
 
 class HYBRIDVOLUMEFILTERS_EXPORT vtkHybridVolumeDOIFilter : public vtkDataSetAlgorithm
 {
@@ -82,13 +86,12 @@ public:
    */
   bool IsFunctionOfArray(const char* arrayName) const;
   double EvaluateBrushes(double value) const;
-  /**
-   * EvaluateBrushes as a piecewise linear function of the value (nodes at every kink,
-   * `segments` per smooth flank; within 2e-4 of the smoothstep for 64): what the
-   * renderers evaluate at every sample when the brushes are on the rendered array.
-   */
-  void FillBrushFunction(vtkPiecewiseFunction* function, int segments = 64) const;
   ///@}
+
+#ifndef __VTK_WRAP__
+  /** The brushes (for the renderers, which evaluate them at every sample; hvBrush.h). */
+  void GetBrushList(std::vector<hv::Brush>& brushes) const;
+#endif
 
   /** Number of NaN input values met in the last execution. */
   vtkGetMacro(NumberOfNaNValues, vtkIdType);

@@ -5,6 +5,8 @@
 #ifndef hvOptics_h
 #define hvOptics_h
 
+#include "hvBrush.h"
+
 #include <glm/glm.hpp>
 
 #include <algorithm>
@@ -14,6 +16,10 @@
 
 namespace hv
 {
+/** The most brushes evaluated at every sample (the GLSL's uniform array); with more, the
+ *  renderers interpolate the DOI from the points. */
+constexpr std::size_t MaxSampleBrushes = 8;
+
 struct OpticalParameters
 {
   enum Model
@@ -42,6 +48,11 @@ struct OpticalParameters
   // piecewise linear rows (x, d) on the same axis, constant beyond the first and last.
   bool OpacityDOI = false;
   std::vector<std::array<double, 2>> OpacityMap;
+  // With BrushDOI, the DOI is the brushes' function of the scalar at every sample
+  // (brushes on the rendered array), d = Combine(EvaluateBrush(b, s)).
+  bool BrushDOI = false;
+  std::vector<Brush> Brushes;
+  BrushCombine BrushMode = BrushCombine::Or;
 };
 
 /** The opacity map at window position x (unclamped), piecewise linear, constant beyond. */
@@ -105,6 +116,16 @@ inline void EvaluateOptics(
   if (p.OpacityDOI)
   {
     d = EvaluateOpacityMap(p.OpacityMap, x);
+  }
+  else if (p.BrushDOI)
+  {
+    double values[MaxSampleBrushes];
+    const std::size_t n = std::min<std::size_t>(p.Brushes.size(), MaxSampleBrushes);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      values[i] = EvaluateBrush(p.Brushes[i], s);
+    }
+    d = CombineBrushes(values, n, p.BrushMode);
   }
   d = std::isnan(d) ? 0.0 : std::min(1.0, std::max(0.0, d));
   const double v = std::min(1.0, std::max(0.0, x));

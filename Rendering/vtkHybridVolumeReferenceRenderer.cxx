@@ -220,8 +220,9 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
   vtkSmartPointer<vtkDataArray> doiSamples; // for the default unit distance
   // Brushes on the rendered array: the DOI is their function of the scalar at every
   // sample (as the mapper evaluates it), not interpolated from the points.
-  vtkNew<vtkPiecewiseFunction> brushFunction;
+  std::vector<hv::Brush> sampleBrushes;
   bool brushesPerSample = false;
+  bool brushesAnd = false;
   const std::string doiJSON = this->Scene->GetDOIJSON();
   if (doiJSON.empty())
   {
@@ -273,11 +274,10 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
       }
       doiSamples = d;
       brushesPerSample = doiFilter->IsFunctionOfArray(name) &&
-        (this->ScalarComponent < 0 || scalars->GetNumberOfComponents() == 1);
-      if (brushesPerSample)
-      {
-        doiFilter->FillBrushFunction(brushFunction);
-      }
+        (this->ScalarComponent < 0 || scalars->GetNumberOfComponents() == 1) &&
+        doiFilter->GetNumberOfBrushes() <= static_cast<int>(hv::MaxSampleBrushes);
+      doiFilter->GetBrushList(sampleBrushes);
+      brushesAnd = doiFilter->GetCombineMode() == vtkHybridVolumeDOIFilter::COMBINE_AND;
       doi.Values.resize(d->GetNumberOfTuples());
       for (vtkIdType i = 0; i < d->GetNumberOfTuples(); ++i)
       {
@@ -305,18 +305,12 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
   optics.WindowMin = window[0];
   optics.WindowMax = window[1];
   // The opacity map is the DOI only where the scene sets no DOI array or brushes.
-  optics.OpacityDOI = brushesPerSample || (doiJSON.empty() && this->Scene->GetOpacityDOI());
-  if (brushesPerSample)
-  {
-    for (int i = 0; i < brushFunction->GetSize(); ++i)
-    {
-      double node[4];
-      brushFunction->GetNodeValue(i, node); // data units: to the window axis
-      optics.OpacityMap.push_back({ (node[0] - window[0]) / (window[1] - window[0]), node[1] });
-    }
-  }
+  optics.OpacityDOI = doiJSON.empty() && this->Scene->GetOpacityDOI();
+  optics.BrushDOI = brushesPerSample;
+  optics.Brushes = sampleBrushes;
+  optics.BrushMode = brushesAnd ? hv::BrushCombine::And : hv::BrushCombine::Or;
   vtkPiecewiseFunction* opacity = this->Scene->GetOpacityMap();
-  for (int i = 0; !brushesPerSample && i < opacity->GetSize(); ++i)
+  for (int i = 0; i < opacity->GetSize(); ++i)
   {
     double node[4];
     opacity->GetNodeValue(i, node);

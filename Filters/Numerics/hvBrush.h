@@ -5,7 +5,6 @@
 #define hvBrush_h
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <vector>
 
@@ -62,48 +61,6 @@ inline double CombineBrushes(const double* values, std::size_t n, BrushCombine m
     d = mode == BrushCombine::Or ? std::max(d, values[i]) : std::min(d, values[i]);
   }
   return d;
-}
-
-/**
- * The combined brushes as a piecewise linear function of the value: rows (v, d) at
- * every kink (the ranges' ends, the flanks' ends) and `segments` per smooth flank,
- * increasing v; a sharp edge (smooth 0) is a pair of rows 1e-9 of the range apart.
- * Constant beyond the first and last rows. The smoothstep between its rows is within
- * 3 / (4 segments^2) (2e-4 for 64).
- */
-inline std::vector<std::array<double, 2>> BrushFunctionNodes(
-  const std::vector<Brush>& brushes, BrushCombine mode, int segments = 64)
-{
-  std::vector<double> xs;
-  for (const Brush& b : brushes)
-  {
-    const double eps = 1e-9 * std::max(1.0, std::abs(b.High - b.Low));
-    const double s = b.Smooth > 0.0 ? b.Smooth : eps;
-    const int n = b.Smooth > 0.0 ? segments : 1;
-    for (int k = 0; k <= n; ++k)
-    {
-      const double f = static_cast<double>(k) / n;
-      xs.push_back(b.Low - s + f * s);
-      xs.push_back(b.High + f * s);
-    }
-  }
-  std::sort(xs.begin(), xs.end());
-  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
-  std::vector<std::array<double, 2>> rows;
-  std::vector<double> d(brushes.size());
-  for (double x : xs)
-  {
-    for (std::size_t i = 0; i < brushes.size(); ++i)
-    {
-      d[i] = EvaluateBrush(brushes[i], x);
-    }
-    rows.push_back({ x, CombineBrushes(d.data(), d.size(), mode) });
-  }
-  if (rows.empty())
-  {
-    rows.push_back({ 0.0, 1.0 }); // no brushes: everything is of interest
-  }
-  return rows;
 }
 
 /** A DOI value from any source, clamped to [0,1]; NaN becomes 0. */

@@ -295,6 +295,12 @@ bool BrickPasses::DrawRays(const std::string& fs, bool fromEntries, GPUBrick& br
   const FrameUniforms& u = this->Uniforms;
   walk->SetUniformi("in_colorMapSize", u.ColorMapNodes);
   walk->SetUniformi("in_opacityMapSize", u.OpacityMapNodes);
+  if (u.BrushCount > 0)
+  {
+    walk->SetUniform4fv("in_brushes", u.BrushCount, u.Brushes);
+  }
+  walk->SetUniformi("in_brushCount", u.BrushCount);
+  walk->SetUniformi("in_brushAnd", u.BrushAnd);
   walk->SetUniformf("in_ll", u.MeanValueSpacing);
   walk->SetUniformf("in_lc", u.LinearSpacing);
   walk->SetUniform2f("in_window", u.Window);

@@ -72,6 +72,9 @@ struct FrameUniforms
   int MaxSteps;
   int ColorMapNodes;
   int OpacityMapNodes; // the scalar opacity function as the DOI (HV_DOI_MODE 3)
+  float Brushes[8][4];  // brushes on the rendered array (HV_DOI_MODE 4): low, high, smooth, not
+  int BrushCount;
+  int BrushAnd;
 };
 
 /**

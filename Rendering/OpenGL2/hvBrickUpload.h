@@ -24,8 +24,9 @@ namespace hv
 {
 /**
  * The arrays a frame renders (DOI: nullptr for DOI 1; PointDOI: the point DOI the
- * uploads carry). DOIFunction: the DOI as a function of the scalar, evaluated at every
- * sample instead (the scalar opacity function, or brushes on the rendered array).
+ * uploads carry). The DOI as a function of the scalar, evaluated at every sample
+ * instead: DOIFunction (the scalar opacity function) or BrushDOI (the DOI filter's
+ * brushes, all on the rendered array).
  */
 struct FieldArrays
 {
@@ -35,6 +36,7 @@ struct FieldArrays
   bool DOIOnCells;
   vtkDataArray* PointDOI;
   vtkPiecewiseFunction* DOIFunction;
+  bool BrushDOI;
 };
 
 /** A DOI value as optical-model.md defines it: the data are clamped to [0,1] (before

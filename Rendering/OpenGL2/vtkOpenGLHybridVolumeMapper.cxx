@@ -4,8 +4,10 @@
 #include "hvBrickPasses.h"
 #include "hvBrickUpload.h"
 #include "hvBrickView.h"
+#include "hvBrush.h"
 #include "hvGPUBrick.h"
 #include "hvMagnify.h"
+#include "hvOptics.h"
 #include "hvRGBAImage.h"
 #include "hvOpenGL.h"
 #include "hvVTKArrays.h"
@@ -217,8 +219,6 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
   TextureBuffer ColorMap;
   std::vector<float> ColorMapValues; // what ColorMap holds
   int ColorMapNodes = 0;
-  vtkNew<vtkPiecewiseFunction> BrushFunction; // brushes on the rendered array
-  unsigned long BrushFunctionGeneration = ~0UL; // the DOIGeneration it was filled for
   TextureBuffer OpacityMap; // FieldArrays::DOIFunction: (x, d) nodes on the window axis
   std::vector<float> OpacityMapValues;
   int OpacityMapNodes = 0;
@@ -701,7 +701,7 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
   in.ScalarOnCells = fields.ScalarsOnCells;
   in.DOIMode = fields.DOIOnCells
     ? 2
-    : (fields.DOIFunction ? 3 : ((fields.DOI || this->DOIFilter) ? 1 : 0));
+    : (fields.DOIFunction ? 3 : (fields.BrushDOI ? 4 : ((fields.DOI || this->DOIFilter) ? 1 : 0)));
 
   return true;
 }
@@ -830,17 +830,11 @@ bool vtkOpenGLHybridVolumeMapper::FindFields(vtkUnstructuredGrid* input)
   // rendered array (the filter reads a vector's magnitude), or the scalar opacity function.
   vtkInternals& in = *this->Internals;
   fields.DOIFunction = nullptr;
-  if (!doiArray && this->DOIFilter && this->DOIFilter->IsFunctionOfArray(scalars->GetName()) &&
-    (this->ScalarComponent < 0 || scalars->GetNumberOfComponents() == 1))
-  {
-    if (in.BrushFunctionGeneration != this->DOIGeneration)
-    {
-      this->DOIFilter->FillBrushFunction(in.BrushFunction);
-      in.BrushFunctionGeneration = this->DOIGeneration;
-    }
-    fields.DOIFunction = in.BrushFunction;
-  }
-  else if (!doiArray && this->UsesOpacityDOI() && in.Frame.Property)
+  fields.BrushDOI = !doiArray && this->DOIFilter &&
+    this->DOIFilter->IsFunctionOfArray(scalars->GetName()) &&
+    (this->ScalarComponent < 0 || scalars->GetNumberOfComponents() == 1) &&
+    this->DOIFilter->GetNumberOfBrushes() <= static_cast<int>(hv::MaxSampleBrushes);
+  if (!doiArray && !this->DOIFilter && this->UsesOpacityDOI() && in.Frame.Property)
   {
     fields.DOIFunction = in.Frame.Property->GetScalarOpacity(0);
   }
@@ -968,7 +962,7 @@ bool vtkOpenGLHybridVolumeMapper::EnsureFields(
     return false;
   }
   in.ClassKey = classKey.str();
-  fields.PointDOI = fields.DOIFunction ? nullptr : pointDOI.GetPointer();
+  fields.PointDOI = fields.DOIFunction || fields.BrushDOI ? nullptr : pointDOI.GetPointer();
   key = fieldKey.str();
   return true;
 }
@@ -1056,7 +1050,7 @@ bool vtkOpenGLHybridVolumeMapper::PrepareFrame(
 {
   vtkInternals& in = *this->Internals;
   vtkInternals::FrameState& f = in.Frame;
-  f.Fields = hv::FieldArrays{ nullptr, false, nullptr, false, nullptr, nullptr };
+  f.Fields = hv::FieldArrays{ nullptr, false, nullptr, false, nullptr, nullptr, false };
   if (!this->FindFields(input))
   {
     return false;
@@ -1209,6 +1203,24 @@ void vtkOpenGLHybridVolumeMapper::SetFrameUniforms(const double scalarWindow[2])
   u.MaxSteps = static_cast<int>(std::min<long long>(8LL * f.MaxBrickCells + 16, 1LL << 30));
   u.ColorMapNodes = in.ColorMapNodes;
   u.OpacityMapNodes = in.OpacityMapNodes;
+  // Brushes on the rendered array (HV_DOI_MODE 4) on the window axis, as the shader's x.
+  u.BrushCount = 0;
+  u.BrushAnd = this->DOIFilter &&
+    this->DOIFilter->GetCombineMode() == vtkHybridVolumeDOIFilter::COMBINE_AND;
+  if (in.DOIMode == 4)
+  {
+    const double span = scalarWindow[1] - scalarWindow[0];
+    std::vector<hv::Brush> brushes;
+    this->DOIFilter->GetBrushList(brushes);
+    for (const hv::Brush& b : brushes)
+    {
+      float* ub = u.Brushes[u.BrushCount++];
+      ub[0] = static_cast<float>((b.Low - scalarWindow[0]) / span);
+      ub[1] = static_cast<float>((b.High - scalarWindow[0]) / span);
+      ub[2] = static_cast<float>(b.Smooth / span);
+      ub[3] = b.Negate ? 1.0f : 0.0f;
+    }
+  }
 }
 
 // Render's third step: the bricks front to back into the accumulation, from position

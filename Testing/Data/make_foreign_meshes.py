@@ -17,7 +17,7 @@ no active scalars unless --active names one. Run with Debian's /usr/bin/python3:
       [--active ARRAY]
 
 Writes OUTDIR/NAME.vtu and prints one line per mesh. Exits 2 if gmsh's Python API
-(python3-gmsh) is missing, 1 if a check fails (then that mesh is not written).
+(python3-gmsh) is missing, 1 if a check fails. See foreign_meshes.md.
 """
 import argparse
 import itertools
@@ -45,7 +45,7 @@ POINT_ARRAYS = ("smooth", "steep", "velocity", "pressure")
 SIZES = {
     "small": {"duct": 0.068, "delaunay": 0.082, "twobody": 0.115},
     "medium": {"duct": 0.042, "delaunay": 0.053, "twobody": 0.072},
-    "large": {"duct": 0.021, "delaunay": 0.0265, "twobody": 0.036},
+    "large": {"duct": 0.021, "delaunay": 0.0265, "twobody": 0.033},
 }
 
 # VTK's face tables (vtkCell::GetFace), outward for a valid cell; the wedge's base
@@ -647,6 +647,20 @@ def untangle(points, blocks):
         negative = np.union1d(around[volumes(around) <= 0], negative[volumes(negative) <= 0])
     check(np.linalg.det(points[tets[:, 1:]] - points[tets[:, :1]]).min() > 0,
           "cannot untangle gmsh's overlapping tets")
+    # Barely positive is not enough (the kernels can be thin): relax the moved nodes and
+    # their free neighbours whose tets are poor (a face tet under 1e-3 of the bbox^3),
+    # each to the centre of its star's kernel, a few times over.
+    if moved:
+        nodes = np.unique(tets[star(np.array(sorted(moved)))])
+        for _ in range(4):
+            for v in nodes[free[nodes]]:
+                around, g, f = heights(v)
+                if face_tets(points, VTK_TETRA, tets[around]).min() >= 1e-3:
+                    continue
+                x, t = centre(v)
+                if t > 1.01 * (g @ points[v] + f).min():
+                    points[v] = x
+                    moved.add(int(v))
     shift = np.linalg.norm(points - start, axis=1).max()
     return points, blocks, (len(inverted), len(moved), shift)
 
@@ -770,6 +784,9 @@ def build(name, size, outdir, active):
     pdata, cdata = fields(points, blocks, info["width"])
     for arrays, attrs in ((pdata, grid.GetPointData()), (cdata, grid.GetCellData())):
         for key, values in arrays.items():
+            values = np.asarray(values, np.float64)
+            # No float32 denormals (steep's tails reach 1e-40 at the large size).
+            values = np.where(np.abs(values) < 1e-30, 0.0, values)
             a = ns.numpy_to_vtk(np.ascontiguousarray(values, np.float32), deep=1)
             a.SetName(key)
             attrs.AddArray(a)

@@ -3,7 +3,7 @@
 and brushes on the rendered array.
 
 - Against the continuous image, integrated independently along each ray (s = x in a
-  unit cube of hexahedra, tf(v) = v, no boundary): the reference renderer within 2e-4.
+  unit cube of hexahedra, tf(v) = v, no boundary): the reference renderer within 2e-5 (the quadrature and the renderer's convergence).
   A narrow brush between the cube's vertices' values shows only when it is evaluated per
   sample (interpolated from the vertices, where it is 0, the image would be empty).
 - The OpenGL mapper against the reference renderer on a mixed mesh (hexahedra, wedges,
@@ -68,8 +68,8 @@ for name, tf, doi in cases:
     img, _ = hvtest.render(cube, "s", tf, CAM, scheme=2)
     C, A, hit = expected(doi)
     err = max(np.abs(img[..., 0] - C).max(), np.abs(img[..., 3] - A).max())
-    check(err <= 2e-4 and hit.sum() > 200 and A.max() > 0.05,
-          "%s: reference renderer vs the integrated continuous image: worst %.2e (bound 2e-4), max alpha %.2f"
+    check(err <= 2e-5 and hit.sum() > 200 and A.max() > 0.05,
+          "%s: reference renderer vs the integrated continuous image: worst %.2e (bound 2e-5), max alpha %.2f"
           % (name, err, A.max()))
 # The brush lies between the vertices' values (0, 0.5, 1 along x: 0.5 is inside it, so use
 # one cell across): interpolated from the vertices it would be 0 everywhere.
@@ -78,8 +78,8 @@ one = hvtest.grid_from(pts1, cells1, point_arrays={"s": [p[0] for p in pts1]})
 img, _ = hvtest.render(one, "s", cases[1][1], CAM, scheme=2)
 C, A, hit = expected(brush)
 err = max(np.abs(img[..., 0] - C).max(), np.abs(img[..., 3] - A).max())
-check(err <= 2e-4 and img[..., 3].max() > 0.05,
-      "brush inside one cell (its vertices' DOI is 0): per sample, worst %.2e (bound 2e-4), max alpha %.2f"
+check(err <= 2e-5 and img[..., 3].max() > 0.05,
+      "brush inside one cell (its vertices' DOI is 0): per sample, worst %.2e (bound 2e-5), max alpha %.2f"
       % (err, img[..., 3].max()))
 
 # The mapper against the reference renderer, through the command line.

@@ -106,24 +106,59 @@ vec3 ColorMap(float x)
 }
 
 #if HV_DOI_MODE == 3
-// The DOI at window position x (unclamped): piecewise linear, constant beyond the ends.
+// The DOI at window position x (unclamped): piecewise linear, constant beyond the ends
+// (hvOptics.h EvaluateOpacityMap). A binary search for the first node at or after x: a
+// brush's function has about 130 nodes, and the same number of steps in every lane.
 float OpacityMap(float x)
 {
-  vec4 a = texelFetch(in_opacityMap, 0);
-  if (x <= a.x)
+  vec4 first = texelFetch(in_opacityMap, 0);
+  vec4 last = texelFetch(in_opacityMap, in_opacityMapSize - 1);
+  if (x <= first.x || in_opacityMapSize < 2)
   {
-    return a.y;
+    return first.y;
   }
-  for (int i = 1; i < in_opacityMapSize; ++i)
+  if (x > last.x)
   {
-    vec4 b = texelFetch(in_opacityMap, i);
-    if (x <= b.x)
+    return last.y;
+  }
+  int lo = 0, hi = in_opacityMapSize - 1; // x(lo) < x <= x(hi)
+  while (hi - lo > 1)
+  {
+    int mid = (lo + hi) / 2;
+    if (texelFetch(in_opacityMap, mid).x < x)
     {
-      return b.x > a.x ? a.y + (x - a.x) / (b.x - a.x) * (b.y - a.y) : b.y;
+      lo = mid;
     }
-    a = b;
+    else
+    {
+      hi = mid;
+    }
   }
-  return a.y;
+  vec4 a = texelFetch(in_opacityMap, lo);
+  vec4 b = texelFetch(in_opacityMap, hi);
+  return b.x > a.x ? a.y + (x - a.x) / (b.x - a.x) * (b.y - a.y) : b.y;
+}
+#endif
+
+#if HV_DOI_MODE == 4
+uniform vec4 in_brushes[8]; // (low, high, smooth, not) on the window axis (hvBrush.h)
+uniform int in_brushCount;
+uniform int in_brushAnd; // combine by min (fuzzy AND), else by max (OR)
+
+// The brushes' DOI at window position x, combined (hvBrush.h EvaluateBrush, CombineBrushes).
+float Brushes(float x)
+{
+  float d = in_brushCount > 0 && in_brushAnd == 0 ? 0.0 : 1.0;
+  for (int i = 0; i < in_brushCount; ++i)
+  {
+    vec4 b = in_brushes[i];
+    float dist = max(max(b.x - x, x - b.y), 0.0);
+    float t = b.z > 0.0 ? min(dist / b.z, 1.0) : (dist > 0.0 ? 1.0 : 0.0);
+    float v = 1.0 - t * t * (3.0 - 2.0 * t);
+    v = b.w > 0.5 ? 1.0 - v : v;
+    d = in_brushAnd != 0 ? min(d, v) : max(d, v);
+  }
+  return d;
 }
 #endif
 
@@ -137,6 +172,8 @@ vec4 Optics(float s, float d)
   float x = (s - in_window.x) / (in_window.y - in_window.x);
 #if HV_DOI_MODE == 3
   d = OpacityMap(x);
+#elif HV_DOI_MODE == 4
+  d = Brushes(x);
 #endif
   d = isnan(d) ? 0.0 : clamp(d, 0.0, 1.0);
   float v = clamp(x, 0.0, 1.0);
