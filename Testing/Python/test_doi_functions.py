@@ -3,7 +3,8 @@
 and brushes on the rendered array.
 
 - Against the continuous image, integrated independently along each ray (s = x in a
-  unit cube of hexahedra, tf(v) = v, no boundary): the reference renderer within 2e-5 (the quadrature and the renderer's convergence).
+  unit cube of hexahedra, tf(v) = v, no boundary): the reference renderer within 2e-5
+  (the quadrature's and the renderer's convergence).
   A narrow brush between the cube's vertices' values shows only when it is evaluated per
   sample (interpolated from the vertices, where it is 0, the image would be empty).
 - The OpenGL mapper against the reference renderer on a mixed mesh (hexahedra, wedges,
