@@ -40,15 +40,6 @@ def finite_range(values):
     return float(good.min()), float(good.max()), bad
 
 
-def check_component(grid, array, component):
-    """component (-1: the magnitude), or UserError when the array has no such component."""
-    a = grid.GetPointData().GetArray(array) or grid.GetCellData().GetArray(array)
-    if a is not None and component >= a.GetNumberOfComponents():
-        raise UserError("array '%s' has %d component%s; there is no component %d" % (
-            array, a.GetNumberOfComponents(), "" if a.GetNumberOfComponents() == 1 else "s", component))
-    return component
-
-
 class GLRenderer:
     """An off-screen window with one vtkVolume drawn by vtkHybridVolumeMapper."""
 
@@ -57,7 +48,7 @@ class GLRenderer:
         from vtkmodules.vtkRenderingCore import vtkRenderer, vtkVolume, vtkVolumeProperty
         import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
         from . import vtkHybridVolumeMapper
-        from .scene import SCHEMES, array_names
+        from .scene import SCHEMES, array_names, check_component
 
         if array not in array_names(grid):
             raise UserError("unknown array '%s' (arrays: %s)" % (array, ", ".join(array_names(grid))))

@@ -74,6 +74,15 @@ def array_names(grid):
             [cd.GetArrayName(i) for i in range(cd.GetNumberOfArrays())])
 
 
+def check_component(grid, array, component):
+    """component (-1: the magnitude), or UserError when the array has no such component."""
+    a = grid.GetPointData().GetArray(array) or grid.GetCellData().GetArray(array)
+    if a is not None and component >= a.GetNumberOfComponents():
+        raise UserError("array '%s' has %d component%s; there is no component %d" % (
+            array, a.GetNumberOfComponents(), "" if a.GetNumberOfComponents() == 1 else "s", component))
+    return component
+
+
 def make_reference_renderer(grid, array, scene, quality="still", scheme="mvc", progress=None, component=-1):
     """A configured vtkHybridVolumeReferenceRenderer (not yet updated)."""
     from . import vtkHybridVolumeReferenceRenderer
@@ -87,8 +96,6 @@ def make_reference_renderer(grid, array, scene, quality="still", scheme="mvc", p
     r = vtkHybridVolumeReferenceRenderer()
     r.SetScene(scene)
     r.SetScalarArrayName(array)
-    from .glrender import check_component
-
     r.SetScalarComponent(check_component(grid, array, component))
     r.SetInterpolationScheme(SCHEMES[scheme])
     ll, lc, converge = QUALITY[quality]
