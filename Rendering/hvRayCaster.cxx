@@ -45,7 +45,7 @@ void RayCaster::SetCamera(const PinholeCamera& camera)
   this->TilesX = (camera.Width + this->TileSize - 1) / this->TileSize;
   this->TilesY = (camera.Height + this->TileSize - 1) / this->TileSize;
   this->Tiles.assign(static_cast<std::size_t>(this->TilesX) * this->TilesY, {});
-  const double tanX = camera.TanHalfY * camera.Width / camera.Height;
+  const double tanX = camera.TanHalfX;
   for (int b : this->Mesh.BoundaryTriangles())
   {
     const MeshTriangle& tri = this->Mesh.Triangle(b);
@@ -145,10 +145,7 @@ double RayCaster::CellValue(const Field& f, int cell, const double* w) const
 glm::dvec4 RayCaster::CastPixel(int i, int j, RayStats& stats) const
 {
   const PinholeCamera& cam = this->Camera;
-  const double tanX = cam.TanHalfY * cam.Width / cam.Height;
-  const double nx = ((i + 0.5) / cam.Width * 2.0 - 1.0) * tanX;
-  const double ny = ((j + 0.5) / cam.Height * 2.0 - 1.0) * cam.TanHalfY;
-  const glm::dvec3 dir = glm::normalize(cam.Forward + nx * cam.Right + ny * cam.Up);
+  const glm::dvec3 dir = PixelRayDirection(cam, i, j);
   const WatertightRay ray(cam.Eye, dir);
   ++stats.Rays;
 

@@ -5,6 +5,7 @@
 #ifndef hvRayCaster_h
 #define hvRayCaster_h
 
+#include "hvCamera.h"
 #include "hvRayMesh.h"
 
 #include <glm/glm.hpp>
@@ -29,12 +30,6 @@ struct CastSettings
   double LinearSpacing = 0.0;    // lc: spacing of linear sub-samples (> 0)
 };
 
-struct PinholeCamera
-{
-  glm::dvec3 Eye, Forward, Right, Up; // orthonormal frame
-  double TanHalfY = 0.0;              // tan of half the vertical view angle
-  int Width = 0, Height = 0;
-};
 
 /** What rays met; summed over the image for stats and warnings. */
 struct RayStats

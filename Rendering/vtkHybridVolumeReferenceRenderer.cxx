@@ -336,17 +336,9 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
     resetScene->ResetCamera(bounds);
     this->UsedCamera->DeepCopy(resetScene->GetCamera());
   }
-  hv::PinholeCamera camera;
-  const double* eye = this->UsedCamera->GetPosition();
-  const double* focal = this->UsedCamera->GetFocalPoint();
-  const double* up = this->UsedCamera->GetViewUp();
-  camera.Eye = glm::dvec3(eye[0], eye[1], eye[2]);
-  camera.Forward = glm::normalize(glm::dvec3(focal[0], focal[1], focal[2]) - camera.Eye);
-  camera.Right = glm::normalize(glm::cross(camera.Forward, glm::dvec3(up[0], up[1], up[2])));
-  camera.Up = glm::cross(camera.Right, camera.Forward);
-  camera.TanHalfY = std::tan(vtkMath::RadiansFromDegrees(0.5 * this->UsedCamera->GetViewAngle()));
-  camera.Width = w;
-  camera.Height = h;
+  const hv::PinholeCamera camera = hv::MakePinholeCamera(this->UsedCamera->GetPosition(),
+    this->UsedCamera->GetFocalPoint(), this->UsedCamera->GetViewUp(),
+    this->UsedCamera->GetViewAngle(), this->UsedCamera->GetUseHorizontalViewAngle(), w, h);
   timer->StopTimer();
   this->LastPrepareSeconds = timer->GetElapsedTime();
 

@@ -5,6 +5,7 @@
 #include "hvBrickUpload.h"
 #include "hvBrickView.h"
 #include "hvBrush.h"
+#include "hvCamera.h"
 #include "hvGPUBrick.h"
 #include "hvMagnify.h"
 #include "hvOptics.h"
@@ -83,34 +84,6 @@ std::string PrepareSource(const char* source, const std::string& defines = std::
 // The frame's shader sources: hvWalkFS.glsl with the defines of the paths the scene
 // needs (optical model, boundary mode, scheme, where the fields live, interior
 // samples, the largest cell) for each brick kind, and the passes' other shaders.
-// The reference renderer's pinhole model of a VTK camera: the eye, unit forward,
-// right and up vectors, and the tangents of the half view angles for aspect w / h.
-struct PinholeView
-{
-  glm::dvec3 Eye, Forward, Right, Up;
-  double TanX, TanY;
-};
-
-PinholeView MakePinholeView(vtkCamera* camera, double aspect)
-{
-  const double* eye = camera->GetPosition();
-  const double* focal = camera->GetFocalPoint();
-  const double* up = camera->GetViewUp();
-  PinholeView v;
-  v.Eye = glm::dvec3(eye[0], eye[1], eye[2]);
-  v.Forward = glm::normalize(glm::dvec3(focal[0], focal[1], focal[2]) - v.Eye);
-  v.Right = glm::normalize(glm::cross(v.Forward, glm::dvec3(up[0], up[1], up[2])));
-  v.Up = glm::cross(v.Right, v.Forward);
-  v.TanY = std::tan(0.5 * camera->GetViewAngle() * 3.14159265358979323846 / 180.0);
-  v.TanX = v.TanY * aspect;
-  if (camera->GetUseHorizontalViewAngle())
-  {
-    v.TanX = v.TanY;
-    v.TanY = v.TanX / aspect;
-  }
-  return v;
-}
-
 hv::PassSources MakeSources(int model, int boundary, int scheme, bool scalarOnCells, int doiMode,
   bool interior, int maxCellPoints, int maxCellEdges)
 {
@@ -235,7 +208,7 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
     int MaxBrickCells = 0;
     hv::FieldArrays Fields{ nullptr, false, nullptr, false, nullptr };
     std::string FieldKey; // the fields' identity (names, arrays, modification times)
-    PinholeView Pinhole;
+    hv::PinholeCamera Pinhole; // the reference renderer's camera model (hvCamera.h)
     double Eye[3] = { 0, 0, 0 };
     vtkMatrix4x4* WCDC = nullptr; // the camera's world to clip (the camera owns it)
     vtkVolumeProperty* Property = nullptr;
@@ -1118,7 +1091,9 @@ bool vtkOpenGLHybridVolumeMapper::PrepareView(
     vtkWarningMacro("parallel projection is not supported; rendering as perspective");
   }
   const double aspect = static_cast<double>(f.Size[0]) / f.Size[1];
-  f.Pinhole = MakePinholeView(camera, aspect);
+  f.Pinhole = hv::MakePinholeCamera(camera->GetPosition(), camera->GetFocalPoint(),
+    camera->GetViewUp(), camera->GetViewAngle(), camera->GetUseHorizontalViewAngle(), f.Size[0],
+    f.Size[1]);
   std::copy(camera->GetPosition(), camera->GetPosition() + 3, f.Eye);
   f.WCDC = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
   this->FindEye(f.Eye);
@@ -1187,8 +1162,8 @@ void vtkOpenGLHybridVolumeMapper::SetFrameUniforms(const double scalarWindow[2])
     u.Up[k] = static_cast<float>(f.Pinhole.Up[k]);
     u.BoundaryColor[k] = static_cast<float>(this->BoundaryColor[k]);
   }
-  u.Tan[0] = static_cast<float>(f.Pinhole.TanX);
-  u.Tan[1] = static_cast<float>(f.Pinhole.TanY);
+  u.Tan[0] = static_cast<float>(f.Pinhole.TanHalfX);
+  u.Tan[1] = static_cast<float>(f.Pinhole.TanHalfY);
   u.Size[0] = static_cast<float>(f.RaySize[0]);
   u.Size[1] = static_cast<float>(f.RaySize[1]);
   u.MeanValueSpacing = static_cast<float>(f.MeanValueSpacing * in.MaxCellDiameter);

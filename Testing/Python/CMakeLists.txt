@@ -18,6 +18,7 @@ hybridvolume_python_test(python.brick_variants "${HYBRIDVOLUME_PYTHON}" test_bri
 hybridvolume_python_test(python.cell_shapes "${HYBRIDVOLUME_PYTHON}" test_cell_shapes.py)
 hybridvolume_python_test(python.default_look "${HYBRIDVOLUME_PYTHON}" test_default_look.py)
 hybridvolume_python_test(python.doi_functions "${HYBRIDVOLUME_PYTHON}" test_doi_functions.py)
+hybridvolume_python_test(python.camera_model "${HYBRIDVOLUME_PYTHON}" test_camera_model.py)
 if (HYBRIDVOLUME_USE_PARAVIEW)
   find_program(HYBRIDVOLUME_PVPYTHON pvpython REQUIRED)
   find_program(HYBRIDVOLUME_PVBATCH pvbatch REQUIRED)
