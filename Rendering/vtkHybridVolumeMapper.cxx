@@ -1,4 +1,5 @@
 #include "vtkHybridVolumeMapper.h"
+#include "hvQualityPresets.h"
 #include "hvVTKArrays.h"
 
 #include "vtkCamera.h"
@@ -250,6 +251,24 @@ bool vtkHybridVolumeMapper::ApplyScene(
     }
   }
   return true;
+}
+
+double vtkHybridVolumeMapper::GetPresetMeanValueSpacing(int preset)
+{
+  hv::QualityPreset p;
+  return hv::GetQualityPreset(preset, p) ? p.MeanValueSpacing : 0.0;
+}
+
+double vtkHybridVolumeMapper::GetPresetLinearSpacing(int preset)
+{
+  hv::QualityPreset p;
+  return hv::GetQualityPreset(preset, p) ? p.LinearSpacing : 0.0;
+}
+
+bool vtkHybridVolumeMapper::GetPresetUsesLinearScheme(int preset)
+{
+  hv::QualityPreset p;
+  return hv::GetQualityPreset(preset, p) && p.LinearScheme;
 }
 
 double vtkHybridVolumeMapper::ComputeUnitDistance(vtkVolumeProperty* property)

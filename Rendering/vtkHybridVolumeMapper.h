@@ -26,10 +26,10 @@
  * ApplyScene fills mapper, property and camera from a vtkHybridVolumeScene, so both
  * renderers draw the identical scene.
  *
- * Quality presets set ll, lc (in units of the largest cell diameter) and the scheme:
- * INTERACTIVE (linear scheme: face samples only, lc = 1/8), STILL (the paper's
- * static settings, ll = 1/4, lc = 1/16), PRESENTATION (1/8, 1/32), REFERENCE
- * (1/16, 1/64), CUSTOM (MeanValueSpacing / LinearSpacing as set). INTERACTIVE also
+ * Quality presets set ll, lc (in units of the largest cell diameter) and the scheme
+ * from one table, hvQualityPresets.h (GetPresetMeanValueSpacing...): INTERACTIVE
+ * (the linear scheme: face samples only), STILL (the paper's static settings),
+ * PRESENTATION, REFERENCE (finer), CUSTOM (MeanValueSpacing / LinearSpacing as set). INTERACTIVE also
  * renders at reduced resolution (InteractiveSubsampling), draws more bricks
  * structured (InteractiveUnstructuredShare) and, with InteractiveSinglePeel, in one
  * depth peel per brick. With AutoInteractive, an
@@ -440,6 +440,17 @@ public:
    * one, and ParaView's default. 1 without input or scalars.
    */
   double ComputeUnitDistance(vtkVolumeProperty* property);
+
+  ///@{
+  /**
+   * A quality preset's spacings ll and lc (units of the largest cell diameter) and
+   * whether it replaces the scheme by the linear one: the one table (hvQualityPresets.h)
+   * the mapper, the command line and the Python package read. 0 / false for CUSTOM.
+   */
+  static double GetPresetMeanValueSpacing(int preset);
+  static double GetPresetLinearSpacing(int preset);
+  static bool GetPresetUsesLinearScheme(int preset);
+  ///@}
 
   /** Reports an error: rendering is the OpenGL implementation's (see New). */
   void Render(vtkRenderer* ren, vtkVolume* vol) override;

@@ -9,6 +9,7 @@
 #include "hvGPUBrick.h"
 #include "hvMagnify.h"
 #include "hvOptics.h"
+#include "hvQualityPresets.h"
 #include "hvRGBAImage.h"
 #include "hvOpenGL.h"
 #include "hvVTKArrays.h"
@@ -117,27 +118,12 @@ hv::PassSources MakeSources(int model, int boundary, int scheme, bool scalarOnCe
 // quality preset; CUSTOM keeps the mapper's.
 void PresetSettings(int preset, int& scheme, double& ll, double& lc)
 {
-  switch (preset)
+  hv::QualityPreset p;
+  if (hv::GetQualityPreset(preset, p))
   {
-    case vtkHybridVolumeMapper::INTERACTIVE:
-      scheme = vtkHybridVolumeMapper::LINEAR;
-      ll = 0.25;
-      lc = 1.0 / 8.0;
-      break;
-    case vtkHybridVolumeMapper::STILL:
-      ll = 0.25;
-      lc = 1.0 / 16.0;
-      break;
-    case vtkHybridVolumeMapper::PRESENTATION:
-      ll = 1.0 / 8.0;
-      lc = 1.0 / 32.0;
-      break;
-    case vtkHybridVolumeMapper::REFERENCE:
-      ll = 1.0 / 16.0;
-      lc = 1.0 / 64.0;
-      break;
-    default:
-      break;
+    scheme = p.LinearScheme ? vtkHybridVolumeMapper::LINEAR : scheme;
+    ll = p.MeanValueSpacing;
+    lc = p.LinearSpacing;
   }
 }
 

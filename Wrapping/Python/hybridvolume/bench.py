@@ -18,7 +18,7 @@ import numpy as np
 
 from .display import new_render_window
 from .errors import UserError
-from .scene import QUALITY, make_reference_renderer
+from .scene import make_reference_renderer
 
 VTK_MAPPERS = ("projected-tetra", "bunyk", "zsweep", "resample-gpu")
 

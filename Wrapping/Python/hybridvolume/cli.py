@@ -146,7 +146,7 @@ def _render_reference(args, grid, scene, t_read):
         raise UserError("cannot write '%s'" % args.output)
     if args.exr and not renderer.WriteEXR(args.exr):
         raise UserError("cannot write '%s'" % args.exr)
-    ll, lc, converge = QUALITY[args.quality]
+    ll, lc, converge, _ = QUALITY[args.quality]
     return _stats(args, scene, renderer, t_read, t_render, ll, lc, converge)
 
 

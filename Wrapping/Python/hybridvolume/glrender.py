@@ -6,7 +6,7 @@ import time
 from .display import new_render_window
 from .errors import UserError, ErrorCollector, first_line
 
-QUALITY_PRESETS = {"interactive": 0, "still": 1, "presentation": 2, "reference": 3}
+from .scene import PRESETS as QUALITY_PRESETS
 
 
 def scalar_values(grid, array, component=-1):

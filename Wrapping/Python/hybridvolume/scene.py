@@ -4,16 +4,23 @@ import json
 
 from .errors import UserError, ErrorCollector, first_line
 
-SCHEMES = {"mvc": 0, "isoparametric": 1, "linear": 2}
+from .HybridVolumeRendering import vtkHybridVolumeMapper as _Mapper
 
-# ll, lc in units of the largest cell diameter, and whether to converge. The still
-# preset is the paper's static setting (cmax/4, cmax/16).
-QUALITY = {
-    "interactive": (0.5, 0.25, False),
-    "still": (0.25, 1.0 / 16.0, False),
-    "presentation": (0.125, 1.0 / 32.0, False),
-    "reference": (0.25, 1.0 / 16.0, True),
-}
+SCHEMES = {"mvc": _Mapper.MEAN_VALUE, "isoparametric": _Mapper.ISOPARAMETRIC, "linear": _Mapper.LINEAR}
+PRESETS = {"interactive": _Mapper.INTERACTIVE, "still": _Mapper.STILL, "presentation": _Mapper.PRESENTATION,
+           "reference": _Mapper.REFERENCE}
+
+
+def _reference_settings(name):
+    """(ll, lc, converge, linear scheme) of the reference renderer for a preset: the mapper's
+    table (hvQualityPresets.h); "reference" starts from the still spacings and refines
+    them until the image converges."""
+    preset = PRESETS["still" if name == "reference" else name]
+    return (_Mapper.GetPresetMeanValueSpacing(preset), _Mapper.GetPresetLinearSpacing(preset),
+            name == "reference", _Mapper.GetPresetUsesLinearScheme(preset))
+
+
+QUALITY = {name: _reference_settings(name) for name in PRESETS}
 
 
 def parse_brush(text):
@@ -97,8 +104,8 @@ def make_reference_renderer(grid, array, scene, quality="still", scheme="mvc", p
     r.SetScene(scene)
     r.SetScalarArrayName(array)
     r.SetScalarComponent(check_component(grid, array, component))
-    r.SetInterpolationScheme(SCHEMES[scheme])
-    ll, lc, converge = QUALITY[quality]
+    ll, lc, converge, linear = QUALITY[quality]
+    r.SetInterpolationScheme(SCHEMES["linear" if linear else scheme])
     r.SetMeanValueSpacing(ll)
     r.SetLinearSpacing(lc)
     r.SetConverge(converge)
