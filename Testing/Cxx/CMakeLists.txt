@@ -2,12 +2,7 @@ set(cxx_tests
   TestOpenGLContext
   TestSceneFiles
   TestDOIFilter
-  TestEXRWriter
-  TestHybridVolumeMapper)
-
-# The mapper tests share one X connection opened with retries (hvTestDisplay.h).
-find_package(X11 REQUIRED)
-set(hybridvolume_x11_tests TestHybridVolumeMapper)
+  TestEXRWriter)
 
 foreach (test IN LISTS cxx_tests)
   add_executable(${test} ${test}.cxx)
@@ -15,9 +10,6 @@ foreach (test IN LISTS cxx_tests)
     HybridVolume::RenderingOpenGL2
     VTK::CommonCore VTK::CommonDataModel VTK::RenderingOpenGL2 VTK::IOXML VTK::IOImage
     HybridVolumeNumerics OpenEXR::OpenEXR)
-  if (test IN_LIST hybridvolume_x11_tests)
-    target_link_libraries(${test} PRIVATE X11::X11)
-  endif ()
   target_compile_options(${test} PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})
   # Factory overrides (VTK's and vtkOpenGLHybridVolumeMapper) must be registered in a
   # plain executable.
@@ -25,6 +17,60 @@ foreach (test IN LISTS cxx_tests)
     MODULES VTK::RenderingOpenGL2 HybridVolume::Rendering HybridVolume::RenderingOpenGL2)
   add_test(NAME cxx.${test} COMMAND ${HYBRIDVOLUME_TEST_LAUNCHER} $<TARGET_FILE:${test}>)
   set_tests_properties(cxx.${test} PROPERTIES ENVIRONMENT "${HYBRIDVOLUME_TEST_ENV}" TIMEOUT 600)
+endforeach ()
+
+# The harness of the mapper's image tests (hvMapperTestHarness.h): both backends'
+# renders of a scene, the image comparisons, the grid builders. A scenario's windows
+# share one X connection opened with retries (hvTestDisplay.h).
+find_package(X11 REQUIRED)
+add_library(hvMapperTestHarness STATIC hvMapperTestHarness.cxx)
+target_include_directories(hvMapperTestHarness PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(hvMapperTestHarness PUBLIC HybridVolume::Rendering
+  HybridVolume::RenderingOpenGL2
+  VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::IOXML
+  X11::X11)
+target_compile_options(hvMapperTestHarness PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})
+
+# The mapper's scenarios, one executable and ctest entry each (Mapper/TestMapperX.cxx
+# is cxx.Mapper.X), so that each runs alone and fails on its own. No name is part of
+# another, so `ctest -R cxx.Mapper.X` runs just that one.
+set(mapper_tests
+  Factory
+  Errors
+  Demo
+  NonConvex
+  Touching
+  FarAwayCellData
+  FarAwayBricks
+  FieldOnlyUpdates
+  BrickSeams
+  StructuredBricks
+  InteractiveStructured
+  LinearCells
+  OnDemandResampling
+  Progressive
+  Residency
+  EyeInside
+  AxisAlignedLattice
+  Warped
+  SilhouettePixels
+  InteractiveMagnification)
+
+foreach (scenario IN LISTS mapper_tests)
+  set(test TestMapper${scenario})
+  add_executable(${test} Mapper/${test}.cxx)
+  target_link_libraries(${test} PRIVATE hvMapperTestHarness)
+  target_compile_options(${test} PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})
+  # Factory overrides (VTK's and vtkOpenGLHybridVolumeMapper) must be registered in a
+  # plain executable.
+  vtk_module_autoinit(TARGETS ${test}
+    MODULES VTK::RenderingOpenGL2 HybridVolume::Rendering HybridVolume::RenderingOpenGL2)
+  add_test(NAME cxx.Mapper.${scenario}
+    COMMAND ${HYBRIDVOLUME_TEST_LAUNCHER} $<TARGET_FILE:${test}>)
+  # The longest (AxisAlignedLattice, Warped, Demo) take about 11 s on llvmpipe, alone on
+  # 2 cores; loaded, twice that. The timeout leaves room for a slow machine.
+  set_tests_properties(cxx.Mapper.${scenario} PROPERTIES
+    ENVIRONMENT "${HYBRIDVOLUME_TEST_ENV}" TIMEOUT 180)
 endforeach ()
 
 # Benchmark of the OpenGL mapper against vtkProjectedTetrahedraMapper (a program that

@@ -1,8 +1,8 @@
 // One X display connection per test process, opened with retries.
 //
 // Why: the shared Xvfb of the test machines refuses a few percent of new
-// connections (measured: xdpyinfo failed 2 times in 50 on :99, and about one
-// TestHybridVolumeMapper run in four aborted with "bad X server connection").
+// connections (measured: xdpyinfo failed 2 times in 50 on :99, and about one run in
+// four of the mapper tests, then one executable, aborted with "bad X server connection").
 // vtkXOpenGLRenderWindow opens its own connection per window and aborts the
 // process when that fails, so a test with several windows fails often. Opening the
 // display once, retrying, and handing it to every window (SetDisplayId) removes

@@ -126,7 +126,7 @@ display.LinearCellTolerance = 1.0 / 1024
 # The panel's bricking and texture budget reach the mapper: the defaults are the
 # mapper's (64K-cell bricks, 128 MiB); 10,000-cell bricks under budget 0 make every
 # brick structured, with the image within the structured bound of the still one
-# (RMSE 10/255: resampled bricks, TestHybridVolumeMapper measures 2.6e-3).
+# (RMSE 10/255: resampled bricks, cxx.Mapper.StructuredBricks measures 2.6e-3).
 def scalar(p):
     return p[0] if hasattr(p, "__getitem__") else p
 
