@@ -192,7 +192,7 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
     double MeanValueSpacing = 0.25, LinearSpacing = 1.0 / 16; // ll, lc (cell diameters)
     bool WantInterior = false; // the scheme samples in the walk
     int MaxBrickCells = 0;
-    hv::FieldArrays Fields{ nullptr, false, nullptr, false, nullptr };
+    hv::FieldArrays Fields{ nullptr, false, nullptr, false, nullptr, nullptr, false };
     std::string FieldKey; // the fields' identity (names, arrays, modification times)
     hv::PinholeCamera Pinhole; // the reference renderer's camera model (hvCamera.h)
     double Eye[3] = { 0, 0, 0 };
