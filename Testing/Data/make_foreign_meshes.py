@@ -20,11 +20,12 @@ Writes OUTDIR/NAME.vtu and prints one line per mesh. Exits 2 if gmsh's Python AP
 (python3-gmsh) is missing, 1 if a check fails. See foreign_meshes.md.
 """
 import argparse
+import ast
 import itertools
 import os
 import pickle
+import subprocess
 import sys
-import tempfile
 import time
 
 import numpy as np
@@ -102,27 +103,37 @@ def gmsh_start(gmsh, name):
 
 
 def in_child(mesher, *args):
-    """Run one gmsh session in a forked process and return its (points, blocks). gmsh
-    4.8's extrudeBoundaryLayer aborts (an Eigen assertion) in every session of a process
-    but the first; a child also turns any abort into a check failure."""
+    """Run one gmsh session in a fresh interpreter and return its (points, blocks).
+    At the large size gmsh 4.8's output depends on the process's heap layout (it breaks
+    ties by address): the child is isolated (-I, a fixed environment, this source on
+    stdin, no path in its arguments), so that its output depends on the arguments only,
+    not on what ran before (--only), the checkout's path or the caller's environment. A
+    child also keeps gmsh 4.8's extrudeBoundaryLayer alive, which aborts (an Eigen
+    assertion) in every gmsh session of a process but the first."""
     sys.stdout.flush()
-    with tempfile.TemporaryFile() as f:
-        pid = os.fork()
-        if pid == 0:
-            code = 0
-            try:
-                result = (True, mesher(*args))
-            except Exception as e:  # CheckError and gmsh's own errors
-                result, code = (False, "%s: %s" % (type(e).__name__, e)), 1
-            pickle.dump(result, f)
-            f.flush()
-            os._exit(code)
-        _, status = os.waitpid(pid, 0)
-        f.seek(0)
-        data = f.read()
-    ok, result = pickle.loads(data) if data else (False, "gmsh died (wait status %d)" % status)
+    with open(os.path.abspath(__file__), "rb") as f:
+        source = f.read()
+    run = subprocess.run([sys.executable, "-I", "-c", "import sys; exec(sys.stdin.read())",
+                          "--gmsh-session", mesher.__name__] + [repr(a) for a in args],
+                         input=source, stdout=subprocess.PIPE, env={"PATH": "/usr/bin:/bin", "LC_ALL": "C"})
+    ok, result = (pickle.loads(run.stdout) if run.stdout else
+                  (False, "gmsh died (exit status %d)" % run.returncode))
     check(ok, "%s in gmsh (%s)" % (result, mesher.__name__))
     return result
+
+
+def gmsh_session(name, *args):
+    """The child's side of in_child: the result, pickled, on the original stdout."""
+    out = os.fdopen(os.dup(1), "wb")
+    os.dup2(2, 1)  # anything gmsh prints goes to stderr
+    code = 0
+    try:
+        result = (True, globals()[name](*args))
+    except Exception as e:  # CheckError and gmsh's own errors
+        result, code = (False, "%s: %s" % (type(e).__name__, e)), 1
+    pickle.dump(result, out)
+    out.close()
+    return code
 
 
 def gmsh_cells(gmsh):
@@ -251,8 +262,8 @@ def make_duct(h):
 
     def on_boundary(f):
         r = np.hypot(f[:, 0] - d["cx"], f[:, 1] - d["cy"])
-        walls = [np.abs(f[:, axis] - x) < 1e-9 for axis, hi in ((0, d["Lt"] + d["Lh"]), (1, d["H"]), (2, d["W"]))
-                 for x in (0.0, hi)]
+        ends = ((0, d["Lt"] + d["Lh"]), (1, d["H"]), (2, d["W"]))
+        walls = [np.abs(f[:, axis] - x) < 1e-9 for axis, hi in ends for x in (0.0, hi)]
         # Face centroids on the cylinder lie on chords, inside the circle by < 1.5 %.
         return np.logical_or.reduce(walls + [(r < d["R"] * (1 + 1e-9)) & (r > 0.985 * d["R"])])
 
@@ -606,6 +617,8 @@ def untangle(points, blocks):
     def centre(v):
         """Maximise t with g.x + f >= t over the star: the best of the LP's vertices."""
         _, g, f = heights(v)
+        if len(f) < 4:
+            return None, -np.inf
         rows = np.array(list(itertools.combinations(range(len(f)), 4)))
         A = np.concatenate([g[rows], -np.ones(rows.shape + (1,))], 2)
         ok = np.abs(np.linalg.det(A)) > 1e-12
@@ -625,7 +638,7 @@ def untangle(points, blocks):
 
     moved = set()
     negative = np.flatnonzero(volumes(slice(None)) <= 0)
-    for _ in range(20):
+    for attempt in range(20):
         if not len(negative):
             break
         # The negative tets' free nodes; where none of them can move alone, their free
@@ -652,7 +665,7 @@ def untangle(points, blocks):
     # each to the centre of its star's kernel, a few times over.
     if moved:
         nodes = np.unique(tets[star(np.array(sorted(moved)))])
-        for _ in range(4):
+        for sweep in range(4):
             for v in nodes[free[nodes]]:
                 around, g, f = heights(v)
                 if face_tets(points, VTK_TETRA, tets[around]).min() >= 1e-3:
@@ -749,7 +762,8 @@ def read_back(path, grid, active):
     if active is None:
         check(scalars is None, "%s has active point scalars '%s'" % (path, scalars and scalars.GetName()))
     else:
-        check(scalars is not None and scalars.GetName() == active, "%s: active scalars are not '%s'" % (path, active))
+        check(scalars is not None and scalars.GetName() == active,
+              "%s: active scalars are not '%s'" % (path, active))
     check(back.GetCellData().GetScalars() is None, "%s has active cell scalars" % path)
     for name in POINT_ARRAYS:
         check(back.GetPointData().GetArray(name) is not None, "%s lacks point array %s" % (path, name))
@@ -767,6 +781,7 @@ def build(name, size, outdir, active):
     blocks, mirrored, _ = orient(points, blocks)
     points, blocks, tangles = untangle(points, blocks)
     worst = min(face_tets(points, t, c).min() for t, c in blocks)
+    check(worst > 0, "a cell with a face tet <= 0 after untangling")
     boundary = conformity(points, blocks, info["on_boundary"])
     grid = make_grid(points, blocks)
     vol = vtk_volumes(grid)
@@ -809,6 +824,8 @@ def build(name, size, outdir, active):
 
 
 def main():
+    if sys.argv[1:2] == ["--gmsh-session"]:
+        return gmsh_session(sys.argv[2], *map(ast.literal_eval, sys.argv[3:]))
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("outdir")
     ap.add_argument("--size", choices=sorted(SIZES), default="small")
