@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHybridVolumeMapper.h"
 #include "hvQualityPresets.h"
 #include "hvVTKArrays.h"
@@ -231,24 +233,18 @@ bool vtkHybridVolumeMapper::ApplyScene(
     property->SetScalarOpacityUnitDistance(
       scene->GetUnitDistanceSet() ? scene->GetUnitDistance() : this->ComputeUnitDistance(property));
   }
-  if (renderer)
+  if (renderer && (scene->GetCameraSet() || this->GetDataSetInput()))
+  {
+    double bounds[6] = { -1, 1, -1, 1, -1, 1 };
+    if (this->GetDataSetInput())
+    {
+      this->GetDataSetInput()->GetBounds(bounds);
+    }
+    scene->ApplyToRenderer(renderer, bounds);
+  }
+  else if (renderer)
   {
     renderer->SetBackground(scene->GetBackground());
-    vtkCamera* camera = renderer->GetActiveCamera();
-    if (scene->GetCameraSet())
-    {
-      camera->DeepCopy(scene->GetCamera());
-    }
-    else if (this->GetDataSetInput())
-    {
-      double bounds[6];
-      this->GetDataSetInput()->GetBounds(bounds);
-      vtkNew<vtkHybridVolumeScene> reset;
-      reset->SetSize(scene->GetSize());
-      reset->GetCamera()->SetViewAngle(scene->GetCamera()->GetViewAngle());
-      reset->ResetCamera(bounds);
-      camera->DeepCopy(reset->GetCamera());
-    }
   }
   return true;
 }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHybridVolumeReferenceRenderer.h"
 
 #include "hvBrush.h"
@@ -325,17 +327,7 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
   }
 
   // Camera: the scene's, or the reset view of the bounds.
-  this->UsedCamera->DeepCopy(this->Scene->GetCamera());
-  if (!this->Scene->GetCameraSet())
-  {
-    double bounds[6];
-    input->GetBounds(bounds);
-    vtkNew<vtkHybridVolumeScene> resetScene;
-    resetScene->SetSize(w, h);
-    resetScene->GetCamera()->SetViewAngle(this->Scene->GetCamera()->GetViewAngle());
-    resetScene->ResetCamera(bounds);
-    this->UsedCamera->DeepCopy(resetScene->GetCamera());
-  }
+  this->Scene->GetViewCamera(input->GetBounds(), this->UsedCamera);
   const hv::PinholeCamera camera = hv::MakePinholeCamera(this->UsedCamera->GetPosition(),
     this->UsedCamera->GetFocalPoint(), this->UsedCamera->GetViewUp(),
     this->UsedCamera->GetViewAngle(), this->UsedCamera->GetUseHorizontalViewAngle(), w, h);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHybridVolumeScene.h"
 #include "hvOptics.h"
 #include "hvVTKArrays.h"
@@ -11,6 +13,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkRenderer.h"
 #include "vtkVolumeProperty.h"
 
 #include <vtk_jsoncpp.h>
@@ -457,6 +460,26 @@ void vtkHybridVolumeScene::ResetCamera(const double bounds[6])
   this->Camera->SetPosition(center[0], center[1], center[2] + distance);
   this->Camera->SetViewUp(0, 1, 0);
   this->Modified();
+}
+
+void vtkHybridVolumeScene::GetViewCamera(const double bounds[6], vtkCamera* camera)
+{
+  if (this->CameraSet)
+  {
+    camera->DeepCopy(this->Camera);
+    return;
+  }
+  vtkNew<vtkHybridVolumeScene> reset;
+  reset->SetSize(this->Size);
+  reset->GetCamera()->SetViewAngle(this->Camera->GetViewAngle());
+  reset->ResetCamera(bounds);
+  camera->DeepCopy(reset->GetCamera());
+}
+
+void vtkHybridVolumeScene::ApplyToRenderer(vtkRenderer* renderer, const double bounds[6])
+{
+  renderer->SetBackground(this->Background);
+  this->GetViewCamera(bounds, renderer->GetActiveCamera());
 }
 
 void vtkHybridVolumeScene::GetEffectiveWindow(const double range[2], double window[2]) const

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkHybridVolumeScene
  * @brief The optical parameters, degree of interest and camera of one scene.
@@ -25,6 +27,7 @@ class vtkDataArray;
 class vtkDataSet;
 class vtkHybridVolumeDOIFilter;
 class vtkPiecewiseFunction;
+class vtkRenderer;
 class vtkVolumeProperty;
 
 class HYBRIDVOLUMERENDERING_EXPORT vtkHybridVolumeScene : public vtkObject
@@ -169,6 +172,14 @@ public:
   vtkGetMacro(CameraSet, bool);
   /** Places the camera as vtkRenderer::ResetCamera would for these bounds (aspect from Size). */
   void ResetCamera(const double bounds[6]);
+  /**
+   * The camera to render a mesh of these bounds with: the scene's, or without one the
+   * ResetCamera view of the bounds at the scene's size and view angle (the scene itself
+   * is not changed). Both renderers view a scene through this.
+   */
+  void GetViewCamera(const double bounds[6], vtkCamera* camera);
+  /** The background and GetViewCamera on the renderer's active camera. */
+  void ApplyToRenderer(vtkRenderer* renderer, const double bounds[6]);
   ///@}
 
   /**

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The OpenGL implementation of vtkHybridVolumeMapper, registered as its
 # object-factory override (VTK's way, as RenderingVolumeOpenGL2 does for
 # vtkProjectedTetrahedraMapper).
@@ -7,7 +9,8 @@ set(classes
 # The brick meshes as the shaders read them (hvGPUMesh: plain C++), the texture
 # budget's rule (hvBrickBudget: plain C++), what a brick holds on the GPU and what
 # that costs (hvBrickUpload), a brick's view of the camera, the passes that draw a
-# brick, and the interactive preset's magnification.
+# brick, their programs (hvProgramCache: one per variant of the scene) and the
+# interactive preset's magnification.
 set(private_sources
   hvBrickBudget.cxx
   hvBrickPasses.cxx
@@ -15,7 +18,8 @@ set(private_sources
   hvBrickView.cxx
   hvGPUBrick.cxx
   hvGPUMesh.cxx
-  hvMagnify.cxx)
+  hvMagnify.cxx
+  hvProgramCache.cxx)
 set(private_headers
   hvBrickBudget.h
   hvBrickPasses.h
@@ -24,19 +28,30 @@ set(private_headers
   hvGPUBrick.h
   hvGPUMesh.h
   hvMagnify.h
-  hvOpenGL.h)
+  hvOpenGL.h
+  hvProgramCache.h)
 
-# The shaders, embedded as C strings (hvWalkFS.h declares hvWalkFS, ...).
+# The shaders, embedded as C strings (hvWalkFS.h declares hvWalkFS, ...): the
+# passes' mains and the libraries hvProgramCache joins into them (hvRayFS, hvOpticsFS,
+# hvFieldFS, hvCellFS, hvMeanValueFS, hvIsoparametricFS, hvCellWalkFS).
 set(shader_files
+  shaders/hvCellFS.glsl
+  shaders/hvCellWalkFS.glsl
   shaders/hvCompositeFS.glsl
   shaders/hvCrossingFS.glsl
   shaders/hvCrossingVS.glsl
   shaders/hvEntryFS.glsl
   shaders/hvEntryVS.glsl
   shaders/hvExitFS.glsl
+  shaders/hvFieldFS.glsl
+  shaders/hvIsoparametricFS.glsl
   shaders/hvMagnifyFS.glsl
+  shaders/hvMarchFS.glsl
+  shaders/hvMeanValueFS.glsl
+  shaders/hvOpticsFS.glsl
   shaders/hvPendingFS.glsl
   shaders/hvQuadVS.glsl
+  shaders/hvRayFS.glsl
   shaders/hvWalkFS.glsl)
 foreach (shader_file IN LISTS shader_files)
   vtk_encode_string(

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The texture memory manager's rule (no GL, no VTK): which bricks the GPU holds, and
 // in which form, for one view. Bricks outside the view hold nothing (they are
 // evicted); every visible non-empty brick holds at least its structured form (its

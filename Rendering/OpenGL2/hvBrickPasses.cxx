@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "hvBrickPasses.h"
 #include "hvOpenGL.h"
 
@@ -151,10 +153,9 @@ bool CompositeImage(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* v
   return true;
 }
 
-vtkShaderProgram* BrickPasses::Ready(const std::string& vs, const std::string& fs, const char* what)
+vtkShaderProgram* BrickPasses::Ready(ShaderPass p, const char* what)
 {
-  vtkShaderProgram* program =
-    this->Window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
+  vtkShaderProgram* program = this->Sources.Programs->Ready(this->Window, this->Sources.Scene, p);
   if (!program)
   {
     this->Error = std::string("the ") + what + " shader did not compile";
@@ -250,7 +251,7 @@ void BrickPasses::DrawEntries(
 
 // The ray pass: one full-screen triangle (scissored), the walk or the march from
 // this peel's entries, or the box march from the brick's CellBox.
-bool BrickPasses::DrawRays(const std::string& fs, bool fromEntries, GPUBrick& br,
+bool BrickPasses::DrawRays(ShaderPass pass, bool fromEntries, GPUBrick& br,
   const BrickView& view, const std::vector<int>& eyeCells)
 {
   PeelTargets& t = this->Targets;
@@ -261,7 +262,7 @@ bool BrickPasses::DrawRays(const std::string& fs, bool fromEntries, GPUBrick& br
   state->vtkglEnable(GL_BLEND);
   // Under: each pass adds what the rays see behind the accumulation so far.
   state->vtkglBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);
-  vtkShaderProgram* walk = this->Ready(this->Sources.QuadVS, fs, "walk");
+  vtkShaderProgram* walk = this->Ready(pass, "walk");
   if (!walk)
   {
     return false;
@@ -336,16 +337,15 @@ bool BrickPasses::DrawRays(const std::string& fs, bool fromEntries, GPUBrick& br
 
 bool BrickPasses::BoxMarch(GPUBrick& br, const BrickView& view)
 {
-  const std::string& fs =
-    br.DrawClass == 2 && br.Volume ? this->Sources.BoxMarchFS : this->Sources.EmptyBoxFS;
-  return this->DrawRays(fs, false, br, view);
+  const ShaderPass pass =
+    br.DrawClass == 2 && br.Volume ? ShaderPass::BoxMarch : ShaderPass::EmptyBox;
+  return this->DrawRays(pass, false, br, view);
 }
 
 bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int maxPeels,
   int& peels, const std::vector<int>& eyeCells)
 {
   PeelTargets& t = this->Targets;
-  const PassSources& src = this->Sources;
   vtkOpenGLState* state = this->Window->GetState();
   // Each brick peels from its own front: reset the previous exits.
   t.WalkFBO->Bind();
@@ -353,9 +353,11 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
   PeelTargets::ClearExits();
   // Unstructured kD bricks enter at their caps first (hvEntryFS.glsl HV_RANK_BY_BOX);
   // structured and empty bricks peel through the boundary of their cells.
-  const std::string& entryFS = br.DrawClass == 1 && br.Clip ? src.EntryRankedFS : src.EntryPlainFS;
-  const std::string& raysFS =
-    br.DrawClass == 1 ? src.WalkFS : (br.DrawClass == 2 && br.Volume ? src.MarchFS : src.EmptyFS);
+  const ShaderPass entryPass =
+    br.DrawClass == 1 && br.Clip ? ShaderPass::RankedEntry : ShaderPass::Entry;
+  const ShaderPass raysPass = br.DrawClass == 1
+    ? ShaderPass::Walk
+    : (br.DrawClass == 2 && br.Volume ? ShaderPass::March : ShaderPass::Empty);
   const GLint none[4] = { -1, 0, 0, 0 };
   const GLfloat one = 1.0f;
   for (int peel = 0; peel < maxPeels; ++peel)
@@ -379,7 +381,7 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
       state->vtkglEnable(GL_DEPTH_TEST);
       state->vtkglDepthFunc(GL_LESS);
       state->vtkglDisable(GL_BLEND);
-      vtkShaderProgram* entry = this->Ready(src.EntryVS, entryFS, "entry");
+      vtkShaderProgram* entry = this->Ready(entryPass, "entry");
       if (!entry)
       {
         return false;
@@ -423,7 +425,7 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
       t.ExitFBO->ActivateDrawBuffers(1);
       glClearBufferiv(GL_COLOR, 0, none);
       glClearBufferfv(GL_DEPTH, 0, &one);
-      vtkShaderProgram* exitProgram = this->Ready(src.EntryVS, src.ExitFS, "exit");
+      vtkShaderProgram* exitProgram = this->Ready(ShaderPass::Exit, "exit");
       if (!exitProgram)
       {
         return false;
@@ -439,7 +441,7 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
 
     // Walk (or march): one ray per pixel from its entry triangle, blended under the
     // peels before.
-    if (!this->DrawRays(raysFS, true, br, view, fromEye ? eyeCells : std::vector<int>()))
+    if (!this->DrawRays(raysPass, true, br, view, fromEye ? eyeCells : std::vector<int>()))
     {
       return false;
     }
@@ -449,7 +451,7 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
       break;
     }
     // Another peel only if some ray of this brick goes on (hvPendingFS.glsl).
-    vtkShaderProgram* pending = this->Ready(src.QuadVS, src.PendingFS, "peel test");
+    vtkShaderProgram* pending = this->Ready(ShaderPass::PeelTest, "peel test");
     if (!pending)
     {
       return false;

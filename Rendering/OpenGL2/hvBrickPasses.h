@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The OpenGL passes that draw one brick into the frame's accumulation, front to
 // back: depth peels (entry, exit, walk or march, peel test) or one box march. The
 // mapper (vtkOpenGLHybridVolumeMapper) decides which bricks and in what order.
@@ -7,6 +9,7 @@
 
 #include "hvBrickView.h"
 #include "hvGPUBrick.h"
+#include "hvProgramCache.h"
 
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLVertexArrayObject.h"
@@ -54,11 +57,13 @@ struct PeelTargets
 vtkSmartPointer<vtkTextureObject> MakeScreenTexture(vtkOpenGLRenderWindow* window, int w, int h,
   unsigned int internalFormat, unsigned int format, unsigned int type, int components, int vtkType);
 
-// The shader sources of a frame (hvWalkFS.glsl and others, with the frame's defines).
+// The programs of a frame's passes: the scene's variant of the shaders and the cache
+// that composes and compiles each pass's program once per variant.
 struct PassSources
 {
-  std::string EntryVS, EntryPlainFS, EntryRankedFS, ExitFS, QuadVS, PendingFS;
-  std::string WalkFS, MarchFS, EmptyFS, BoxMarchFS, EmptyBoxFS;
+  ProgramCache* Programs = nullptr;
+  ShaderVariant Scene;
+  std::string QuadVS; // hvQuadVS.glsl, for the composite and magnification passes
 };
 
 // The uniforms every brick of a frame shares.
@@ -115,7 +120,8 @@ public:
   const std::string& GetError() const { return this->Error; }
 
 private:
-  vtkShaderProgram* Ready(const std::string& vs, const std::string& fs, const char* what);
+  /** The program of pass p (the frame's variant), bound; nullptr with Error set if it fails. */
+  vtkShaderProgram* Ready(ShaderPass p, const char* what);
   void BindMesh(vtkShaderProgram* program, GPUBrick& br, const BrickView& view);
   void UnbindMesh(GPUBrick& br);
   /**
@@ -124,7 +130,7 @@ private:
    */
   void DrawEntries(
     vtkShaderProgram* program, GPUBrick& br, const BrickView& view, bool exits, bool caps);
-  bool DrawRays(const std::string& fs, bool fromEntries, GPUBrick& br, const BrickView& view,
+  bool DrawRays(ShaderPass pass, bool fromEntries, GPUBrick& br, const BrickView& view,
     const std::vector<int>& eyeCells = std::vector<int>());
 
   vtkOpenGLRenderWindow* Window;

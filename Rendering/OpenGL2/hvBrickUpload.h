@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // What a brick holds on the GPU, by class, and what that costs: the byte estimates
 // the texture budget works with before anything is uploaded (hvBrickBudget.h), the
 // bytes a brick holds after, and the uploads and evictions themselves. Which bricks

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // One brick seen from one camera: what its passes' shaders need of the camera,
 // relative to the brick's own origin (numerics.md: float offsets from a double
 // origin), and whether and where on screen it can show. No GL. Private to

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // One brick of the OpenGL mapper on the GPU: its cells (a vtkUnstructuredGrid and
 // the maps to the input's ids), its GPU mesh with its own local origin
 // (hvGPUMesh.h), its clip box and its texture buffers. Without bricking, the whole

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The mesh of one brick as the OpenGL mapper's shaders read it: flat arrays for
 // texture buffers, built from the reference renderer's RayMesh (same cells, same
 // face triangles, same neighbours), with points rebased in double to the brick's

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The interactive preset's magnification: the subsampled accumulation (rw x rh
 // texels, one ray through the centre of each scale x scale block of pixels) to the
 // full w x h image. With boundary samples (silhouettes, surfaces) bilinear filtering

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkOpenGLHybridVolumeMapper.h"
 
 #include "hvBrickBudget.h"
@@ -12,6 +14,7 @@
 #include "hvQualityPresets.h"
 #include "hvRGBAImage.h"
 #include "hvOpenGL.h"
+#include "hvProgramCache.h"
 #include "hvVTKArrays.h"
 
 #include "vtkCamera.h"
@@ -47,13 +50,8 @@
 #include "hvCompositeFS.h"
 #include "hvCrossingFS.h"
 #include "hvCrossingVS.h"
-#include "hvEntryFS.h"
-#include "hvEntryVS.h"
-#include "hvExitFS.h"
-#include "hvPendingFS.h"
 #include "hvMagnifyFS.h"
 #include "hvQuadVS.h"
-#include "hvWalkFS.h"
 
 #include <algorithm>
 #include <cmath>
@@ -68,49 +66,31 @@ using hv::TextureBuffer;
 
 namespace
 {
-// Our shaders are GLSL 3.30 (layout locations, floatBitsToInt): they name their own
-// version instead of the shader cache's 1.50.
-std::string PrepareSource(const char* source, const std::string& defines = std::string())
+// The composite and magnification shaders, prepared as the brick passes' are
+// (hvProgramCache.h).
+std::string PrepareSource(const char* source)
 {
-  std::string s = source;
-  vtkShaderProgram::Substitute(s, "//VTK::System::Dec", "#version 330 core\n");
-  vtkShaderProgram::Substitute(s, "//HV::Defines", defines);
-  // Group votes let the walk evaluate scheme samples for a whole SIMD group at once
-  // (hvWalkFS.glsl, GroupReady); without the extension each ray evaluates its own.
-  vtkShaderProgram::Substitute(s, "//HV::Extensions",
-    "#ifdef GL_ARB_shader_group_vote\n#extension GL_ARB_shader_group_vote : enable\n#endif\n");
-  return s;
+  return hv::PrepareSource(source);
 }
 
-// The frame's shader sources: hvWalkFS.glsl with the defines of the paths the scene
-// needs (optical model, boundary mode, scheme, where the fields live, interior
-// samples, the largest cell) for each brick kind, and the passes' other shaders.
-hv::PassSources MakeSources(int model, int boundary, int scheme, bool scalarOnCells, int doiMode,
-  bool interior, int maxCellPoints, int maxCellEdges)
+// The frame's programs: the variant of the paths the scene needs (optical model,
+// boundary mode, scheme, where the fields live, interior samples, the largest cell),
+// compiled per pass by the mapper's program cache.
+hv::PassSources MakeSources(hv::ProgramCache& programs, int model, int boundary, int scheme,
+  bool scalarOnCells, int doiMode, bool interior, int maxCellPoints, int maxCellEdges)
 {
-  std::ostringstream defines;
-  defines << "#define HV_MODEL " << model << "\n"
-          << "#define HV_BOUNDARY " << boundary << "\n"
-          << "#define HV_SCHEME " << scheme << "\n"
-          << "#define HV_SCALAR_ON_CELLS " << (scalarOnCells ? 1 : 0) << "\n"
-          << "#define HV_DOI_MODE " << doiMode << "\n"
-          << "#define HV_INTERIOR " << (interior ? 1 : 0) << "\n"
-          << "#define HV_MAX_POINTS " << maxCellPoints << "\n"
-          << "#define HV_MAX_EDGES " << maxCellEdges << "\n";
   hv::PassSources sources;
-  sources.EntryVS = PrepareSource(hvEntryVS);
-  sources.EntryPlainFS = PrepareSource(hvEntryFS, "#define HV_RANK_BY_BOX 0\n");
-  sources.EntryRankedFS = PrepareSource(hvEntryFS, "#define HV_RANK_BY_BOX 1\n");
-  sources.ExitFS = PrepareSource(hvExitFS);
+  sources.Programs = &programs;
+  hv::ShaderVariant& v = sources.Scene;
+  v.Model = model;
+  v.Boundary = boundary;
+  v.Scheme = scheme;
+  v.ScalarOnCells = scalarOnCells;
+  v.DOIMode = doiMode;
+  v.Interior = interior;
+  v.MaxPoints = maxCellPoints;
+  v.MaxEdges = maxCellEdges;
   sources.QuadVS = PrepareSource(hvQuadVS);
-  sources.PendingFS = PrepareSource(hvPendingFS);
-  sources.WalkFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 0\n");
-  sources.MarchFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 1\n");
-  sources.EmptyFS = PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 2\n");
-  sources.BoxMarchFS =
-    PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 1\n#define HV_BOX_MARCH 1\n");
-  sources.EmptyBoxFS =
-    PrepareSource(hvWalkFS, defines.str() + "#define HV_STRUCTURED 2\n#define HV_BOX_MARCH 1\n");
   return sources;
 }
 
@@ -203,6 +183,7 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
     hv::FrameUniforms Uniforms;
   } Frame;
   hv::Magnifier Magnifier; // the interactive preset's
+  hv::ProgramCache Programs; // the brick passes' programs, one per variant
   vtkNew<vtkImageData> LastImage;
 
   // Progressive still rendering: the view and scene of the last render, and the
@@ -224,6 +205,7 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
     this->OpacityMapValues.clear();
     this->Targets.Release(window);
     this->Magnifier.Release(window);
+    this->Programs.ReleaseGraphicsResources(window);
     this->Window = nullptr;
   }
 };
@@ -1121,10 +1103,10 @@ bool vtkOpenGLHybridVolumeMapper::PrepareView(
   f.Order = this->FrontToBackOrder(f.Eye);
   this->SetFrameUniforms(scalarWindow);
 
-  // Programs: only the paths this scene needs (cached by the window's shader cache).
-  f.Sources = MakeSources(this->OpticalModel, this->BoundaryMode, f.Scheme, in.ScalarOnCells,
-    in.DOIMode, in.MeshInterior && f.WantInterior && nonTetrahedra, maxCellPoints,
-    maxCellEdges);
+  // Programs: only the paths this scene needs (compiled once per variant, hv::ProgramCache).
+  f.Sources = MakeSources(in.Programs, this->OpticalModel, this->BoundaryMode, f.Scheme,
+    in.ScalarOnCells, in.DOIMode, in.MeshInterior && f.WantInterior && nonTetrahedra,
+    maxCellPoints, maxCellEdges);
   const int* rs = f.RaySize;
   if (!in.Targets.Ensure(window, rs[0], rs[1]) ||
     (f.Scale > 1 && !in.Magnifier.Ensure(window, f.Size[0], f.Size[1], rs[0], rs[1])))

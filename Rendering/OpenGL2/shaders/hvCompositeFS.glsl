@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 //VTK::System::Dec
 // Composites the premultiplied image of the volume (one texel per pixel of the
 // viewport) over the framebuffer (blend ONE, ONE_MINUS_SRC_ALPHA):

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 //VTK::System::Dec
 // HybridVolume crossing count (hvMagnify.h): one crossing of the mesh boundary and
 // its |n.v|, the term the boundary samples' colour and opacity depend on

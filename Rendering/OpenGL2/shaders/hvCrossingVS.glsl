@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 //VTK::System::Dec
 // HybridVolume crossing count (hvMagnify.h), vertex shader: the corners of the mesh
 // boundary's triangles, fetched from the brick's points by gl_VertexID as in the

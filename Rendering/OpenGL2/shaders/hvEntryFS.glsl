@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 //VTK::System::Dec
 //HV::Defines
 // HybridVolume entry pass, fragment shader: keeps the boundary triangles the ray of
@@ -10,20 +12,12 @@ uniform isamplerBuffer in_boundary;
 uniform int in_firstEntry;
 int ip_triangle;
 
-uniform isamplerBuffer in_triangles;
-uniform samplerBuffer in_points;
 uniform isampler2D in_exit; // previous peel: (floatBitsToInt(exit t), entry triangle)
-uniform vec3 in_eye;        // brick-local
-uniform vec3 in_forward;
-uniform vec3 in_right;
-uniform vec3 in_up;
-uniform vec2 in_tan;        // tan of the half view angles (x, y)
-uniform vec2 in_size;       // viewport size in pixels
-uniform vec3 in_boxMin;     // brick box (brick-local; +-3e38 unbounded)
-uniform vec3 in_boxMax;
 uniform float in_boxSlack;  // how far outside the box an entry still counts (caps lie on it)
 
 layout(location = 0) out int fragOutput0;
+
+//HV::Ray::Dec
 
 void main()
 {
@@ -35,24 +29,17 @@ void main()
     discard;
   }
   ip_triangle = texelFetch(in_boundary, gl_PrimitiveID + in_firstEntry).x;
-  vec2 ndc = gl_FragCoord.xy / in_size * 2.0 - 1.0;
-  vec3 dir = normalize(in_forward + ndc.x * in_tan.x * in_right + ndc.y * in_tan.y * in_up);
-  ivec4 t = texelFetch(in_triangles, ip_triangle);
-  vec3 a = texelFetch(in_points, t.x).xyz;
-  vec3 b = texelFetch(in_points, t.y).xyz;
-  vec3 c = texelFetch(in_points, t.z).xyz;
-  vec3 n = cross(b - a, c - a);
-  float nd = dot(n, dir);
+  vec3 dir = PixelRay();
+  float nd;
+  float tEntry = PlaneT(ip_triangle, dir, nd);
   if (!(nd < 0.0))
   {
     discard; // the ray leaves (or grazes) here: not an entry
   }
-  float tEntry = dot(n, a - in_eye) / nd;
   // Only entries a ray meets before it leaves the brick box can draw anything (the
   // walk and the march are clipped to the box).
-  vec3 inv = 1.0 / dir;
-  vec3 ta = (in_boxMin - in_eye) * inv, tb = (in_boxMax - in_eye) * inv;
-  vec3 lo = min(ta, tb), hi = max(ta, tb);
+  vec3 lo, hi;
+  BoxSlab(dir, lo, hi);
   float tb0 = max(lo.x, max(lo.y, lo.z)), tb1 = min(hi.x, min(hi.y, hi.z));
   if (!(tb1 > tb0) || tEntry > tb1 + in_boxSlack)
   {

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 //VTK::System::Dec
 // HybridVolume entry pass, vertex shader: the corners of the brick's entry triangles,
 // drawn indexed from their element buffer (hvGPUBrick.h EntryCorners), so each

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 //VTK::System::Dec
 // HybridVolume magnification (hvMagnify.h): the interactive preset's subsampled
 // accumulation, one ray through the centre of each in_scale x in_scale block of
@@ -28,7 +30,7 @@ uniform vec3 in_boundaryColor;
 uniform int in_lastComposited;       // the farthest crossing is the last sample
 layout(location = 0) out vec4 fragOutput0;
 
-// A boundary sample at |n.v| = nv, premultiplied (hvWalkFS.glsl BoundarySample).
+// A boundary sample at |n.v| = nv, premultiplied (hvOpticsFS.glsl BoundarySample).
 vec4 BoundarySample(float nv)
 {
   if (in_boundary == 1)

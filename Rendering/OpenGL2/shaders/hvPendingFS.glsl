@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 //VTK::System::Dec
 // HybridVolume peel test, fragment shader (one full-screen triangle after a peel,
 // under an occlusion query): passes where a ray of the brick may go on behind this
