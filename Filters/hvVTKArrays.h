@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Small VTK adapters shared by the filters and renderers (private to the project):
 // reading one scalar of a tuple, naming a dataset's arrays in error messages.
 #ifndef hvVTKArrays_h

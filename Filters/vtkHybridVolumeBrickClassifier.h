@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkHybridVolumeBrickClassifier
  * @brief Classifies the bricks of vtkHybridVolumeBrickPartition as empty,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkHybridVolumeBrickPartition
  * @brief Splits an unstructured grid into kD-tree bricks of at most 65,536 cells

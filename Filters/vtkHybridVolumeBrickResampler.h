@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkHybridVolumeBrickResampler
  * @brief Resamples bricks of vtkHybridVolumeBrickPartition onto regular grids, on

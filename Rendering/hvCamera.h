@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The pinhole camera both renderers cast rays from (Documentation/scene-files.md): one
 // definition, plain C++, so that the CPU reference renderer and the OpenGL mapper
 // cannot drift apart (they once did: only the mapper honoured a horizontal view angle).

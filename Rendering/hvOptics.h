@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The optical model of Documentation/optical-model.md as plain C++: the transfer
 // function, both optical models, the extinction conversion and the boundary
 // samples. One definition shared by the reference renderer and the tests; the GLSL

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The quality presets (vtkHybridVolumeMapper::QualityPresets): the one table the
 // OpenGL mapper, the reference renderer's command-line presets and the Python package
 // read (they were written three times, and had drifted apart).

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The image both renderers produce (private to the project): w x h float RGBA,
 // premultiplied, named "RGBA", the image's scalars.
 #ifndef hvRGBAImage_h

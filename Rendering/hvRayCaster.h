@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Casts the rays of the CPU reference renderer through a RayMesh: boundary
 // crossings from a screen-space bin of the boundary triangles, the walk from cell
 // to cell through shared triangles in between, and the integration of the optical

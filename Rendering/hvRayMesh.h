@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The mesh as the CPU reference renderer walks it: every cell prepared by the
 // interpolation core, its faces split into the same triangles that interpolation
 // uses, neighbours across shared triangles, and the boundary (triangles used by one

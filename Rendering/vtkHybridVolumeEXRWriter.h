@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkHybridVolumeEXRWriter
  * @brief Writes a float RGBA vtkImageData to an OpenEXR file (32-bit float channels).

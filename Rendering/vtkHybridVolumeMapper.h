@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkHybridVolumeMapper
  * @brief OpenGL ray caster of mixed-cell unstructured grids, cell by cell, without

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkHybridVolumeReferenceRenderer
  * @brief CPU reference renderer: the continuous image of the optical model, in double.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Headless rendering needs an X server (Debian's VTK is X11 only): the entry script
 # `./hv test` starts Xvfb and exports DISPLAY before running ctest.
 set(HYBRIDVOLUME_TEST_ENV

@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs one test command. Reruns it (at most twice) only when it failed because the X
 # server refused a connection: on the shared Xvfb of these machines about 1 in 100
 # new connections is refused (xdpyinfo in a loop: 2/100), and VTK's X window aborts

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # HybridVolume numerics: header-only C++17 + GLM, no VTK (see hvInterpolation.h).
 add_library(HybridVolumeNumerics INTERFACE)
 target_include_directories(HybridVolumeNumerics INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})

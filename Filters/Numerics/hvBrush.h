@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Smooth brushes of the degree of interest (DOI), as defined in
 // Documentation/scene-files.md. Plain C++ so that the CPU reference renderer, the
 // DOI filter and the unit tests share exactly one definition.

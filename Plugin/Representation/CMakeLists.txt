@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 vtk_module_add_module(HybridVolume::Representation
   CLASSES vtkHybridVolumeRepresentation)
 vtk_module_compile_options(HybridVolume::Representation PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Benchmark of the CPU reference renderer (prints a table; not a test).
 
 Rays per second and samples per second for each interpolation scheme and quality,

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The first image a new user gets: mean alpha over the covered pixels of the default
 scene (no tf.json: window = the array's range, unit distance from the mesh) for each
 mesh and point array, with DOI 1 (the command line's default) and with ParaView's

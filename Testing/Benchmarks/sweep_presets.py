@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Accuracy sweep: the OpenGL backend at every preset, bricking and budget against the
 CPU reference backend, on demo meshes generated with different options (a table, not
 a test; run with Debian's /usr/bin/python3 and a DISPLAY).

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Brick partition, classification and resampling tests (C++, NO_VALID logic tests),
 # and the brick benchmark (not a test: run bin/hvBrickBenchmark).
 set(brick_tests

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkHybridVolumeBrickClassifier on hand-made bricks (expected importance order,
 // classes, bytes, caching) and vtkHybridVolumeBrickResampler (exact mode on a
 // linear field, splat mode on a smooth field, validity mask, resolution, caching).

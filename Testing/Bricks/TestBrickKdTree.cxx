@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Plain C++ tests of hvKdTree.h and hvConvexClip.h (no pipeline): limits and
 // termination of BuildKdTree, front-to-back order as a visibility order, the flat
 // round trip, and cell clipping: cap area and orientation on a cube, volumes of

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkHybridVolumeBrickPartition on the demo mesh and a warped mixed mesh: every
 // cell in a brick and owned once, limits, clipped volumes (cells clipped to their
 // bricks with the filter's caps) summing to the grid volume, arrays and original

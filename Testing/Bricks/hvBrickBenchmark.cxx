@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Benchmark of the brick filters (not a test). Prints a table of times, memory and
 // brick counts against the targets, with in-process baselines (a deep copy
 // of the grid).

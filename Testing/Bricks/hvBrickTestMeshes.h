@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Synthetic mixed-cell meshes for the brick tests and the benchmark: a lattice of
 // cubes with jittered (so warped, non-planar quad) points, each cube made into a
 // hexahedron, 2 wedges, 6 tetrahedra, a pyramid + 4 tetrahedra... chosen by a

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Helpers shared by the brick tests: checks that print measured values next to
 // their bounds, and per-brick geometry (cell surfaces, caps) read back from a
 // partition output.

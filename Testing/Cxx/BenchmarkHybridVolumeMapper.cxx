@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Benchmark: frame time of vtkHybridVolumeMapper (each preset) against
 // vtkProjectedTetrahedraMapper (after vtkDataSetTriangleFilter, timed separately) on
 // one mesh, in one process with the same scene, and the error of each against the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The DOI filter against the brush formula of scene-files.md at sampled points,
 // combination modes, pass-through, cell arrays, NaN handling and error paths.
 #include "hvTestUtilities.h"

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The EXR writer keeps float RGBA exactly (32-bit channels) and flips rows to EXR's
 // top-down order; read back with OpenEXR's own reader.
 #include "hvTestUtilities.h"

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Opens an offscreen render window and checks for OpenGL 3.2 core or newer, which
 // every HybridVolume shader path needs. Prints the GL renderer string.
 #include "vtkNew.h"

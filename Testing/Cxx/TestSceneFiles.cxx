@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Scene files (Documentation/scene-files.md): defaults, full files, and that every
 // malformed or unknown key is an error that leaves the scene unchanged.
 #include "hvTestUtilities.h"

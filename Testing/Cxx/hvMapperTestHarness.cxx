@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The harness of the mapper's image tests (hvMapperTestHarness.h).
 #include "hvMapperTestHarness.h"
 

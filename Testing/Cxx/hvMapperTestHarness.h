@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The harness of the image tests of vtkHybridVolumeMapper (OpenGL) against the CPU
 // reference renderer of the same scene (vtkHybridVolumeReferenceRenderer): one
 // scenario per executable and ctest entry (Testing/Cxx/Mapper/TestMapper*.cxx, ctest

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // One X display connection per test process, opened with retries.
 //
 // Why: the shared Xvfb of the test machines refuses a few percent of new

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Small helpers shared by the C++ tests: a check that counts failures and an
 // observer that captures VTK errors so that error paths can be asserted.
 #ifndef hvTestUtilities_h

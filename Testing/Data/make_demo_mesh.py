@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Deterministic generator of HybridVolume's demo scene and test meshes.
 
 A CFD-like channel x in [0,4], y in [0,1], z in [0,1] around a box obstacle, built

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Deterministic generator of test and benchmark meshes made by generators other than
 make_demo_mesh.py (gmsh and VTK's own Delaunay), with point arrays and no active scalars.
 

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """A benchmark mesh of warped hexahedra: N x N x N cells over [0,2] x [0,1] x [0,1],
 every point displaced smoothly (non-planar faces), with the analytic point field
 Temperature = 350 + 40 sin(3x) cos(2y) + 30z. Run with Debian's /usr/bin/python3:

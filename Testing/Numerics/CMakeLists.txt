@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Tests and benchmark of Filters/Numerics (plain C++, no VTK; the cross-check
 # compares with VTK through /usr/bin/python3 when that can import vtk).
 add_library(hvNumericsTestUtil STATIC hvTestUtil.cxx hvTestShapes.cxx)

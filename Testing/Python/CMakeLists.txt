@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Python tests run with Debian's /usr/bin/python3 (which has ParaView's VTK) and with
 # pvpython; each test file is a plain script that exits non-zero on failure.
 function (hybridvolume_python_test name interpreter script)

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Helpers shared by the Python tests: small meshes built by hand, the pinhole
 camera of scene-files.md restated independently, and rendering through the
 reference renderer into numpy arrays."""

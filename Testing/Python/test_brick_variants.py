@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Bricked OpenGL renders of demo-mesh variants against the reference backend, in
 the configurations where Testing/Benchmarks/sweep_presets.py found errors: small
 bricks far from the origin (a ray from a fallback entry ended at mesh boundary

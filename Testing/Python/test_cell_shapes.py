@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Cell shapes that CFD meshes have and the demo mesh lacks, with both backends
 (8-bit images, surfaces and silhouettes; the OpenGL backend in one brick and in kD
 bricks).

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The hybridvolume command line: every error path gives one line and exit code 2
 (no traceback); `info` on the demo mesh; readers for .vtk, .pvtu and .vtm."""
 

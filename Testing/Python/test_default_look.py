@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """A readable first image from the command line's defaults (no tf.json: the window is
 the array's range and the unit distance comes from the mesh): on the demo and on the
 foreign-mesh suite (Testing/Data/make_foreign_meshes.py), for every point array, with

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Renders the built-in demo scene exactly as `./hv demo` does (same command line,
 OpenGL hybrid mapper) and checks the images: expected size, not empty, plausible
 content, and close to the CPU reference renderer's image of the same scene."""

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The DOI as a function of the rendered scalar, evaluated at every sample
 (Documentation/optical-model.md): tf.json's "opacity" rows (ParaView's opacity editor)
 and brushes on the rendered array.

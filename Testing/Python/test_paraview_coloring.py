@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The "Hybrid Volume" representation renders the array ParaView colours by, on meshes
 from other generators (Testing/Data/make_foreign_meshes.py) that have no active
 scalars, or whose active scalars are another array.

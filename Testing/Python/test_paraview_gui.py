@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """GUI smoke test of the ParaView plugin: the real `paraview` client (not pvpython), with
 `--dr` (no user settings), under the test display ($DISPLAY), plays
 test_paraview_gui.xml (ParaView's QtTesting XML playback, `--test-script ... --exit`):

@@ -1,4 +1,6 @@
 <?xml version="1.0" ?>
+<!-- SPDX-FileCopyrightText: 2026 HybridVolume developers -->
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <!--
   GUI playback of the "Hybrid Volume" smoke test (ParaView 5.11's QtTesting XML; Debian's
   ParaView plays .xml test scripts only, not .py ones). Played by test_paraview_gui.py:

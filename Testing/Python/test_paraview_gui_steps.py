@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Steps of the GUI smoke test that run inside ParaView's GUI, in its Python shell
 (test_paraview_gui.xml types `exec(open(HV_GUI_STEPS).read())` and then
 `hv_gui_step(NAME)` into the shell). They act on the GUI's own session: the active

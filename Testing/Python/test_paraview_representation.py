@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The "Hybrid Volume" representation in pvpython/pvbatch: load the plugin, show
 the demo mesh with it, save a screenshot, and compare it with the image of the same
 scene from the command line (CPU reference renderer). Bound: RMSE 4/255 over RGB

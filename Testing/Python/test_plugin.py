@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The ParaView plugin loads in pvpython/pvbatch and its proxies exist."""
 import os
 import sys

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Readers beyond VTK XML: an Exodus II file and an OpenFOAM case (with two time steps)
 go through `hybridvolume info` and `render`; Exodus gives the image of the same grid as
 .vtu, OpenFOAM selects its time steps (the step at or before --time)."""

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Runs the README's documented examples as a new user would (the shell lines of its
 "Examples" section and its Python snippet), with build/ and out/ pointing at this
 build and a scratch folder, and checks that each succeeds and writes its files."""

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Bad input to the reference renderer: clear errors or counted warnings, never a
 NaN pixel, a crash or a hang."""
 

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The CPU reference renderer against closed-form images (issue: interpolation
 core and reference renderer). Bound: 1e-6 per channel, converged mode."""
 

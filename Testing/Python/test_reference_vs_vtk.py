@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Independent cross-check of the reference renderer on the demo mesh: with DOI = 1
 and no boundary, VTK's ZSweep and Bunyk mappers render the same continuous image
 (optical-model.md, "Comparing with VTK's own mappers"). Bound: RMSE 0.015 over RGB

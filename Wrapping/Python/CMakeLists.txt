@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The wrapped modules land in <build>/lib/python3/dist-packages/hybridvolume/ beside
 # the pure-Python helpers of the package, so PYTHONPATH=<that dir's parent> imports it.
 vtk_module_python_default_destination(hybridvolume_python_destination)

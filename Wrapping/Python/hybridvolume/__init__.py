@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """HybridVolume: hybrid brick raycasting of mixed-cell unstructured grids.
 
 The wrapped VTK classes of the HybridVolume modules are importable from this

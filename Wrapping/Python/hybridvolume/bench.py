@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`hybridvolume bench`: the speed-accuracy trade of every backend and preset
 against VTK's own unstructured volume mappers on the same scene.
 

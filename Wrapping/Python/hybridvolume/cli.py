@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """hybridvolume: render and inspect mixed-cell unstructured grids.
 
 Errors in the input (unreadable file, unknown array, unknown JSON key, bad range)

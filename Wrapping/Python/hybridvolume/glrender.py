@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Rendering with the OpenGL hybrid mapper (vtkHybridVolumeMapper) off screen, and
 writing float RGBA images (ours or the reference renderer's) to PNG and EXR."""
 

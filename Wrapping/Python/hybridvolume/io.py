@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 HybridVolume developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Reading meshes: whatever VTK's readers of this build handle, as one
 vtkUnstructuredGrid, at a chosen time step."""
 
