@@ -40,7 +40,7 @@ struct vtkHybridVolumeBrickClassifier::vtkInternals
   std::vector<Key> DOIKeys, ScalarKeys;
   std::vector<hv::BrickStatistics> Stats;
   std::vector<long long> Bytes;
-  std::vector<int> Classes;
+  std::vector<hv::BrickClass> Classes;
 };
 
 vtkHybridVolumeBrickClassifier::vtkHybridVolumeBrickClassifier()
@@ -61,7 +61,7 @@ int vtkHybridVolumeBrickClassifier::GetNumberOfBricks() const
 }
 int vtkHybridVolumeBrickClassifier::GetBrickClass(int b) const
 {
-  return b >= 0 && b < this->GetNumberOfBricks() ? this->Internals->Classes[b] : -1;
+  return b >= 0 && b < this->GetNumberOfBricks() ? static_cast<int>(this->Internals->Classes[b]) : -1;
 }
 double vtkHybridVolumeBrickClassifier::GetBrickImportance(int b) const
 {
@@ -258,7 +258,7 @@ int vtkHybridVolumeBrickClassifier::RequestData(
   for (int b = 0; b < nb; ++b)
   {
     const hv::BrickStatistics& s = in.Stats[b];
-    cls->SetValue(b, in.Classes[b]);
+    cls->SetValue(b, static_cast<int>(in.Classes[b]));
     imp->SetValue(b, s.Importance());
     mean->SetValue(b, s.meanDOI);
     de->SetValue(b, s.doiEntropy);

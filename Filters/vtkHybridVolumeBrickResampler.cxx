@@ -524,7 +524,7 @@ int vtkHybridVolumeBrickResampler::RequestData(
   for (int b = 0; b < nb; ++b)
   {
     const bool wanted = this->ResampleAllBricks || !classes || classes->GetNumberOfTuples() != nb ||
-      classes->GetValue(b) == hv::BrickStructured;
+      classes->GetValue(b) == static_cast<int>(hv::BrickClass::Structured);
     if (!wanted || this->OnDemand)
     {
       output->SetPartition(b, nullptr);

@@ -102,11 +102,12 @@ inline double NormalizedEntropy(const std::vector<long long>& h)
   return std::min(1.0, std::max(0.0, e / std::log(static_cast<double>(h.size()))));
 }
 
-enum BrickClass : int
+/** A brick's form (the paper's classes): boundary only, cell by cell, or resampled. */
+enum class BrickClass : int
 {
-  BrickEmpty = 0,
-  BrickUnstructured = 1,
-  BrickStructured = 2
+  Empty = 0,
+  Unstructured = 1,
+  Structured = 2
 };
 
 struct BrickStatistics
@@ -124,16 +125,16 @@ struct BrickStatistics
  * Returns the bytes used by the unstructured bricks.
  */
 inline long long ChooseClasses(const std::vector<BrickStatistics>& stats, const std::vector<long long>& bytes,
-  long long budget, std::vector<int>& classes, std::vector<int>* order = nullptr)
+  long long budget, std::vector<BrickClass>& classes, std::vector<int>* order = nullptr)
 {
   const size_t n = stats.size();
-  classes.assign(n, BrickStructured);
+  classes.assign(n, BrickClass::Structured);
   std::vector<int> idx;
   for (size_t i = 0; i < n; ++i)
   {
     if (stats[i].maxDOI <= 0)
     {
-      classes[i] = BrickEmpty;
+      classes[i] = BrickClass::Empty;
     }
     else
     {
@@ -148,7 +149,7 @@ inline long long ChooseClasses(const std::vector<BrickStatistics>& stats, const 
   {
     if (!full && used + bytes[i] <= budget)
     {
-      classes[i] = BrickUnstructured;
+      classes[i] = BrickClass::Unstructured;
       used += bytes[i];
     }
     else

@@ -11,13 +11,14 @@ Residency AssignResidency(
 {
   const std::size_t n = bricks.BaseClass.size();
   Residency r;
-  r.Class.assign(n, 0);
+  r.Class.assign(n, hv::BrickClass::Empty);
   r.Resident.assign(n, 0);
   for (std::size_t p = 0; p < n; ++p)
   {
     r.Resident[p] = p < visible.size() && visible[p] ? 1 : 0;
-    r.Class[p] = bricks.BaseClass[p] == 0 ? 0 : 2;
-    if (r.Resident[p] && r.Class[p] != 0)
+    r.Class[p] = bricks.BaseClass[p] == hv::BrickClass::Empty ? hv::BrickClass::Empty
+                                                               : hv::BrickClass::Structured;
+    if (r.Resident[p] && r.Class[p] != hv::BrickClass::Empty)
     {
       r.StructuredBytes += bricks.StructuredBytes[p];
     }
@@ -34,16 +35,16 @@ Residency AssignResidency(
     const long long extra = bricks.UnstructuredBytes[p] - bricks.StructuredBytes[p];
     if (r.Resident[p] && used <= interactiveBudget && extra <= interactiveBudget - used)
     {
-      r.Class[p] = r.InteractiveClass[p] = 1;
+      r.Class[p] = r.InteractiveClass[p] = hv::BrickClass::Unstructured;
       used += extra;
     }
   }
   for (int p : bricks.ByImportance)
   {
     const long long extra = bricks.UnstructuredBytes[p];
-    if (r.Resident[p] && r.Class[p] == 2 && used <= budget && extra <= budget - used)
+    if (r.Resident[p] && r.Class[p] == hv::BrickClass::Structured && used <= budget && extra <= budget - used)
     {
-      r.Class[p] = 1; // and InteractiveClass 2: both forms
+      r.Class[p] = hv::BrickClass::Unstructured; // and InteractiveClass 2: both forms
       used += extra;
     }
   }

@@ -15,6 +15,8 @@
 #ifndef hvBrickBudget_h
 #define hvBrickBudget_h
 
+#include "hvBrickClassify.h"
+
 #include <vector>
 
 namespace hv
@@ -22,15 +24,15 @@ namespace hv
 struct BrickBudget
 {
   // Per brick: 0 empty, else a candidate; and its bytes in each form.
-  std::vector<int> BaseClass;
+  std::vector<BrickClass> BaseClass;
   std::vector<long long> StructuredBytes, UnstructuredBytes;
   std::vector<int> ByImportance; // the non-empty bricks, most important first
 };
 
 struct Residency
 {
-  std::vector<int> Class;     // per brick: 0 empty, 1 unstructured, 2 structured
-  std::vector<int> InteractiveClass; // per brick: its class in interactive frames
+  std::vector<BrickClass> Class;            // per brick
+  std::vector<BrickClass> InteractiveClass; // per brick: its class in interactive frames
   std::vector<char> Resident; // per brick: the GPU holds it (visible and drawn)
   long long StructuredBytes = 0; // what the visible bricks' structured forms need
   long long Bytes = 0;           // what the resident bricks hold in all

@@ -279,12 +279,12 @@ bool BrickPasses::DrawRays(ShaderPass pass, bool fromEntries, GPUBrick& br,
     t.EntryTexture->Activate();
     walk->SetUniformi("in_entry", t.EntryTexture->GetTextureUnit());
   }
-  if (fromEntries && br.DrawClass != 1)
+  if (fromEntries && br.DrawClass != hv::BrickClass::Unstructured)
   {
     t.ExitTriTexture->Activate();
     walk->SetUniformi("in_exitTri", t.ExitTriTexture->GetTextureUnit());
   }
-  if (br.DrawClass == 2 && br.Volume)
+  if (br.DrawClass == hv::BrickClass::Structured && br.Volume)
   {
     br.Volume->Activate();
     walk->SetUniformi("in_volume", br.Volume->GetTextureUnit());
@@ -323,11 +323,11 @@ bool BrickPasses::DrawRays(ShaderPass pass, bool fromEntries, GPUBrick& br,
   {
     t.EntryTexture->Deactivate();
   }
-  if (fromEntries && br.DrawClass != 1)
+  if (fromEntries && br.DrawClass != hv::BrickClass::Unstructured)
   {
     t.ExitTriTexture->Deactivate();
   }
-  if (br.DrawClass == 2 && br.Volume)
+  if (br.DrawClass == hv::BrickClass::Structured && br.Volume)
   {
     br.Volume->Deactivate();
   }
@@ -338,7 +338,7 @@ bool BrickPasses::DrawRays(ShaderPass pass, bool fromEntries, GPUBrick& br,
 bool BrickPasses::BoxMarch(GPUBrick& br, const BrickView& view)
 {
   const ShaderPass pass =
-    br.DrawClass == 2 && br.Volume ? ShaderPass::BoxMarch : ShaderPass::EmptyBox;
+    br.DrawClass == hv::BrickClass::Structured && br.Volume ? ShaderPass::BoxMarch : ShaderPass::EmptyBox;
   return this->DrawRays(pass, false, br, view);
 }
 
@@ -354,10 +354,10 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
   // Unstructured kD bricks enter at their caps first (hvEntryFS.glsl HV_RANK_BY_BOX);
   // structured and empty bricks peel through the boundary of their cells.
   const ShaderPass entryPass =
-    br.DrawClass == 1 && br.Clip ? ShaderPass::RankedEntry : ShaderPass::Entry;
-  const ShaderPass raysPass = br.DrawClass == 1
+    br.DrawClass == hv::BrickClass::Unstructured && br.Clip ? ShaderPass::RankedEntry : ShaderPass::Entry;
+  const ShaderPass raysPass = br.DrawClass == hv::BrickClass::Unstructured
     ? ShaderPass::Walk
-    : (br.DrawClass == 2 && br.Volume ? ShaderPass::March : ShaderPass::Empty);
+    : (br.DrawClass == hv::BrickClass::Structured && br.Volume ? ShaderPass::March : ShaderPass::Empty);
   const GLint none[4] = { -1, 0, 0, 0 };
   const GLfloat one = 1.0f;
   for (int peel = 0; peel < maxPeels; ++peel)
@@ -402,7 +402,7 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
       // inside the box (caps lie behind them or face away); a ray that left the mesh
       // before reaching the box re-enters at the boundary of a straddling cell (in
       // group 0), from where the walk is clipped to the box as from a cap.
-      this->DrawEntries(entry, br, view, false, peel == 0 && br.DrawClass == 1);
+      this->DrawEntries(entry, br, view, false, peel == 0 && br.DrawClass == hv::BrickClass::Unstructured);
       t.ExitTexture->Deactivate();
       this->UnbindMesh(br);
       if (query)
@@ -417,7 +417,7 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
       }
     }
 
-    if (br.DrawClass != 1)
+    if (br.DrawClass != hv::BrickClass::Unstructured)
     {
       // Structured and empty bricks: the exit, the nearest leaving boundary triangle
       // behind this peel's entry.

@@ -41,7 +41,7 @@ vtkIdType BoundaryCornerBytes(const std::vector<int>& triangles, const std::vect
 
 std::string FieldKey(const std::string& fields, const GPUBrick& b)
 {
-  return fields + (b.Class == 1 ? ":u" : ":s");
+  return fields + (b.Class == hv::BrickClass::Unstructured ? ":u" : ":s");
 }
 
 vtkIdType UnstructuredBrickBytes(const GPUMesh& m)
@@ -290,7 +290,7 @@ bool UploadBrickVolume(
 bool UploadBrick(GPUBrick& b, vtkOpenGLRenderWindow* window, const FieldArrays& fields,
   int component, const std::string& fieldKey, const double linearTolerance[2], std::string& error)
 {
-  if (b.Class != 2 && b.InteractiveClass != 2 && b.Volume)
+  if (b.Class != hv::BrickClass::Structured && b.InteractiveClass != hv::BrickClass::Structured && b.Volume)
   {
     b.Volume->ReleaseGraphicsResources(window); // promoted in both presets: no 3D texture
     b.Volume = nullptr;
@@ -299,7 +299,7 @@ bool UploadBrick(GPUBrick& b, vtkOpenGLRenderWindow* window, const FieldArrays& 
   // Geometry: unstructured bricks walk through every face triangle; structured and
   // empty bricks only peel through their boundary, so they hold just the boundary
   // triangles and their points (a 64K-cell brick: ~10x fewer triangles).
-  const int geometry = b.Class == 1 ? 1 : 2;
+  const int geometry = b.Class == hv::BrickClass::Unstructured ? 1 : 2;
   if (b.Uploaded != geometry)
   {
     bool ok = true;
@@ -329,7 +329,7 @@ bool UploadBrick(GPUBrick& b, vtkOpenGLRenderWindow* window, const FieldArrays& 
     }
     b.Uploaded = geometry;
   }
-  if (b.Class == 1 && !b.UploadedCells)
+  if (b.Class == hv::BrickClass::Unstructured && !b.UploadedCells)
   {
     // The walk's cell sets: unstructured bricks only.
     bool ok = b.Cells.Upload(window, b.Mesh.Cells, 4, VTK_INT, GL_RGBA32I);
@@ -344,7 +344,7 @@ bool UploadBrick(GPUBrick& b, vtkOpenGLRenderWindow* window, const FieldArrays& 
     }
     b.UploadedCells = true;
   }
-  else if (b.Class != 1 && b.UploadedCells)
+  else if (b.Class != hv::BrickClass::Unstructured && b.UploadedCells)
   {
     for (TextureBuffer* t : { &b.Cells, &b.Interior, &b.CellPoints, &b.CellPointIds, &b.CellEdges,
            &b.PointValues, &b.CellValues })
@@ -361,7 +361,7 @@ bool UploadBrick(GPUBrick& b, vtkOpenGLRenderWindow* window, const FieldArrays& 
   b.LinearCells =
     BrickValues(b, fields, component, &pointValues, &cellValues, b.ValueRange, linearTolerance);
   b.RangeKey = fieldKey;
-  if (b.Class == 1 &&
+  if (b.Class == hv::BrickClass::Unstructured &&
     (!b.PointValues.Upload(window, pointValues, 2, VTK_FLOAT, GL_RG32F) ||
       !b.CellValues.Upload(window, cellValues, 4, VTK_FLOAT, GL_RGBA32F)))
   {

@@ -7,6 +7,7 @@
 #ifndef hvGPUBrick_h
 #define hvGPUBrick_h
 
+#include "hvBrickClassify.h"
 #include "hvGPUMesh.h"
 
 #include "vtkIdTypeArray.h"
@@ -115,9 +116,9 @@ struct GPUBrick
   // 2 structured (ray-march of Volume, the resampled brick); the class of interactive
   // frames (an unstructured brick may be drawn structured there: then it holds both
   // forms); and the class the current frame draws it in.
-  int Class = 1;
-  int InteractiveClass = 1;
-  int DrawClass = 1;
+  BrickClass Class = BrickClass::Unstructured;
+  BrickClass InteractiveClass = BrickClass::Unstructured;
+  BrickClass DrawClass = BrickClass::Unstructured;
   vtkSmartPointer<vtkTextureObject> Volume; // RGBA16 (scalar m, doi m, m, 0), normalized
   std::size_t VolumeBytes = 0;
   float VolumeOrigin[3] = { 0, 0, 0 }; // brick-local centre of voxel (0,0,0)

@@ -361,7 +361,7 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
   const int nb = static_cast<int>(in.Bricks.size());
   for (auto& b : in.Bricks)
   {
-    b->Class = 1;
+    b->Class = hv::BrickClass::Unstructured;
   }
   if (classify)
   {
@@ -408,7 +408,7 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
     in.Resampler->Update();
     for (int p = 0; p < nb && p < in.Classifier->GetNumberOfBricks(); ++p)
     {
-      in.Bricks[p]->Class = in.Classifier->GetBrickClass(p);
+      in.Bricks[p]->Class = static_cast<hv::BrickClass>(in.Classifier->GetBrickClass(p));
     }
     // The budget covers every texture the bricks hold (AssignResidency, per view:
     // hvBrickBudget.h). Each visible non-empty brick holds at least its structured
@@ -418,7 +418,7 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
     // the structured bricks out: it decides which bricks are empty, the budget the
     // rest.)
     hv::BrickBudget& bb = in.Budget;
-    bb.BaseClass.assign(nb, 0);
+    bb.BaseClass.assign(nb, hv::BrickClass::Empty);
     bb.StructuredBytes.assign(nb, 0);
     bb.UnstructuredBytes.assign(nb, 0);
     bb.ByImportance.clear();
@@ -426,7 +426,7 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
     {
       Brick& b = *in.Bricks[p];
       bb.BaseClass[p] = b.Class;
-      if (b.Class != 0)
+      if (b.Class != hv::BrickClass::Empty)
       {
         bb.ByImportance.push_back(p);
         bb.StructuredBytes[p] = hv::StructuredBrickBytes(b, this->ResampleResolutionScale);
@@ -497,7 +497,7 @@ void vtkOpenGLHybridVolumeMapper::CountTextureBytes(int w, int h, int rw, int rh
   for (auto& b : in.Bricks)
   {
     const vtkIdType bytes = hv::HeldBytes(*b);
-    (b->Class == 1 ? this->UnstructuredTextureBytes : this->StructuredTextureBytes) += bytes;
+    (b->Class == hv::BrickClass::Unstructured ? this->UnstructuredTextureBytes : this->StructuredTextureBytes) += bytes;
     this->TextureBytes += bytes;
   }
   this->TextureBytes += static_cast<vtkIdType>(hv::PeelTargets::Bytes(rw, rh));
@@ -529,7 +529,7 @@ void vtkOpenGLHybridVolumeMapper::AssignResidency(const std::vector<char>& visib
   }
   else
   {
-    r.Class.assign(nb, 1);
+    r.Class.assign(nb, hv::BrickClass::Unstructured);
     r.InteractiveClass = r.Class;
     r.Resident = visible;
   }
@@ -537,7 +537,7 @@ void vtkOpenGLHybridVolumeMapper::AssignResidency(const std::vector<char>& visib
   {
     // Rays from an eye inside the mesh start in its cell: only the walk can (its
     // brick is cell by cell whatever the budget; the budget may be exceeded by it).
-    r.Class[in.EyeBrick] = r.InteractiveClass[in.EyeBrick] = 1;
+    r.Class[in.EyeBrick] = r.InteractiveClass[in.EyeBrick] = hv::BrickClass::Unstructured;
     r.Resident[in.EyeBrick] = 1;
   }
   this->TextureBudgetExceeded = r.Exceeded;
@@ -561,9 +561,9 @@ void vtkOpenGLHybridVolumeMapper::AssignResidency(const std::vector<char>& visib
     this->NumberOfResidentBricks += b.Resident ? 1 : 0;
     if (b.Grid->GetNumberOfCells() > 0)
     {
-      ++(b.Class == 0
+      ++(b.Class == hv::BrickClass::Empty
           ? this->NumberOfEmptyBricks
-          : (b.Class == 1 ? this->NumberOfUnstructuredBricks : this->NumberOfStructuredBricks));
+          : (b.Class == hv::BrickClass::Unstructured ? this->NumberOfUnstructuredBricks : this->NumberOfStructuredBricks));
     }
   }
 }
@@ -626,7 +626,7 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
       vtkErrorMacro(<< error);
       return false;
     }
-    this->NumberOfLinearCells += brick->Resident && brick->Class == 1 ? brick->LinearCells : 0;
+    this->NumberOfLinearCells += brick->Resident && brick->Class == hv::BrickClass::Unstructured ? brick->LinearCells : 0;
   }
   in.ScalarRange[0] = VTK_DOUBLE_MAX;
   in.ScalarRange[1] = -VTK_DOUBLE_MAX;
@@ -1200,32 +1200,32 @@ bool vtkOpenGLHybridVolumeMapper::DrawBricks(
     // Interactive frames draw a brick that still frames walk structured once its
     // structured form is made (InteractiveResampleLimit per frame; until then walked).
     br.DrawClass = f.Preset == INTERACTIVE ? br.InteractiveClass : br.Class;
-    if (br.DrawClass == 2 && !br.Volume && br.Class == 1)
+    if (br.DrawClass == hv::BrickClass::Structured && !br.Volume && br.Class == hv::BrickClass::Unstructured)
     {
       if (interactiveResamples == this->InteractiveResampleLimit)
       {
-        br.DrawClass = 1;
+        br.DrawClass = hv::BrickClass::Unstructured;
       }
       else
       {
         ++interactiveResamples;
       }
     }
-    if (br.DrawClass == 2 && !br.Volume)
+    if (br.DrawClass == hv::BrickClass::Structured && !br.Volume)
     {
       if (!this->UploadBrickVolume(brickIndex))
       {
         return false;
       }
-      (br.Class == 1 ? this->UnstructuredTextureBytes : this->StructuredTextureBytes) +=
+      (br.Class == hv::BrickClass::Unstructured ? this->UnstructuredTextureBytes : this->StructuredTextureBytes) +=
         static_cast<vtkIdType>(br.VolumeBytes);
       this->TextureBytes += static_cast<vtkIdType>(br.VolumeBytes);
     }
     // Structured and empty bricks inside the mesh draw in one box march (boundary
     // samples only at walls on the box). Empty bricks draw only boundary samples.
     const bool boxMarch =
-      br.DrawClass != 1 && br.Clip && br.Contact.Inside && !hv::EyeInCellBox(br, E);
-    if (br.DrawClass == 0 &&
+      br.DrawClass != hv::BrickClass::Unstructured && br.Clip && br.Contact.Inside && !hv::EyeInCellBox(br, E);
+    if (br.DrawClass == hv::BrickClass::Empty &&
       (this->BoundaryMode == BOUNDARY_NONE || (boxMarch && br.Contact.WallFaces == 0)))
     {
       continue;
@@ -1249,7 +1249,7 @@ bool vtkOpenGLHybridVolumeMapper::DrawBricks(
     }
     this->LastNumberOfPeels += boxMarch ? 1 : peels;
     this->LastNumberOfBoxMarchedBricks += boxMarch ? 1 : 0;
-    this->LastNumberOfWalkedBricks += br.DrawClass == 1 ? 1 : 0;
+    this->LastNumberOfWalkedBricks += br.DrawClass == hv::BrickClass::Unstructured ? 1 : 0;
   }
   return true;
 }

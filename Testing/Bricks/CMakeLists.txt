@@ -11,6 +11,7 @@ set(brick_tests
 add_executable(TestBrickBudget TestBrickBudget.cxx
   ${CMAKE_SOURCE_DIR}/Rendering/OpenGL2/hvBrickBudget.cxx)
 target_include_directories(TestBrickBudget PRIVATE ${CMAKE_SOURCE_DIR}/Rendering/OpenGL2)
+target_link_libraries(TestBrickBudget PRIVATE HybridVolumeNumerics) # hv::BrickClass
 target_compile_options(TestBrickBudget PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})
 add_test(NAME bricks.TestBrickBudget COMMAND TestBrickBudget)
 

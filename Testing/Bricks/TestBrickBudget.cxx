@@ -6,6 +6,7 @@
 #include "hvBrickBudget.h"
 
 #include <cstdio>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -18,12 +19,23 @@ void Expect(bool ok, const std::string& what)
   failures += ok ? 0 : 1;
 }
 
+// Classes from their numbers (0 empty, 1 unstructured, 2 structured), for short tables.
+std::vector<hv::BrickClass> Classes(std::initializer_list<int> values)
+{
+  std::vector<hv::BrickClass> c;
+  for (int v : values)
+  {
+    c.push_back(static_cast<hv::BrickClass>(v));
+  }
+  return c;
+}
+
 // Four bricks: brick 1 empty; importance 3, 0, 2; structured 10 bytes each, cell by
 // cell 40 (so a promotion adds 30).
 hv::BrickBudget FourBricks()
 {
   hv::BrickBudget b;
-  b.BaseClass = { 2, 0, 2, 2 };
+  b.BaseClass = Classes({ 2, 0, 2, 2 });
   b.StructuredBytes = { 10, 0, 10, 10 };
   b.UnstructuredBytes = { 40, 0, 40, 40 };
   b.ByImportance = { 3, 0, 2 };
@@ -38,28 +50,28 @@ int main()
 
   hv::Residency r = hv::AssignResidency(b, all, 30 + 30);
   Expect(r.StructuredBytes == 30 && !r.Exceeded, "all in view: the structured forms need 30 bytes");
-  Expect(r.Class == std::vector<int>({ 2, 0, 2, 1 }),
+  Expect(r.Class == Classes({ 2, 0, 2, 1 }),
     "budget 60: the most important brick (3) is promoted, the next (0) does not fit");
 
   r = hv::AssignResidency(b, all, 30 + 60);
-  Expect(r.Class == std::vector<int>({ 1, 0, 2, 1 }),
+  Expect(r.Class == Classes({ 1, 0, 2, 1 }),
     "budget 90 (exactly two promotions): bricks 3 and 0 are promoted, in importance order");
 
   r = hv::AssignResidency(b, { 0, 1, 1, 0 }, 30 + 30);
   Expect(r.Resident == std::vector<char>({ 0, 1, 1, 0 }), "out of view: not resident");
-  Expect(r.StructuredBytes == 10 && r.Class == std::vector<int>({ 2, 0, 1, 2 }),
+  Expect(r.StructuredBytes == 10 && r.Class == Classes({ 2, 0, 1, 2 }),
     "bricks 0 and 3 out of view: the budget goes to brick 2, the only visible candidate");
 
   r = hv::AssignResidency(b, all, 0);
-  Expect(!r.Exceeded && r.Class == std::vector<int>({ 2, 0, 2, 2 }),
+  Expect(!r.Exceeded && r.Class == Classes({ 2, 0, 2, 2 }),
     "budget 0: every brick structured, no excess reported");
 
   r = hv::AssignResidency(b, all, 20);
-  Expect(r.Exceeded && r.Class == std::vector<int>({ 2, 0, 2, 2 }),
+  Expect(r.Exceeded && r.Class == Classes({ 2, 0, 2, 2 }),
     "budget 20 < 30: every brick structured and the excess reported");
 
   r = hv::AssignResidency(b, { 0, 0, 0, 0 }, 1000);
-  Expect(r.StructuredBytes == 0 && r.Class == std::vector<int>({ 2, 0, 2, 2 }) &&
+  Expect(r.StructuredBytes == 0 && r.Class == Classes({ 2, 0, 2, 2 }) &&
       r.Resident == std::vector<char>({ 0, 0, 0, 0 }),
     "nothing in view: nothing resident, nothing promoted");
 
@@ -67,20 +79,20 @@ int main()
   // leave (90 bytes here) are drawn cell by cell in both presets; the still frames'
   // other promotions keep their structured form too (a whole 40 bytes each).
   r = hv::AssignResidency(b, all, 30 + 90, 1.0);
-  Expect(r.Class == std::vector<int>({ 1, 0, 1, 1 }) && r.InteractiveClass == r.Class &&
+  Expect(r.Class == Classes({ 1, 0, 1, 1 }) && r.InteractiveClass == r.Class &&
       r.Bytes == 120,
     "share 1: both presets promote bricks 3, 0 and 2 (120 bytes)");
   r = hv::AssignResidency(b, all, 30 + 90, 1.0 / 3.0);
-  Expect(r.Class == std::vector<int>({ 1, 0, 2, 1 }) &&
-      r.InteractiveClass == std::vector<int>({ 2, 0, 2, 1 }) && r.Bytes == 100,
+  Expect(r.Class == Classes({ 1, 0, 2, 1 }) &&
+      r.InteractiveClass == Classes({ 2, 0, 2, 1 }) && r.Bytes == 100,
     "share 1/3 (30 bytes): brick 3 cell by cell in both presets, brick 0 in still frames "
     "only, holding both forms (100 bytes); brick 2 no longer fits");
   r = hv::AssignResidency(b, all, 30 + 90, 0.0);
-  Expect(r.Class == std::vector<int>({ 1, 0, 2, 1 }) &&
-      r.InteractiveClass == std::vector<int>({ 2, 0, 2, 2 }) && r.Bytes == 110,
+  Expect(r.Class == Classes({ 1, 0, 2, 1 }) &&
+      r.InteractiveClass == Classes({ 2, 0, 2, 2 }) && r.Bytes == 110,
     "share 0: interactive frames draw every brick structured; still frames promote 3 and 0");
   r = hv::AssignResidency(b, all, 20, 0.5);
-  Expect(r.Exceeded && r.InteractiveClass == std::vector<int>({ 2, 0, 2, 2 }),
+  Expect(r.Exceeded && r.InteractiveClass == Classes({ 2, 0, 2, 2 }),
     "budget below the structured forms: every brick structured in both presets");
 
   std::printf("%d failures\n", failures);
