@@ -15,7 +15,8 @@
  * of Documentation/optical-model.md, the same image vtkHybridVolumeReferenceRenderer
  * computes in double on the CPU.
  *
- * How it renders: see vtkOpenGLHybridVolumeMapper.
+ * How it renders: see vtkOpenGLHybridVolumeMapper (vtkOpenGLHybridVolumeMapper.cxx: a
+ * render; vtkOpenGLHybridVolumeMapperBricks.cxx: the bricks).
  *
  * Transfer function: the colours and the window come from the vtkVolumeProperty's
  * colour transfer function: its node range [x_first, x_last] is the window

@@ -19,7 +19,8 @@ set(private_sources
   hvGPUBrick.cxx
   hvGPUMesh.cxx
   hvMagnify.cxx
-  hvProgramCache.cxx)
+  hvProgramCache.cxx
+  vtkOpenGLHybridVolumeMapperBricks.cxx)
 set(private_headers
   hvBrickBudget.h
   hvBrickPasses.h
@@ -29,7 +30,8 @@ set(private_headers
   hvGPUMesh.h
   hvMagnify.h
   hvOpenGL.h
-  hvProgramCache.h)
+  hvProgramCache.h
+  vtkOpenGLHybridVolumeMapperInternals.h)
 
 # The shaders, embedded as C strings (hvWalkFS.h declares hvWalkFS, ...): the
 # passes' mains and the libraries hvProgramCache joins into them (hvRayFS, hvOpticsFS,

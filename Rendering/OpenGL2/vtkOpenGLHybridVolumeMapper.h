@@ -36,8 +36,9 @@
  * brick are hv::BrickPasses (hvBrickPasses.h).
  *
  * Preparation (bricks, classification, resampling, uploads) is cached on the input's
- * points and cells, the fields and the budget; the shaders (shaders/hv*.glsl) are
- * compiled with only the paths the scene needs and cached by the window.
+ * points and cells, the fields and the budget (vtkOpenGLHybridVolumeMapperBricks.cxx);
+ * the shaders (shaders/hv*.glsl: libraries joined into the passes' mains) are compiled
+ * once per variant of the paths the scene needs (hvProgramCache.h).
  */
 #ifndef vtkOpenGLHybridVolumeMapper_h
 #define vtkOpenGLHybridVolumeMapper_h

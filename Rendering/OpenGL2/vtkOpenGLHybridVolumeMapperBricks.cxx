@@ -1,0 +1,709 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkOpenGLHybridVolumeMapper, its bricks: the kD partition and the GPU meshes, the
+// fields a frame renders, the classification and on-demand resampling, the texture
+// budget's residency and the uploads. (The render itself: vtkOpenGLHybridVolumeMapper.cxx.)
+#include "vtkOpenGLHybridVolumeMapper.h"
+#include "vtkOpenGLHybridVolumeMapperInternals.h"
+
+#include "hvBrickBudget.h"
+#include "hvBrickPasses.h"
+#include "hvBrickUpload.h"
+#include "hvBrickView.h"
+#include "hvBrush.h"
+#include "hvCamera.h"
+#include "hvGPUBrick.h"
+#include "hvMagnify.h"
+#include "hvOptics.h"
+#include "hvQualityPresets.h"
+#include "hvRGBAImage.h"
+#include "hvOpenGL.h"
+#include "hvProgramCache.h"
+#include "hvVTKArrays.h"
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkHybridVolumeBrickClassifier.h"
+#include "vtkHybridVolumeBrickPartition.h"
+#include "vtkHybridVolumeBrickResampler.h"
+#include "vtkHybridVolumeDOIFilter.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkPartitionedDataSet.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderer.h"
+#include "vtkSMPTools.h"
+#include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+#include "vtkTimerLog.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <vector>
+
+
+bool vtkOpenGLHybridVolumeMapper::PrepareBricks(vtkUnstructuredGrid* input, bool interior)
+{
+  vtkInternals& in = *this->Internals;
+  in.Parts = nullptr;
+  in.MaxCellDiameter = 0.0;
+  double root[6];
+  input->GetBounds(root);
+  if (this->MaxCellsPerBrick > 0 && input->GetNumberOfCells() > this->MaxCellsPerBrick)
+  {
+    in.Partition->SetInputData(input);
+    in.Partition->SetMaxCellsPerBrick(this->MaxCellsPerBrick);
+    in.Partition->SetComputeCaps(true); // the brick entries (hvGPUBrick.h AddCaps)
+    in.Partition->Update();
+    in.Parts = in.Partition->GetOutput();
+    for (unsigned int p = 0; p < in.Parts->GetNumberOfPartitions(); ++p)
+    {
+      auto brick = std::make_unique<Brick>();
+      brick->Grid = vtkUnstructuredGrid::SafeDownCast(in.Parts->GetPartition(p));
+      if (!brick->Grid)
+      {
+        brick->Grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+      }
+      brick->PointIds =
+        vtkIdTypeArray::SafeDownCast(brick->Grid->GetPointData()->GetArray("vtkOriginalPointIds"));
+      brick->CellIds =
+        vtkIdTypeArray::SafeDownCast(brick->Grid->GetCellData()->GetArray("vtkOriginalCellIds"));
+      vtkDataArray* box = brick->Grid->GetFieldData()->GetArray("hvBrickBounds");
+      if (!box || box->GetNumberOfValues() < 6 ||
+        (brick->Grid->GetNumberOfCells() > 0 && (!brick->PointIds || !brick->CellIds)))
+      {
+        vtkErrorMacro("brick " << p << " of the partition lacks its bounds or original ids");
+        return false;
+      }
+      brick->Clip = true;
+      for (int k = 0; k < 6; ++k)
+      {
+        // Faces on the grid's bounds are not shared with another brick: unbounded, so
+        // boundary samples there are never clipped away.
+        const double v =
+          box->GetComponent(k / box->GetNumberOfComponents(), k % box->GetNumberOfComponents());
+        brick->Box[k] = v == root[k] ? (k % 2 ? VTK_DOUBLE_MAX : -VTK_DOUBLE_MAX) : v;
+      }
+      in.Bricks.push_back(std::move(brick));
+    }
+    input->BuildLinks(); // for the cut faces below
+  }
+  else
+  {
+    auto brick = std::make_unique<Brick>();
+    brick->Grid = input;
+    in.Bricks.push_back(std::move(brick));
+  }
+
+  // The bricks' GPU meshes are independent: built in parallel (vtkSMPTools; the
+  // input is only read, its links were built above). Messages are reported after.
+  const vtkIdType nb = static_cast<vtkIdType>(in.Bricks.size());
+  std::vector<std::string> errors(nb);
+  std::vector<hv::MeshReport> reports(nb);
+  vtkSMPTools::For(0, nb, 1,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType p = begin; p < end; ++p)
+      {
+        Brick& b = *in.Bricks[p];
+        if (b.Grid->GetNumberOfCells() > 0 &&
+          !hv::BuildBrickMesh(b, input, interior, errors[p], reports[p]) && errors[p].empty())
+        {
+          errors[p] = "cannot prepare brick " + std::to_string(p);
+        }
+      }
+    });
+  hv::MeshReport total;
+  for (vtkIdType p = 0; p < nb; ++p)
+  {
+    if (!errors[p].empty())
+    {
+      vtkErrorMacro(<< errors[p]);
+      return false;
+    }
+    // (A cell straddling several bricks counts in each.)
+    total.SkippedCells += reports[p].SkippedCells;
+    total.InvertedCells += reports[p].InvertedCells;
+    total.DegenerateCells += reports[p].DegenerateCells;
+    total.NonClosedCells += reports[p].NonClosedCells;
+    total.NonManifoldTriangles += reports[p].NonManifoldTriangles;
+    in.MaxCellDiameter = std::max(in.MaxCellDiameter, in.Bricks[p]->Mesh.MaxCellDiameter);
+  }
+  const std::string warning = hv::MeshWarning(total);
+  if (!warning.empty())
+  {
+    vtkWarningMacro(<< warning);
+  }
+  return true;
+}
+
+bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
+  vtkDataArray* scalars, vtkDataArray* pointDOI, bool classify, int scheme, vtkIdType budget)
+{
+  vtkInternals& in = *this->Internals;
+  const double classifyStart = vtkTimerLog::GetUniversalTime();
+  double resampleStart = classifyStart;
+  const int nb = static_cast<int>(in.Bricks.size());
+  for (auto& b : in.Bricks)
+  {
+    b->Class = hv::BrickClass::Unstructured;
+  }
+  if (classify)
+  {
+    // The bricks with the two point fields the classifier and resampler read.
+    vtkNew<vtkPartitionedDataSet> parts;
+    parts->SetNumberOfPartitions(nb);
+    for (int p = 0; p < nb; ++p)
+    {
+      Brick& b = *in.Bricks[p];
+      auto g = vtkSmartPointer<vtkUnstructuredGrid>::New();
+      g->ShallowCopy(b.Grid);
+      const vtkIdType np = g->GetNumberOfPoints();
+      vtkNew<vtkFloatArray> s, d;
+      s->SetName("hvScalar");
+      d->SetName("hvDOI");
+      s->SetNumberOfTuples(np);
+      d->SetNumberOfTuples(np);
+      for (vtkIdType i = 0; i < np; ++i)
+      {
+        const vtkIdType ip = b.InputPoint(i);
+        s->SetValue(i, static_cast<float>(hv::TupleValue(scalars, ip, this->ScalarComponent)));
+        d->SetValue(i, pointDOI ? hv::ClampedDOI(pointDOI->GetComponent(ip, 0)) : 1.0f);
+      }
+      g->GetPointData()->AddArray(s);
+      g->GetPointData()->AddArray(d);
+      parts->SetPartition(p, g);
+    }
+    in.Classifier->SetInputData(parts);
+    in.Classifier->SetScalarArrayName("hvScalar");
+    in.Classifier->SetDOIArrayName("hvDOI");
+    in.Classifier->SetByteBudget(budget);
+    in.Classifier->Update();
+    resampleStart = vtkTimerLog::GetUniversalTime();
+    this->LastClassifySeconds = resampleStart - classifyStart;
+    in.Resampler->SetInputConnection(in.Classifier->GetOutputPort());
+    in.Resampler->SetMode(vtkHybridVolumeBrickResampler::EXACT);
+    in.Resampler->SetInterpolationScheme(scheme == ISOPARAMETRIC
+        ? vtkHybridVolumeBrickResampler::ISOPARAMETRIC
+        : vtkHybridVolumeBrickResampler::MEAN_VALUE);
+    in.Resampler->SetScalarArrayName("hvScalar");
+    in.Resampler->SetDOIArrayName("hvDOI");
+    in.Resampler->SetResolutionScale(this->ResampleResolutionScale);
+    in.Resampler->OnDemandOn();
+    in.Resampler->Update();
+    for (int p = 0; p < nb && p < in.Classifier->GetNumberOfBricks(); ++p)
+    {
+      in.Bricks[p]->Class = static_cast<hv::BrickClass>(in.Classifier->GetBrickClass(p));
+    }
+    // The budget covers every texture the bricks hold (AssignResidency, per view:
+    // hvBrickBudget.h). Each visible non-empty brick holds at least its structured
+    // form; the most important ones, in the classifier's order, are promoted to cell
+    // by cell while the difference fits. (The classifier's own choice sizes texture
+    // sets from topology counts, about half of what this mapper uploads, and leaves
+    // the structured bricks out: it decides which bricks are empty, the budget the
+    // rest.)
+    hv::BrickBudget& bb = in.Budget;
+    bb.BaseClass.assign(nb, hv::BrickClass::Empty);
+    bb.StructuredBytes.assign(nb, 0);
+    bb.UnstructuredBytes.assign(nb, 0);
+    bb.ByImportance.clear();
+    for (int p = 0; p < nb; ++p)
+    {
+      Brick& b = *in.Bricks[p];
+      bb.BaseClass[p] = b.Class;
+      if (b.Class != hv::BrickClass::Empty)
+      {
+        bb.ByImportance.push_back(p);
+        bb.StructuredBytes[p] = hv::StructuredBrickBytes(b, this->ResampleResolutionScale);
+        bb.UnstructuredBytes[p] = hv::UnstructuredBrickBytes(b.Mesh);
+      }
+    }
+    std::stable_sort(bb.ByImportance.begin(), bb.ByImportance.end(),
+      [&](int x, int y)
+      { return in.Classifier->GetBrickImportance(x) > in.Classifier->GetBrickImportance(y); });
+  }
+  in.Budgeted = classify;
+  in.BudgetBytes = budget;
+  in.ResidencyKey.clear();
+  for (int p = 0; p < nb; ++p)
+  {
+    Brick& b = *in.Bricks[p];
+    if (b.Volume)
+    {
+      b.Volume->ReleaseGraphicsResources(in.Window);
+      b.Volume = nullptr;
+      b.VolumeBytes = 0;
+    }
+  }
+  this->NumberOfResampledBricks = 0;
+  // Structured bricks are resampled when first drawn (UploadBrickVolume).
+  this->LastResampleSeconds = vtkTimerLog::GetUniversalTime() - resampleStart;
+  return true;
+}
+
+// An eye inside the mesh: the cells around it (GPUMesh::CellsAround) in the brick
+// whose box holds it; searched again when the eye or the mesh changes.
+void vtkOpenGLHybridVolumeMapper::FindEye(const double eye[3])
+{
+  vtkInternals& in = *this->Internals;
+  const glm::dvec3 E(eye[0], eye[1], eye[2]);
+  if (in.EyeBuild != this->NumberOfMeshBuilds || in.EyeAt != E)
+  {
+    in.EyeBuild = this->NumberOfMeshBuilds;
+    in.EyeAt = E;
+    in.EyeBrick = -1;
+    in.EyeCells.clear();
+    for (std::size_t p = 0; p < in.Bricks.size() && in.EyeBrick < 0; ++p)
+    {
+      const Brick& b = *in.Bricks[p];
+      bool inBox = true;
+      for (int k = 0; k < 3; ++k)
+      {
+        inBox = inBox && E[k] >= b.CellBox[2 * k] && E[k] <= b.CellBox[2 * k + 1] &&
+          (!b.Clip || (E[k] >= b.Box[2 * k] && E[k] < b.Box[2 * k + 1]));
+      }
+      if (inBox)
+      {
+        in.EyeCells = b.Mesh.CellsAround(E, hv::MaxEyeCells);
+        in.EyeBrick = in.EyeCells.empty() ? -1 : static_cast<int>(p);
+      }
+    }
+  }
+}
+
+// The texture bytes the GPU holds: each brick's buffers and 3D texture (by class),
+// the colour map and the rw x rh screen targets.
+void vtkOpenGLHybridVolumeMapper::CountTextureBytes(int w, int h, int rw, int rh, int scale)
+{
+  vtkInternals& in = *this->Internals;
+  this->TextureBytes = static_cast<vtkIdType>(in.ColorMap.Bytes + in.OpacityMap.Bytes);
+  this->UnstructuredTextureBytes = 0;
+  this->StructuredTextureBytes = 0;
+  for (auto& b : in.Bricks)
+  {
+    const vtkIdType bytes = hv::HeldBytes(*b);
+    (b->Class == hv::BrickClass::Unstructured ? this->UnstructuredTextureBytes : this->StructuredTextureBytes) += bytes;
+    this->TextureBytes += bytes;
+  }
+  this->TextureBytes += static_cast<vtkIdType>(hv::PeelTargets::Bytes(rw, rh));
+  if (scale > 1)
+  {
+    this->TextureBytes += static_cast<vtkIdType>(hv::Magnifier::Bytes(w, h, rw, rh));
+  }
+}
+
+// The texture memory manager: which bricks the GPU holds for this view, in which
+// form (hvBrickBudget.h), reassigned when the visible bricks or the classification
+// change. Without classification every visible brick is cell by cell.
+void vtkOpenGLHybridVolumeMapper::AssignResidency(const std::vector<char>& visible)
+{
+  vtkInternals& in = *this->Internals;
+  std::string key(visible.begin(), visible.end());
+  key += in.ClassKey + ':' + std::to_string(in.EyeBrick) + ':' +
+    std::to_string(this->InteractiveUnstructuredShare);
+  if (key == in.ResidencyKey)
+  {
+    return;
+  }
+  in.ResidencyKey = key;
+  const int nb = static_cast<int>(in.Bricks.size());
+  hv::Residency r;
+  if (in.Budgeted)
+  {
+    r = hv::AssignResidency(in.Budget, visible, in.BudgetBytes, this->InteractiveUnstructuredShare);
+  }
+  else
+  {
+    r.Class.assign(nb, hv::BrickClass::Unstructured);
+    r.InteractiveClass = r.Class;
+    r.Resident = visible;
+  }
+  if (in.EyeBrick >= 0)
+  {
+    // Rays from an eye inside the mesh start in its cell: only the walk can (its
+    // brick is cell by cell whatever the budget; the budget may be exceeded by it).
+    r.Class[in.EyeBrick] = r.InteractiveClass[in.EyeBrick] = hv::BrickClass::Unstructured;
+    r.Resident[in.EyeBrick] = 1;
+  }
+  this->TextureBudgetExceeded = r.Exceeded;
+  if (r.Exceeded)
+  {
+    vtkWarningMacro("the texture budget (" << in.BudgetBytes / 1048576.0
+                                           << " MiB) is below what the visible structured bricks "
+                                              "need ("
+                                           << r.StructuredBytes / 1048576.0
+                                           << " MiB): every brick is structured; lower "
+                                              "ResampleResolutionScale to fit it");
+  }
+  this->NumberOfEmptyBricks = this->NumberOfUnstructuredBricks = this->NumberOfStructuredBricks = 0;
+  this->NumberOfResidentBricks = 0;
+  for (int p = 0; p < nb; ++p)
+  {
+    Brick& b = *in.Bricks[p];
+    b.Class = r.Class[p];
+    b.InteractiveClass = r.InteractiveClass[p];
+    b.Resident = r.Resident[p] != 0;
+    this->NumberOfResidentBricks += b.Resident ? 1 : 0;
+    if (b.Grid->GetNumberOfCells() > 0)
+    {
+      ++(b.Class == hv::BrickClass::Empty
+          ? this->NumberOfEmptyBricks
+          : (b.Class == hv::BrickClass::Unstructured ? this->NumberOfUnstructuredBricks : this->NumberOfStructuredBricks));
+    }
+  }
+}
+
+// On demand: the resampled 3D texture of structured brick p, made the first time
+// the brick is drawn after its classification (a brick outside the view is never
+// resampled).
+bool vtkOpenGLHybridVolumeMapper::UploadBrickVolume(int p)
+{
+  vtkInternals& in = *this->Internals;
+  const double start = vtkTimerLog::GetUniversalTime();
+  std::string error;
+  if (!hv::UploadBrickVolume(*in.Bricks[p], in.Resampler->GetBrickImage(p), in.Window, error))
+  {
+    vtkErrorMacro("brick " << p << ": " << error);
+    return false;
+  }
+  this->LastResampleSeconds += vtkTimerLog::GetUniversalTime() - start;
+  ++this->NumberOfResampledBricks;
+  return true;
+}
+
+// Uploads what each resident brick's class needs: geometry (walk mesh or boundary
+// shell), the walk's cell sets, and the field values (cached by the fields' key);
+// evicts the bricks that are not resident (AssignResidency). The scalar range covers
+// every brick, resident or not.
+bool vtkOpenGLHybridVolumeMapper::UploadBricks(
+  vtkOpenGLRenderWindow* window, const std::string& key)
+{
+  vtkInternals& in = *this->Internals;
+  const hv::FieldArrays& fields = in.Frame.Fields;
+  // Linear cells (LinearCellTolerance): relative to the scalars' finite range; the
+  // values are uploaded again when the tolerance changes. Not in the REFERENCE preset,
+  // which converges to the continuous image.
+  double linearTolerance[2] = { 0.0, 0.0 };
+  if (this->LinearCellTolerance > 0.0 && fields.Scalars && !fields.ScalarsOnCells &&
+    in.Frame.Preset != REFERENCE)
+  {
+    double range[2] = { 0.0, 0.0 };
+    fields.Scalars->GetFiniteRange(range, this->ScalarComponent);
+    linearTolerance[0] = this->LinearCellTolerance * std::max(range[1] - range[0], 0.0);
+    linearTolerance[1] = this->LinearCellTolerance;
+  }
+  std::ostringstream valuesKey;
+  valuesKey.precision(17);
+  valuesKey << key << ":linear " << linearTolerance[0] << ' ' << linearTolerance[1];
+  this->NumberOfLinearCells = 0;
+  for (auto& brick : in.Bricks)
+  {
+    std::string error;
+    if (!brick->Resident)
+    {
+      // Out of view: the GPU holds nothing of it.
+      this->NumberOfEvictedBricks +=
+        hv::EvictBrick(*brick, window, fields, this->ScalarComponent, valuesKey.str()) ? 1 : 0;
+    }
+    else if (!hv::UploadBrick(*brick, window, fields, this->ScalarComponent, valuesKey.str(),
+               linearTolerance, error))
+    {
+      vtkErrorMacro(<< error);
+      return false;
+    }
+    this->NumberOfLinearCells += brick->Resident && brick->Class == hv::BrickClass::Unstructured ? brick->LinearCells : 0;
+  }
+  in.ScalarRange[0] = VTK_DOUBLE_MAX;
+  in.ScalarRange[1] = -VTK_DOUBLE_MAX;
+  for (auto& b : in.Bricks)
+  {
+    in.ScalarRange[0] = std::min(in.ScalarRange[0], b->ValueRange[0]);
+    in.ScalarRange[1] = std::max(in.ScalarRange[1], b->ValueRange[1]);
+  }
+  if (!(in.ScalarRange[0] <= in.ScalarRange[1]))
+  {
+    in.ScalarRange[0] = in.ScalarRange[1] = 0.0;
+  }
+  in.ScalarOnCells = fields.ScalarsOnCells;
+  in.DOIMode = fields.DOIOnCells
+    ? 2
+    : (fields.DOIFunction ? 3 : (fields.BrushDOI ? 4 : ((fields.DOI || this->DOIFilter) ? 1 : 0)));
+
+  return true;
+}
+
+// The colour transfer function's nodes, normalized to its node range, which is the
+// window (the scalar range when it has no nodes).
+bool vtkOpenGLHybridVolumeMapper::UploadColorMap(
+  vtkOpenGLRenderWindow* window, vtkVolumeProperty* property, double scalarWindow[2])
+{
+  vtkInternals& in = *this->Internals;
+  vtkColorTransferFunction* ctf = property ? property->GetRGBTransferFunction(0) : nullptr;
+  scalarWindow[0] = in.ScalarRange[0];
+  scalarWindow[1] = in.ScalarRange[1];
+  std::vector<float> nodes;
+  if (ctf && ctf->GetSize() > 0)
+  {
+    const double* r = ctf->GetRange();
+    scalarWindow[0] = r[0];
+    scalarWindow[1] = r[1];
+    const double span = r[1] > r[0] ? r[1] - r[0] : 1.0;
+    for (int i = 0; i < ctf->GetSize(); ++i)
+    {
+      double node[6];
+      ctf->GetNodeValue(i, node);
+      nodes.push_back(static_cast<float>((node[0] - r[0]) / span));
+      nodes.push_back(static_cast<float>(node[1]));
+      nodes.push_back(static_cast<float>(node[2]));
+      nodes.push_back(static_cast<float>(node[3]));
+    }
+  }
+  if (!(scalarWindow[1] > scalarWindow[0]))
+  {
+    scalarWindow[1] = scalarWindow[0] + 1.0;
+  }
+  // Uploaded again only when the nodes change, not every frame.
+  if (in.ColorMap.Texture && nodes == in.ColorMapValues)
+  {
+    return true;
+  }
+  in.ColorMapNodes = static_cast<int>(nodes.size() / 4);
+  if (!in.ColorMap.Upload(window, nodes, 4, VTK_FLOAT, GL_RGBA32F))
+  {
+    vtkErrorMacro("cannot upload the colour map");
+    return false;
+  }
+  in.ColorMapValues.swap(nodes);
+  return true;
+}
+
+// The DOI function's nodes (FieldArrays::DOIFunction) on the colour map's window axis
+// (the shader evaluates it at each sample's unclamped window position).
+bool vtkOpenGLHybridVolumeMapper::UploadOpacityMap(
+  vtkOpenGLRenderWindow* window, const double scalarWindow[2])
+{
+  vtkInternals& in = *this->Internals;
+  std::vector<float> nodes;
+  vtkPiecewiseFunction* pwf = in.DOIMode == 3 ? in.Frame.Fields.DOIFunction : nullptr;
+  if (!pwf)
+  {
+    in.OpacityMapNodes = 0;
+    return true;
+  }
+  const double span = scalarWindow[1] - scalarWindow[0];
+  for (int i = 0; i < pwf->GetSize(); ++i)
+  {
+    double node[4];
+    pwf->GetNodeValue(i, node);
+    nodes.push_back(static_cast<float>((node[0] - scalarWindow[0]) / span));
+    nodes.push_back(static_cast<float>(std::min(1.0, std::max(0.0, node[1]))));
+    nodes.push_back(0.0f);
+    nodes.push_back(0.0f);
+  }
+  if (nodes.empty())
+  {
+    nodes = { 0.0f, 1.0f, 0.0f, 0.0f }; // no nodes: DOI 1
+  }
+  in.OpacityMapNodes = static_cast<int>(nodes.size() / 4);
+  if (in.OpacityMap.Texture && nodes == in.OpacityMapValues)
+  {
+    return true;
+  }
+  if (!in.OpacityMap.Upload(window, nodes, 4, VTK_FLOAT, GL_RGBA32F))
+  {
+    vtkErrorMacro("cannot upload the scalar opacity function");
+    return false;
+  }
+  in.OpacityMapValues.swap(nodes);
+  return true;
+}
+
+// The arrays a frame renders, by the mapper's names; false (with an error) if missing.
+bool vtkOpenGLHybridVolumeMapper::FindFields(vtkUnstructuredGrid* input)
+{
+  hv::FieldArrays& fields = this->Internals->Frame.Fields;
+  bool scalarsOnCells = false;
+  vtkDataArray* scalars = this->FindScalarArray(input, &scalarsOnCells);
+  const char* name = scalars ? scalars->GetName() : this->ScalarArrayName;
+  if (!scalars)
+  {
+    vtkErrorMacro("scalar array '"
+      << (name ? name : "(none: no active scalars; call SetScalarArrayName)") << "' not found ("
+      << hv::ListArrays(input) << ")");
+    return false;
+  }
+  if (this->ScalarComponent >= scalars->GetNumberOfComponents())
+  {
+    vtkErrorMacro("scalar array '" << name << "' has " << scalars->GetNumberOfComponents()
+                                   << " components; component " << this->ScalarComponent
+                                   << " does not exist");
+    return false;
+  }
+  bool doiOnCells = false;
+  vtkDataArray* doiArray = hv::FindArray(input, this->DOIArrayName, &doiOnCells);
+  if (this->DOIArrayName && !doiArray)
+  {
+    vtkErrorMacro(
+      "DOI array '" << this->DOIArrayName << "' not found (" << hv::ListArrays(input) << ")");
+    return false;
+  }
+  fields.Scalars = scalars;
+  fields.ScalarsOnCells = scalarsOnCells;
+  fields.DOI = doiArray;
+  fields.DOIOnCells = doiOnCells;
+  // The DOI as a function of the rendered scalar, evaluated at every sample (as the
+  // continuous image defines it, not interpolated from the points): brushes on the
+  // rendered array (the filter reads a vector's magnitude), or the scalar opacity function.
+  vtkInternals& in = *this->Internals;
+  fields.DOIFunction = nullptr;
+  fields.BrushDOI = !doiArray && this->DOIFilter &&
+    this->DOIFilter->IsFunctionOfArray(scalars->GetName()) &&
+    (this->ScalarComponent < 0 || scalars->GetNumberOfComponents() == 1) &&
+    this->DOIFilter->GetNumberOfBrushes() <= static_cast<int>(hv::MaxSampleBrushes);
+  if (!doiArray && !this->DOIFilter && this->UsesOpacityDOI() && in.Frame.Property)
+  {
+    fields.DOIFunction = in.Frame.Property->GetScalarOpacity(0);
+  }
+  return true;
+}
+
+// The bricks and their GPU meshes, rebuilt only when the points, cells, bricking or
+// the need for interior data change (meshTime: the geometry's modification time).
+bool vtkOpenGLHybridVolumeMapper::EnsureMesh(
+  vtkUnstructuredGrid* input, bool prepareInterior, vtkMTimeType& meshTime)
+{
+  vtkInternals& in = *this->Internals;
+  meshTime = input->GetCells() ? input->GetCells()->GetMTime() : 0;
+  meshTime = std::max(meshTime, input->GetPoints()->GetMTime());
+  meshTime =
+    std::max(meshTime, input->GetCellTypesArray() ? input->GetCellTypesArray()->GetMTime() : 0);
+  meshTime = std::max(meshTime, input->GetFaces() ? input->GetFaces()->GetMTime() : 0);
+  if (!in.MeshValid || in.MeshTime != meshTime || in.MeshPoints != input->GetPoints() ||
+    in.MeshCells != input->GetCells() || in.MeshCellsPerBrick != this->MaxCellsPerBrick ||
+    (prepareInterior && !in.MeshInterior))
+  {
+    in.MeshValid = false;
+    if (in.Window)
+    {
+      for (auto& b : in.Bricks)
+      {
+        b->Release(in.Window);
+      }
+    }
+    in.Bricks.clear();
+    in.ClassKey.clear();
+    const double t0 = vtkTimerLog::GetUniversalTime();
+    const bool prepared = this->PrepareBricks(input, prepareInterior);
+    this->LastPartitionSeconds = vtkTimerLog::GetUniversalTime() - t0;
+    if (!prepared)
+    {
+      return false;
+    }
+    in.MeshValid = true;
+    in.MeshTime = meshTime;
+    in.MeshPoints = input->GetPoints();
+    in.MeshCells = input->GetCells();
+    in.MeshCellsPerBrick = this->MaxCellsPerBrick;
+    ++this->NumberOfMeshBuilds;
+    in.MeshInterior = prepareInterior;
+  }
+  return true;
+}
+
+// The fields on the bricks: classification (and resampling) when the fields, the
+// budget or the scheme change, the DOI of brushes, and the value uploads; `key` gets
+// the fields' identity. False on error.
+bool vtkOpenGLHybridVolumeMapper::EnsureFields(
+  vtkUnstructuredGrid* input, int preset, int scheme, vtkMTimeType meshTime, std::string& key)
+{
+  vtkInternals& in = *this->Internals;
+  hv::FieldArrays& fields = in.Frame.Fields;
+  vtkDataArray* scalars = fields.Scalars;
+  const bool scalarsOnCells = fields.ScalarsOnCells;
+  vtkDataArray* doiArray = fields.DOI;
+  const bool doiOnCells = fields.DOIOnCells;
+  std::ostringstream fieldKey;
+  // The DOI as a function of the scalar: the classes weigh its values.
+  vtkPiecewiseFunction* opacityDOI = fields.DOIFunction;
+  fieldKey << scalars << ':' << scalars->GetMTime() << ':' << this->ScalarComponent << ':' << doiArray
+      << ':' << (doiArray ? doiArray->GetMTime() : 0) << ':' << this->DOIGeneration << ':'
+      << meshTime << ':' << input->GetMTime() << ':' << opacityDOI << ':'
+      << (opacityDOI ? opacityDOI->GetMTime() : 0);
+  // Classification needs point fields and bricks.
+  // PRESENTATION and REFERENCE resample nothing: every non-empty brick cell by cell.
+  const bool classify = in.Parts && in.Bricks.size() > 1 && !scalarsOnCells && !doiOnCells;
+  const vtkIdType budget =
+    (preset == PRESENTATION || preset == REFERENCE) ? VTK_ID_MAX : this->TextureBudget;
+  std::ostringstream classKey;
+  classKey << fieldKey.str() << ':' << classify << ':' << budget << ':'
+           << this->ResampleResolutionScale << ':' << (scheme == ISOPARAMETRIC);
+  const bool reclassify = classKey.str() != in.ClassKey;
+  vtkSmartPointer<vtkDataArray> pointDOI;
+  if (doiArray && !doiOnCells)
+  {
+    pointDOI = doiArray;
+  }
+  else if (!doiArray && this->DOIFilter)
+  {
+    bool stale = reclassify && classify;
+    for (auto& b : in.Bricks)
+    {
+      stale = stale || b->FieldKey != hv::FieldKey(fieldKey.str(), *b);
+    }
+    if (stale)
+    {
+      vtkNew<vtkUnstructuredGrid> shallow;
+      shallow->ShallowCopy(input);
+      this->DOIFilter->SetInputData(shallow);
+      this->DOIFilter->Update();
+      pointDOI = this->DOIFilter->GetOutput()
+        ? this->DOIFilter->GetOutput()->GetPointData()->GetArray(
+            this->DOIFilter->GetOutputArrayName())
+        : nullptr;
+      this->DOIFilter->SetInputData(static_cast<vtkDataObject*>(nullptr));
+      if (!pointDOI)
+      {
+        vtkErrorMacro(
+          "the degree of interest could not be computed (" << hv::ListArrays(input) << ")");
+        return false;
+      }
+    }
+  }
+  vtkSmartPointer<vtkDataArray> classDOI = pointDOI;
+  if (opacityDOI && !pointDOI && reclassify && classify)
+  {
+    // Only the classification reads it at the points: the samples evaluate the function
+    // of their own scalar (HV_DOI_MODE 3), so the uploads carry no DOI.
+    vtkNew<vtkFloatArray> d;
+    d->SetNumberOfTuples(scalars->GetNumberOfTuples());
+    for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+    {
+      const double s = hv::TupleValue(scalars, i, this->ScalarComponent);
+      d->SetValue(i, std::isnan(s) ? 0.0f : static_cast<float>(opacityDOI->GetValue(s)));
+    }
+    classDOI = d;
+  }
+  if (reclassify && !this->ClassifyBricks(scalars, classDOI, classify, scheme, budget))
+  {
+    return false;
+  }
+  in.ClassKey = classKey.str();
+  fields.PointDOI = fields.DOIFunction || fields.BrushDOI ? nullptr : pointDOI.GetPointer();
+  key = fieldKey.str();
+  return true;
+}
+

@@ -1,0 +1,130 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
+// The state vtkOpenGLHybridVolumeMapper keeps between renders, shared by its two
+// source files: vtkOpenGLHybridVolumeMapper.cxx (a render: frame, view, bricks drawn
+// front to back) and vtkOpenGLHybridVolumeMapperBricks.cxx (the bricks: meshes,
+// fields, classes, residency and uploads). Private to the module.
+#ifndef vtkOpenGLHybridVolumeMapperInternals_h
+#define vtkOpenGLHybridVolumeMapperInternals_h
+
+#include "vtkOpenGLHybridVolumeMapper.h"
+
+#include "hvBrickBudget.h"
+#include "hvBrickPasses.h"
+#include "hvBrickUpload.h"
+#include "hvCamera.h"
+#include "hvGPUBrick.h"
+#include "hvMagnify.h"
+#include "hvProgramCache.h"
+
+#include "vtkHybridVolumeBrickClassifier.h"
+#include "vtkHybridVolumeBrickPartition.h"
+#include "vtkHybridVolumeBrickResampler.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPartitionedDataSet.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkSmartPointer.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+using Brick = hv::GPUBrick;
+using hv::TextureBuffer;
+
+struct vtkOpenGLHybridVolumeMapper::vtkInternals
+{
+  // Mesh preparation, cached while points and cells (and the need for interior data) stay.
+  std::vector<std::unique_ptr<Brick>> Bricks;
+  vtkNew<vtkHybridVolumeBrickPartition> Partition;
+  vtkSmartPointer<vtkPartitionedDataSet> Parts;
+  // Classification of the bricks and resampling of the structured ones, redone when
+  // the fields, the budget or the resolution change (ClassKey).
+  vtkNew<vtkHybridVolumeBrickClassifier> Classifier;
+  vtkNew<vtkHybridVolumeBrickResampler> Resampler;
+  std::string ClassKey;
+  // The texture memory manager (hvBrickBudget.h): the bricks' bytes and importance
+  // order from the classification (Budgeted: the budget applies), and the view and
+  // classification the current residency was assigned for.
+  hv::BrickBudget Budget;
+  bool Budgeted = false;
+  vtkIdType BudgetBytes = 0;
+  std::string ResidencyKey;
+  // An eye inside the mesh: the brick and cell around it (-1: none), found for the
+  // eye position EyeAt of mesh build EyeBuild.
+  int EyeBrick = -1, EyeBuild = -1;
+  std::vector<int> EyeCells; // GPUMesh::CellsAround (at most hv::MaxEyeCells)
+  glm::dvec3 EyeAt{ 0.0 };
+  double MaxCellDiameter = 0.0;
+  vtkIdType MeshCellsPerBrick = 0;
+  bool MeshValid = false;
+  // Identity of the geometry the preparation was built from: the points and cells
+  // objects (not the grid: a reader's new time step is a new grid that may share
+  // them) and their modification times (global and increasing, so a new object at a
+  // recycled address still differs).
+  vtkMTimeType MeshTime = 0;
+  const void* MeshPoints = nullptr;
+  const void* MeshCells = nullptr;
+  bool MeshInterior = false;
+  bool ScalarOnCells = false;
+  int DOIMode = 0; // 0 constant 1, 1 points, 2 cells, 3 the scalar opacity function of s
+  double ScalarRange[2] = { 0.0, 0.0 };
+
+  vtkOpenGLRenderWindow* Window = nullptr; // the context the resources live in
+  TextureBuffer ColorMap;
+  std::vector<float> ColorMapValues; // what ColorMap holds
+  int ColorMapNodes = 0;
+  TextureBuffer OpacityMap; // FieldArrays::DOIFunction: (x, d) nodes on the window axis
+  std::vector<float> OpacityMapValues;
+  int OpacityMapNodes = 0;
+  hv::PeelTargets Targets;
+  // The frame being rendered: what Render's steps (PrepareFrame, PrepareView,
+  // DrawBricks) share.
+  struct FrameState
+  {
+    int Size[2] = { 0, 0 }, Origin[2] = { 0, 0 }; // the renderer's tile
+    int Preset = STILL, Scale = 1, RaySize[2] = { 0, 0 }; // rays: Size / Scale
+    int Scheme = MEAN_VALUE;
+    double MeanValueSpacing = 0.25, LinearSpacing = 1.0 / 16; // ll, lc (cell diameters)
+    bool WantInterior = false; // the scheme samples in the walk
+    int MaxBrickCells = 0;
+    hv::FieldArrays Fields{ nullptr, false, nullptr, false, nullptr, nullptr, false };
+    std::string FieldKey; // the fields' identity (names, arrays, modification times)
+    hv::PinholeCamera Pinhole; // the reference renderer's camera model (hvCamera.h)
+    double Eye[3] = { 0, 0, 0 };
+    vtkMatrix4x4* WCDC = nullptr; // the camera's world to clip (the camera owns it)
+    vtkVolumeProperty* Property = nullptr;
+    std::vector<int> Order; // the bricks front to back
+    hv::PassSources Sources;
+    hv::FrameUniforms Uniforms;
+  } Frame;
+  hv::Magnifier Magnifier; // the interactive preset's
+  hv::ProgramCache Programs; // the brick passes' programs, one per variant
+  vtkNew<vtkImageData> LastImage;
+
+  // Progressive still rendering: the view and scene of the last render, and the
+  // position in its front-to-back order where the next render goes on.
+  std::string ProgressKey;
+  std::size_t ProgressNext = 0;
+
+  void ReleaseGL(vtkWindow* window)
+  {
+    this->ClassKey.clear(); // the structured bricks' 3D textures go with the context
+    this->ResidencyKey.clear();
+    this->ProgressKey.clear(); // and the accumulation buffer
+    for (auto& b : this->Bricks)
+    {
+      b->Release(window);
+    }
+    this->ColorMap.Release(window);
+    this->OpacityMap.Release(window);
+    this->OpacityMapValues.clear();
+    this->Targets.Release(window);
+    this->Magnifier.Release(window);
+    this->Programs.ReleaseGraphicsResources(window);
+    this->Window = nullptr;
+  }
+};
+
+#endif
