@@ -8,12 +8,15 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace hv
 {
@@ -72,6 +75,23 @@ inline vtkDataArray* FindArray(vtkDataSet* ds, const char* name, bool* onCells =
     *onCells = cells && a;
   }
   return a;
+}
+
+/**
+ * The nodes (x, y) of f with x on a window's axis, (x - w0) / (w1 - w0) (the default
+ * window keeps x): the opacity map rows the renderers evaluate (hvOptics.h).
+ */
+inline std::vector<std::array<double, 2>> WindowAxisNodes(
+  vtkPiecewiseFunction* f, double w0 = 0.0, double w1 = 1.0)
+{
+  std::vector<std::array<double, 2>> rows;
+  for (int i = 0; f && i < f->GetSize(); ++i)
+  {
+    double node[4];
+    f->GetNodeValue(i, node);
+    rows.push_back({ (node[0] - w0) / (w1 - w0), node[1] });
+  }
+  return rows;
 }
 
 /** "point arrays: 'a' 'b'; cell arrays: 'c'", for messages about missing arrays. */

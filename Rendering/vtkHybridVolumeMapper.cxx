@@ -297,12 +297,12 @@ double vtkHybridVolumeMapper::ComputeUnitDistance(vtkVolumeProperty* property)
     scene->GetEffectiveWindow(range, window);
   }
   scene->SetOpacityDOI(this->UsesOpacityDOI());
-  vtkPiecewiseFunction* pwf = this->UsesOpacityDOI() ? property->GetScalarOpacity(0) : nullptr;
-  for (int i = 0; pwf && i < pwf->GetSize(); ++i)
+  if (this->UsesOpacityDOI())
   {
-    double node[4];
-    pwf->GetNodeValue(i, node);
-    scene->GetOpacityMap()->AddPoint((node[0] - window[0]) / (window[1] - window[0]), node[1]);
+    for (const auto& row : hv::WindowAxisNodes(property->GetScalarOpacity(0), window[0], window[1]))
+    {
+      scene->GetOpacityMap()->AddPoint(row[0], row[1]);
+    }
   }
   // The DOI at the scalars' points or cells: an array, or the brushes computed there.
   vtkSmartPointer<vtkDataArray> doi = hv::FindArray(input, this->DOIArrayName);

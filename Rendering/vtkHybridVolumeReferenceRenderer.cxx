@@ -311,13 +311,7 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
   optics.BrushDOI = brushesPerSample;
   optics.Brushes = sampleBrushes;
   optics.BrushMode = brushesAnd ? hv::BrushCombine::And : hv::BrushCombine::Or;
-  vtkPiecewiseFunction* opacity = this->Scene->GetOpacityMap();
-  for (int i = 0; i < opacity->GetSize(); ++i)
-  {
-    double node[4];
-    opacity->GetNodeValue(i, node);
-    optics.OpacityMap.push_back({ node[0], node[1] });
-  }
+  optics.OpacityMap = hv::WindowAxisNodes(this->Scene->GetOpacityMap());
   vtkColorTransferFunction* cmap = this->Scene->GetColorMap();
   for (int i = 0; i < cmap->GetSize(); ++i)
   {

@@ -544,12 +544,7 @@ double vtkHybridVolumeScene::GetEffectiveUnitDistance(
   optics.WindowMin = window[0];
   optics.WindowMax = window[1];
   optics.OpacityDOI = !doi && this->DOIJSON.empty() && this->OpacityDOI;
-  for (int i = 0; i < this->OpacityMap->GetSize(); ++i)
-  {
-    double node[4];
-    this->OpacityMap->GetNodeValue(i, node);
-    optics.OpacityMap.push_back({ node[0], node[1] });
-  }
+  optics.OpacityMap = hv::WindowAxisNodes(this->OpacityMap);
   const vtkIdType n = scalars->GetNumberOfTuples();
   const bool doiAlong = doi && doi->GetNumberOfTuples() == n;
   double sum = 0.0;

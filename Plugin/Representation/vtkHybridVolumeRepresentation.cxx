@@ -142,9 +142,9 @@ void vtkHybridVolumeRepresentation::UpdateMapperParameters()
     if (key.str() != this->AutoUnitDistanceKey)
     {
       this->AutoUnitDistanceKey = key.str();
-      this->EffectiveUnitDistance = this->Mapper->ComputeUnitDistance(this->Property);
+      this->AutoUnitDistance = this->Mapper->ComputeUnitDistance(this->Property);
     }
-    u = this->EffectiveUnitDistance;
+    u = this->AutoUnitDistance;
   }
   this->EffectiveUnitDistance = u;
   this->Property->SetScalarOpacityUnitDistance(u);
@@ -155,7 +155,6 @@ void vtkHybridVolumeRepresentation::SetOpacityUnitDistance(double u)
   if (u != this->OpacityUnitDistance)
   {
     this->OpacityUnitDistance = u;
-    this->AutoUnitDistanceKey.clear();
     this->MarkModified();
   }
 }

@@ -99,7 +99,8 @@ protected:
   double DataBounds[6];
   double OpacityUnitDistance = 0.0;
   double EffectiveUnitDistance = 1.0;
-  std::string AutoUnitDistanceKey; // what the automatic unit distance was computed for
+  double AutoUnitDistance = 1.0;   // the automatic one, kept while AutoUnitDistanceKey holds
+  std::string AutoUnitDistanceKey; // what it was computed for
 
 private:
   vtkHybridVolumeRepresentation(const vtkHybridVolumeRepresentation&) = delete;

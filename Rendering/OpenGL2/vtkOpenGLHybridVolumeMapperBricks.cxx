@@ -504,13 +504,10 @@ bool vtkOpenGLHybridVolumeMapper::UploadOpacityMap(
     in.OpacityMapNodes = 0;
     return true;
   }
-  const double span = scalarWindow[1] - scalarWindow[0];
-  for (int i = 0; i < pwf->GetSize(); ++i)
+  for (const auto& row : hv::WindowAxisNodes(pwf, scalarWindow[0], scalarWindow[1]))
   {
-    double node[4];
-    pwf->GetNodeValue(i, node);
-    nodes.push_back(static_cast<float>((node[0] - scalarWindow[0]) / span));
-    nodes.push_back(static_cast<float>(std::min(1.0, std::max(0.0, node[1]))));
+    nodes.push_back(static_cast<float>(row[0]));
+    nodes.push_back(static_cast<float>(std::min(1.0, std::max(0.0, row[1]))));
     nodes.push_back(0.0f);
     nodes.push_back(0.0f);
   }
@@ -574,7 +571,7 @@ bool vtkOpenGLHybridVolumeMapper::FindFields(vtkUnstructuredGrid* input)
     this->DOIFilter->IsFunctionOfArray(scalars->GetName()) &&
     (this->ScalarComponent < 0 || scalars->GetNumberOfComponents() == 1) &&
     this->DOIFilter->GetNumberOfBrushes() <= static_cast<int>(hv::MaxSampleBrushes);
-  if (!doiArray && !this->DOIFilter && this->UsesOpacityDOI() && in.Frame.Property)
+  if (!doiArray && this->UsesOpacityDOI() && in.Frame.Property)
   {
     fields.DOIFunction = in.Frame.Property->GetScalarOpacity(0);
   }
@@ -638,11 +635,11 @@ bool vtkOpenGLHybridVolumeMapper::EnsureFields(
   const bool doiOnCells = fields.DOIOnCells;
   std::ostringstream fieldKey;
   // The DOI as a function of the scalar: the classes weigh its values.
-  vtkPiecewiseFunction* opacityDOI = fields.DOIFunction;
+  vtkPiecewiseFunction* doiFunction = fields.DOIFunction;
   fieldKey << scalars << ':' << scalars->GetMTime() << ':' << this->ScalarComponent << ':' << doiArray
       << ':' << (doiArray ? doiArray->GetMTime() : 0) << ':' << this->DOIGeneration << ':'
-      << meshTime << ':' << input->GetMTime() << ':' << opacityDOI << ':'
-      << (opacityDOI ? opacityDOI->GetMTime() : 0);
+      << meshTime << ':' << input->GetMTime() << ':' << doiFunction << ':'
+      << (doiFunction ? doiFunction->GetMTime() : 0);
   // Classification needs point fields and bricks.
   // PRESENTATION and REFERENCE resample nothing: every non-empty brick cell by cell.
   const bool classify = in.Parts && in.Bricks.size() > 1 && !scalarsOnCells && !doiOnCells;
@@ -659,10 +656,11 @@ bool vtkOpenGLHybridVolumeMapper::EnsureFields(
   }
   else if (!doiArray && this->DOIFilter)
   {
+    // The classes need it, and the uploads unless the samples evaluate the brushes.
     bool stale = reclassify && classify;
-    for (auto& b : in.Bricks)
+    for (std::size_t i = 0; !fields.BrushDOI && i < in.Bricks.size(); ++i)
     {
-      stale = stale || b->FieldKey != hv::FieldKey(fieldKey.str(), *b);
+      stale = stale || in.Bricks[i]->FieldKey != hv::FieldKey(fieldKey.str(), *in.Bricks[i]);
     }
     if (stale)
     {
@@ -684,7 +682,7 @@ bool vtkOpenGLHybridVolumeMapper::EnsureFields(
     }
   }
   vtkSmartPointer<vtkDataArray> classDOI = pointDOI;
-  if (opacityDOI && !pointDOI && reclassify && classify)
+  if (doiFunction && !pointDOI && reclassify && classify)
   {
     // Only the classification reads it at the points: the samples evaluate the function
     // of their own scalar (HV_DOI_MODE 3), so the uploads carry no DOI.
@@ -693,7 +691,7 @@ bool vtkOpenGLHybridVolumeMapper::EnsureFields(
     for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
     {
       const double s = hv::TupleValue(scalars, i, this->ScalarComponent);
-      d->SetValue(i, std::isnan(s) ? 0.0f : static_cast<float>(opacityDOI->GetValue(s)));
+      d->SetValue(i, std::isnan(s) ? 0.0f : static_cast<float>(doiFunction->GetValue(s)));
     }
     classDOI = d;
   }
