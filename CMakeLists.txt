@@ -62,13 +62,8 @@ if (BUILD_TESTING)
   enable_testing()
 endif ()
 
-# Plain C++ numerics (no VTK types): interpolation, clipping, kD split.
-if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Numerics/CMakeLists.txt")
-  add_subdirectory(Filters/Numerics)
-else ()
-  add_library(HybridVolumeNumerics INTERFACE)
-  target_include_directories(HybridVolumeNumerics INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Numerics")
-endif ()
+# The VTK-free core (Filters/Core): numerics, ray walk, meshes, budget, camera, presets.
+add_subdirectory(Filters/Core)
 
 set(hybridvolume_module_dirs "${CMAKE_CURRENT_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}/Rendering"
   "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/OpenGL2")

@@ -6,17 +6,11 @@ set(classes
   vtkHybridVolumeReferenceRenderer
   vtkHybridVolumeScene)
 
-# Plain C++ (no VTK types): the ray walk and optical model of the reference renderer
-# (hvRayMesh also builds the OpenGL implementation's brick meshes), and the image both
-# renderers produce (hvRGBAImage).
+# The adaptors of the core's ray walk (Filters/Core/hvRayMesh.h) to VTK grids
+# (hvVTKMesh), and the image both renderers produce (hvRGBAImage).
 set(private_sources
-  hvRayCaster.cxx
-  hvRayMesh.cxx
   hvVTKMesh.cxx)
 set(private_headers
-  hvOptics.h
-  hvRayCaster.h
-  hvRayMesh.h
   hvRGBAImage.h
   hvVTKMesh.h)
 
@@ -25,5 +19,5 @@ vtk_module_add_module(HybridVolume::Rendering
   SOURCES ${private_sources}
   PRIVATE_HEADERS ${private_headers})
 vtk_module_link(HybridVolume::Rendering PRIVATE
-  $<BUILD_INTERFACE:HybridVolumeNumerics> OpenEXR::OpenEXR)
+  $<BUILD_INTERFACE:HybridVolumeCore> OpenEXR::OpenEXR)
 vtk_module_compile_options(HybridVolume::Rendering PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})

@@ -25,9 +25,7 @@ add_custom_command(
 add_custom_target(hybridvolume_demo_mesh ALL DEPENDS "${HYBRIDVOLUME_DEMO_MESH}")
 list(APPEND HYBRIDVOLUME_TEST_ENV "HYBRIDVOLUME_DEMO_MESH=${HYBRIDVOLUME_DEMO_MESH}")
 
-if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Numerics/CMakeLists.txt")
-  add_subdirectory(Numerics)
-endif ()
+add_subdirectory(Numerics)
 add_subdirectory(Cxx)
 add_subdirectory(Bricks)
 if (HYBRIDVOLUME_WRAP_PYTHON)

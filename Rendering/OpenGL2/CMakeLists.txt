@@ -6,28 +6,23 @@
 set(classes
   vtkOpenGLHybridVolumeMapper)
 
-# The brick meshes as the shaders read them (hvGPUMesh: plain C++), the texture
-# budget's rule (hvBrickBudget: plain C++), what a brick holds on the GPU and what
-# that costs (hvBrickUpload), a brick's view of the camera, the passes that draw a
+# What a brick holds on the GPU and what that costs (hvBrickUpload; the meshes and
+# the budget's rule are the core's: Filters/Core/hvGPUMesh.h, hvBrickBudget.h), a brick's view of the camera, the passes that draw a
 # brick, their programs (hvProgramCache: one per variant of the scene) and the
 # interactive preset's magnification.
 set(private_sources
-  hvBrickBudget.cxx
   hvBrickPasses.cxx
   hvBrickUpload.cxx
   hvBrickView.cxx
   hvGPUBrick.cxx
-  hvGPUMesh.cxx
   hvMagnify.cxx
   hvProgramCache.cxx
   vtkOpenGLHybridVolumeMapperBricks.cxx)
 set(private_headers
-  hvBrickBudget.h
   hvBrickPasses.h
   hvBrickUpload.h
   hvBrickView.h
   hvGPUBrick.h
-  hvGPUMesh.h
   hvMagnify.h
   hvOpenGL.h
   hvProgramCache.h
@@ -79,5 +74,5 @@ vtk_module_add_module(HybridVolume::RenderingOpenGL2
   SOURCES ${private_sources} ${factory_source}
   PRIVATE_HEADERS ${private_headers} ${factory_header})
 vtk_module_link(HybridVolume::RenderingOpenGL2 PRIVATE
-  $<BUILD_INTERFACE:HybridVolumeNumerics>)
+  $<BUILD_INTERFACE:HybridVolumeCore>)
 vtk_module_compile_options(HybridVolume::RenderingOpenGL2 PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})

@@ -7,18 +7,16 @@ set(brick_tests
   TestBrickPartition
   TestBrickClassifyResample)
 
-# The mapper's texture budget rule is plain C++: tested on its own source.
-add_executable(TestBrickBudget TestBrickBudget.cxx
-  ${CMAKE_SOURCE_DIR}/Rendering/OpenGL2/hvBrickBudget.cxx)
-target_include_directories(TestBrickBudget PRIVATE ${CMAKE_SOURCE_DIR}/Rendering/OpenGL2)
-target_link_libraries(TestBrickBudget PRIVATE HybridVolumeNumerics) # hv::BrickClass
+# The texture budget rule is part of the VTK-free core: tested without VTK.
+add_executable(TestBrickBudget TestBrickBudget.cxx)
+target_link_libraries(TestBrickBudget PRIVATE HybridVolumeCore)
 target_compile_options(TestBrickBudget PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})
 add_test(NAME bricks.TestBrickBudget COMMAND TestBrickBudget)
 
 foreach (test IN LISTS brick_tests)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE HybridVolume::Filters VTK::CommonCore VTK::CommonDataModel
-    VTK::IOXML HybridVolumeNumerics)
+    VTK::IOXML HybridVolumeCore)
   target_compile_options(${test} PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})
   add_test(NAME bricks.${test} COMMAND ${test})
   set_tests_properties(bricks.${test} PROPERTIES ENVIRONMENT "${HYBRIDVOLUME_TEST_ENV}" TIMEOUT 300)
@@ -26,5 +24,5 @@ endforeach ()
 
 add_executable(hvBrickBenchmark hvBrickBenchmark.cxx)
 target_link_libraries(hvBrickBenchmark PRIVATE HybridVolume::Filters VTK::CommonCore VTK::CommonDataModel
-  VTK::IOXML HybridVolumeNumerics)
+  VTK::IOXML HybridVolumeCore)
 target_compile_options(hvBrickBenchmark PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})

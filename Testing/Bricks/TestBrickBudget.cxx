@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 HybridVolume developers
 // SPDX-License-Identifier: BSD-3-Clause
-// The texture memory manager's rule (Rendering/OpenGL2/hvBrickBudget.h, plain C++):
+// The texture memory manager's rule (Filters/Core/hvBrickBudget.h, plain C++):
 // bricks out of view hold nothing, the visible ones hold their structured form, and
 // promotions follow importance while the difference fits the budget.
 #include "hvBrickBudget.h"

@@ -11,7 +11,7 @@ foreach (test IN LISTS cxx_tests)
   target_link_libraries(${test} PRIVATE HybridVolume::Filters HybridVolume::Rendering
     HybridVolume::RenderingOpenGL2
     VTK::CommonCore VTK::CommonDataModel VTK::RenderingOpenGL2 VTK::IOXML VTK::IOImage
-    HybridVolumeNumerics OpenEXR::OpenEXR)
+    HybridVolumeCore OpenEXR::OpenEXR)
   target_compile_options(${test} PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})
   # Factory overrides (VTK's and vtkOpenGLHybridVolumeMapper) must be registered in a
   # plain executable.

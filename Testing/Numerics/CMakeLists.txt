@@ -1,9 +1,9 @@
 # SPDX-FileCopyrightText: 2026 HybridVolume developers
 # SPDX-License-Identifier: BSD-3-Clause
-# Tests and benchmark of Filters/Numerics (plain C++, no VTK; the cross-check
+# Tests and benchmark of Filters/Core (plain C++, no VTK; the cross-check
 # compares with VTK through /usr/bin/python3 when that can import vtk).
 add_library(hvNumericsTestUtil STATIC hvTestUtil.cxx hvTestShapes.cxx)
-target_link_libraries(hvNumericsTestUtil PUBLIC HybridVolumeNumerics)
+target_link_libraries(hvNumericsTestUtil PUBLIC HybridVolumeCore)
 set(hv_numerics_warnings
   $<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>,$<CXX_COMPILER_ID:AppleClang>>:-Wall -Wextra>)
 target_compile_options(hvNumericsTestUtil PRIVATE ${hv_numerics_warnings})
@@ -26,7 +26,7 @@ endforeach ()
 
 # Reads cells and query points on stdin, prints weights (for crosscheck_vtk.py).
 add_executable(hvNumericsDump hvNumericsDump.cxx)
-target_link_libraries(hvNumericsDump PRIVATE HybridVolumeNumerics)
+target_link_libraries(hvNumericsDump PRIVATE HybridVolumeCore)
 target_compile_options(hvNumericsDump PRIVATE ${hv_numerics_warnings})
 
 set(HV_NUMERICS_VTK_PYTHON "/usr/bin/python3" CACHE FILEPATH

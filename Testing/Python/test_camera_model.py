@@ -1,6 +1,6 @@
 # SPDX-FileCopyrightText: 2026 HybridVolume developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""One camera model for both renderers (Rendering/hvCamera.h): a non-square image with
+"""One camera model for both renderers (Filters/Core/hvCamera.h): a non-square image with
 vtkCamera's horizontal view angle renders the same with the OpenGL mapper and the CPU
 reference renderer (RMSE at most 1/255, as the other backend comparisons), and differs
 from the vertical view angle's image (the flag is read). The reference renderer once

@@ -21,7 +21,7 @@ uniform int in_one;
 #define HV_IF(c) for (int hv_trip = (c) ? 0 : in_one; hv_trip < in_one; ++hv_trip)
 
 //----------------------------------------------------------------------------
-// Interpolation inside a cell, in the cell's local frame (Filters/Numerics, float).
+// Interpolation inside a cell, in the cell's local frame (Filters/Core, float).
 // LoadCell reads a cell's frame, points, point values and edge table once per cell
 // segment; every scheme sample in that segment reuses them.
 vec3 g_p[HV_MAX_POINTS];  // local points of the loaded cell

@@ -4,7 +4,7 @@
 // HV::Interpolation::Dec: the cell and field buffers, and the (scalar, doi) on
 // face triangles (exact barycentric values where the ray crosses faces). With
 // interior samples (HV_INTERIOR) the cells' interpolants follow at HV::Cell::Dec
-// (hvCellFS.glsl). Interpolation mirrors Filters/Numerics (float variant).
+// (hvCellFS.glsl). Interpolation mirrors Filters/Core (float variant).
 uniform isamplerBuffer in_triangleCell; // (cell, local corners packed 3 x 8 bits)
 uniform isamplerBuffer in_cells;        // (first triangle, count, interior record, type | npts << 8)
 uniform samplerBuffer in_pointValues;   // (scalar, doi) per point

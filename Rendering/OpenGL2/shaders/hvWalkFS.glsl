@@ -16,7 +16,7 @@
 // to back with the opacity-to-extinction rule of optical-model.md. Boundary samples
 // are composited at the entry and at the exit. It mirrors hvRayCaster.cxx /
 // hvOptics.h (double on the CPU) operation for operation in float; interpolation
-// mirrors Filters/Numerics (float variant). The defines below select the code paths.
+// mirrors Filters/Core (float variant). The defines below select the code paths.
 //HV::Defines
 
 uniform isampler2D in_entry; // entry triangle of this peel, -1 none
