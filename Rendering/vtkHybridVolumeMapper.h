@@ -426,6 +426,12 @@ public:
    */
   vtkGetMacro(UnstructuredTextureBytes, vtkIdType);
   vtkGetMacro(StructuredTextureBytes, vtkIdType);
+  /**
+   * Resident bricks of the last render whose textures took other bytes than the
+   * budget's estimate for their form (the budget's estimates and the uploads come from
+   * one layout: 0 unless they disagree).
+   */
+  vtkGetMacro(LastBudgetEstimateMismatches, int);
   /** The first OpenGL error (glGetError) seen at the end of the last Render, 0 if none. */
   vtkGetMacro(LastOpenGLError, unsigned int);
   /**
@@ -534,6 +540,7 @@ protected:
   int NumberOfEvictedBricks = 0;
   vtkIdType UnstructuredTextureBytes = 0;
   vtkIdType StructuredTextureBytes = 0;
+  int LastBudgetEstimateMismatches = 0;
   unsigned int LastOpenGLError = 0;
   vtkHybridVolumeDOIFilter* DOIFilter = nullptr; // brushes from ApplyScene
 

@@ -6,26 +6,35 @@
 set(classes
   vtkOpenGLHybridVolumeMapper)
 
-# What a brick holds on the GPU and what that costs (hvBrickUpload; the meshes and
-# the budget's rule are the core's: Filters/Core/hvGPUMesh.h, hvBrickBudget.h), a brick's view of the camera, the passes that draw a
+# A brick's immutable geometry (hvBrickGeometry), what the GPU holds of it
+# (hvBrickResources), what each class needs and costs (hvBrickUpload), the one
+# manager of residency, uploads and evictions (hvResidencyManager; the meshes and the
+# budget's rule are the core's: Filters/Core/hvGPUMesh.h, hvBrickBudget.h), the
+# typed cache keys (hvCacheKeys), a brick's view of the camera, the passes that draw a
 # brick, their programs (hvProgramCache: one per variant of the scene) and the
 # interactive preset's magnification.
 set(private_sources
+  hvBrickGeometry.cxx
   hvBrickPasses.cxx
+  hvBrickResources.cxx
   hvBrickUpload.cxx
   hvBrickView.cxx
-  hvGPUBrick.cxx
   hvMagnify.cxx
   hvProgramCache.cxx
+  hvResidencyManager.cxx
   vtkOpenGLHybridVolumeMapperBricks.cxx)
 set(private_headers
+  hvBrickGeometry.h
   hvBrickPasses.h
+  hvBrickResources.h
   hvBrickUpload.h
   hvBrickView.h
+  hvCacheKeys.h
   hvGPUBrick.h
   hvMagnify.h
   hvOpenGL.h
   hvProgramCache.h
+  hvResidencyManager.h
   vtkOpenGLHybridVolumeMapperInternals.h)
 
 # The shaders, embedded as C strings (hvWalkFS.h declares hvWalkFS, ...): the

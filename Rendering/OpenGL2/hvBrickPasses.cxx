@@ -163,15 +163,15 @@ vtkShaderProgram* BrickPasses::Ready(ShaderPass p, const char* what)
   return program;
 }
 
-void BrickPasses::BindMesh(vtkShaderProgram* program, GPUBrick& br, const BrickView& view)
+void BrickPasses::BindMesh(vtkShaderProgram* program, const DrawnBrick& br, const BrickView& view)
 {
-  std::pair<const char*, TextureBuffer*> buffers[] = { { "in_points", &br.Points },
-    { "in_triangles", &br.Triangles }, { "in_triangleCell", &br.TriangleCells },
-    { "in_cells", &br.Cells }, { "in_pointValues", &br.PointValues },
-    { "in_cellValues", &br.CellValues }, { "in_interior", &br.Interior },
-    { "in_cellPoints", &br.CellPoints }, { "in_cellPointIds", &br.CellPointIds },
-    { "in_cellEdges", &br.CellEdges }, { "in_colorMap", &this->ColorMap },
-    { "in_opacityMap", &this->OpacityMap }, { "in_boundary", &br.Boundary } };
+  std::pair<const char*, const TextureBuffer*> buffers[] = { { "in_points", &br.GPU.Points },
+    { "in_triangles", &br.GPU.Triangles }, { "in_triangleCell", &br.GPU.TriangleCells },
+    { "in_cells", &br.GPU.Cells }, { "in_pointValues", &br.GPU.PointValues },
+    { "in_cellValues", &br.GPU.CellValues }, { "in_interior", &br.GPU.Interior },
+    { "in_cellPoints", &br.GPU.CellPoints }, { "in_cellPointIds", &br.GPU.CellPointIds },
+    { "in_cellEdges", &br.GPU.CellEdges }, { "in_colorMap", &this->ColorMap },
+    { "in_opacityMap", &this->OpacityMap }, { "in_boundary", &br.GPU.Boundary } };
   for (auto& b : buffers)
   {
     if (b.second->Texture && program->IsUniformUsed(b.first))
@@ -192,9 +192,9 @@ void BrickPasses::BindMesh(vtkShaderProgram* program, GPUBrick& br, const BrickV
   program->SetUniform2f("in_size", u.Size);
 }
 
-void BrickPasses::UnbindMesh(GPUBrick& br)
+void BrickPasses::UnbindMesh(const DrawnBrick& br)
 {
-  for (TextureBuffer* b : br.Buffers())
+  for (const TextureBuffer* b : br.GPU.Buffers())
   {
     if (b->Texture)
     {
@@ -209,19 +209,19 @@ void BrickPasses::UnbindMesh(GPUBrick& br)
 }
 
 void BrickPasses::DrawEntries(
-  vtkShaderProgram* program, GPUBrick& br, const BrickView& view, bool exits, bool caps)
+  vtkShaderProgram* program, const DrawnBrick& br, const BrickView& view, bool exits, bool caps)
 {
   // Rays enter through triangles facing the eye (outward normal against the ray) and
   // leave through the others: the rasterizer culls the rest, as the shaders would.
   vtkOpenGLState* state = this->Window->GetState();
   state->vtkglEnable(GL_CULL_FACE);
   state->vtkglCullFace(exits ? GL_FRONT : GL_BACK);
-  br.EntryCorners->Bind();
+  br.GPU.EntryCorners.Buffer->Bind();
   // Group 0 (the boundary triangles) always, the caps of box face f (group f + 1,
   // [end[f], end[f + 1])) only where the eye lies in front of it; each run of drawn
   // groups in one draw. Exits are boundary triangles only (a shell has group 0 only;
   // a walk mesh drawn structured has caps too).
-  const int* end = br.EntryGroupEnd;
+  const int* end = br.GPU.EntryGroupEnd;
   if (exits)
   {
     caps = false;
@@ -245,13 +245,13 @@ void BrickPasses::DrawEntries(
     }
   }
   draw(runBegin, end[6]);
-  br.EntryCorners->Release();
+  br.GPU.EntryCorners.Buffer->Release();
   state->vtkglDisable(GL_CULL_FACE);
 }
 
 // The ray pass: one full-screen triangle (scissored), the walk or the march from
 // this peel's entries, or the box march from the brick's CellBox.
-bool BrickPasses::DrawRays(ShaderPass pass, bool fromEntries, GPUBrick& br,
+bool BrickPasses::DrawRays(ShaderPass pass, bool fromEntries, const DrawnBrick& br,
   const BrickView& view, const std::vector<int>& eyeCells)
 {
   PeelTargets& t = this->Targets;
@@ -272,26 +272,26 @@ bool BrickPasses::DrawRays(ShaderPass pass, bool fromEntries, GPUBrick& br,
   {
     walk->SetUniform3f("in_boxMin", view.CellBoxMin);
     walk->SetUniform3f("in_boxMax", view.CellBoxMax);
-    walk->SetUniformi("in_wallFaces", br.Contact.WallFaces);
+    walk->SetUniformi("in_wallFaces", br.Geometry.Contact.WallFaces);
   }
   if (fromEntries)
   {
     t.EntryTexture->Activate();
     walk->SetUniformi("in_entry", t.EntryTexture->GetTextureUnit());
   }
-  if (fromEntries && br.DrawClass != hv::BrickClass::Unstructured)
+  if (fromEntries && br.Class != hv::BrickClass::Unstructured)
   {
     t.ExitTriTexture->Activate();
     walk->SetUniformi("in_exitTri", t.ExitTriTexture->GetTextureUnit());
   }
-  if (br.DrawClass == hv::BrickClass::Structured && br.Volume)
+  if (br.Class == hv::BrickClass::Structured && br.GPU.Volume.Texture)
   {
-    br.Volume->Activate();
-    walk->SetUniformi("in_volume", br.Volume->GetTextureUnit());
-    walk->SetUniform3f("in_volumeOrigin", br.VolumeOrigin);
-    walk->SetUniform3f("in_volumeSpacing", br.VolumeSpacing);
-    walk->SetUniform3f("in_volumeDims", br.VolumeDims);
-    walk->SetUniform2f("in_volumeRange", br.VolumeRange);
+    br.GPU.Volume.Texture->Activate();
+    walk->SetUniformi("in_volume", br.GPU.Volume.Texture->GetTextureUnit());
+    walk->SetUniform3f("in_volumeOrigin", br.GPU.Volume.Origin);
+    walk->SetUniform3f("in_volumeSpacing", br.GPU.Volume.Spacing);
+    walk->SetUniform3f("in_volumeDims", br.GPU.Volume.Dims);
+    walk->SetUniform2f("in_volumeRange", br.GPU.Volume.Range);
   }
   const FrameUniforms& u = this->Uniforms;
   walk->SetUniformi("in_colorMapSize", u.ColorMapNodes);
@@ -312,7 +312,7 @@ bool BrickPasses::DrawRays(ShaderPass pass, bool fromEntries, GPUBrick& br,
   walk->SetUniformf("in_unitDistance", u.UnitDistance);
   walk->SetUniformi("in_maxSteps", u.MaxSteps);
   walk->SetUniformi("in_one", 1);
-  walk->SetUniformi("in_insideMesh", br.Clip && br.Contact.Inside ? 1 : 0);
+  walk->SetUniformi("in_insideMesh", br.Geometry.Clip && br.Geometry.Contact.Inside ? 1 : 0);
   walk->SetUniformi("in_eyeCellCount", static_cast<int>(eyeCells.size()));
   if (!eyeCells.empty())
   {
@@ -323,26 +323,26 @@ bool BrickPasses::DrawRays(ShaderPass pass, bool fromEntries, GPUBrick& br,
   {
     t.EntryTexture->Deactivate();
   }
-  if (fromEntries && br.DrawClass != hv::BrickClass::Unstructured)
+  if (fromEntries && br.Class != hv::BrickClass::Unstructured)
   {
     t.ExitTriTexture->Deactivate();
   }
-  if (br.DrawClass == hv::BrickClass::Structured && br.Volume)
+  if (br.Class == hv::BrickClass::Structured && br.GPU.Volume.Texture)
   {
-    br.Volume->Deactivate();
+    br.GPU.Volume.Texture->Deactivate();
   }
   this->UnbindMesh(br);
   return true;
 }
 
-bool BrickPasses::BoxMarch(GPUBrick& br, const BrickView& view)
+bool BrickPasses::BoxMarch(const DrawnBrick& br, const BrickView& view)
 {
   const ShaderPass pass =
-    br.DrawClass == hv::BrickClass::Structured && br.Volume ? ShaderPass::BoxMarch : ShaderPass::EmptyBox;
+    br.Class == hv::BrickClass::Structured && br.GPU.Volume.Texture ? ShaderPass::BoxMarch : ShaderPass::EmptyBox;
   return this->DrawRays(pass, false, br, view);
 }
 
-bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int maxPeels,
+bool BrickPasses::Peel(const DrawnBrick& br, const BrickView& view, bool onePeel, int maxPeels,
   int& peels, const std::vector<int>& eyeCells)
 {
   PeelTargets& t = this->Targets;
@@ -354,10 +354,10 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
   // Unstructured kD bricks enter at their caps first (hvEntryFS.glsl HV_RANK_BY_BOX);
   // structured and empty bricks peel through the boundary of their cells.
   const ShaderPass entryPass =
-    br.DrawClass == hv::BrickClass::Unstructured && br.Clip ? ShaderPass::RankedEntry : ShaderPass::Entry;
-  const ShaderPass raysPass = br.DrawClass == hv::BrickClass::Unstructured
+    br.Class == hv::BrickClass::Unstructured && br.Geometry.Clip ? ShaderPass::RankedEntry : ShaderPass::Entry;
+  const ShaderPass raysPass = br.Class == hv::BrickClass::Unstructured
     ? ShaderPass::Walk
-    : (br.DrawClass == hv::BrickClass::Structured && br.Volume ? ShaderPass::March : ShaderPass::Empty);
+    : (br.Class == hv::BrickClass::Structured && br.GPU.Volume.Texture ? ShaderPass::March : ShaderPass::Empty);
   const GLint none[4] = { -1, 0, 0, 0 };
   const GLfloat one = 1.0f;
   for (int peel = 0; peel < maxPeels; ++peel)
@@ -402,7 +402,7 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
       // inside the box (caps lie behind them or face away); a ray that left the mesh
       // before reaching the box re-enters at the boundary of a straddling cell (in
       // group 0), from where the walk is clipped to the box as from a cap.
-      this->DrawEntries(entry, br, view, false, peel == 0 && br.DrawClass == hv::BrickClass::Unstructured);
+      this->DrawEntries(entry, br, view, false, peel == 0 && br.Class == hv::BrickClass::Unstructured);
       t.ExitTexture->Deactivate();
       this->UnbindMesh(br);
       if (query)
@@ -417,7 +417,7 @@ bool BrickPasses::Peel(GPUBrick& br, const BrickView& view, bool onePeel, int ma
       }
     }
 
-    if (br.DrawClass != hv::BrickClass::Unstructured)
+    if (br.Class != hv::BrickClass::Unstructured)
     {
       // Structured and empty bricks: the exit, the nearest leaving boundary triangle
       // behind this peel's entry.

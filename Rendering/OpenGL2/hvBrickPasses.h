@@ -8,7 +8,9 @@
 #define hvBrickPasses_h
 
 #include "hvBrickView.h"
-#include "hvGPUBrick.h"
+#include "hvBrickClassify.h"
+#include "hvBrickGeometry.h"
+#include "hvBrickResources.h"
 #include "hvProgramCache.h"
 
 #include "vtkOpenGLFramebufferObject.h"
@@ -89,6 +91,16 @@ struct FrameUniforms
 bool CompositeImage(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
   vtkTextureObject* image, const std::string& vs, const std::string& fs, const int viewport[4]);
 
+// A brick as a frame draws it: its geometry, what the GPU holds of it, and its class
+// in this frame (the frame's plan: a brick walked in still frames may be marched in
+// interactive ones).
+struct DrawnBrick
+{
+  const BrickGeometry& Geometry;
+  const BrickResources& GPU;
+  BrickClass Class;
+};
+
 class BrickPasses
 {
 public:
@@ -107,7 +119,7 @@ public:
    * Brick br (structured or empty, inside the mesh, eye outside its box) in one pass
    * from CellBox face to CellBox face. False with Error set if a shader fails.
    */
-  bool BoxMarch(GPUBrick& br, const BrickView& view);
+  bool BoxMarch(const DrawnBrick& br, const BrickView& view);
   /**
    * Brick br in depth peels until no ray of it goes on (occlusion queries), at most
    * maxPeels, or one peel without queries (onePeel); `peels` counts them. False with
@@ -115,22 +127,22 @@ public:
    * around an eye inside it (GPUMesh::CellsAround), where the first peel starts
    * every ray.
    */
-  bool Peel(GPUBrick& br, const BrickView& view, bool onePeel, int maxPeels, int& peels,
+  bool Peel(const DrawnBrick& br, const BrickView& view, bool onePeel, int maxPeels, int& peels,
     const std::vector<int>& eyeCells = std::vector<int>());
   const std::string& GetError() const { return this->Error; }
 
 private:
   /** The program of pass p (the frame's variant), bound; nullptr with Error set if it fails. */
   vtkShaderProgram* Ready(ShaderPass p, const char* what);
-  void BindMesh(vtkShaderProgram* program, GPUBrick& br, const BrickView& view);
-  void UnbindMesh(GPUBrick& br);
+  void BindMesh(vtkShaderProgram* program, const DrawnBrick& br, const BrickView& view);
+  void UnbindMesh(const DrawnBrick& br);
   /**
    * The brick's entry triangles (front faces; back faces: `exits`), indexed; the caps
    * only with `caps` (of the box faces the eye lies in front of).
    */
   void DrawEntries(
-    vtkShaderProgram* program, GPUBrick& br, const BrickView& view, bool exits, bool caps);
-  bool DrawRays(ShaderPass pass, bool fromEntries, GPUBrick& br, const BrickView& view,
+    vtkShaderProgram* program, const DrawnBrick& br, const BrickView& view, bool exits, bool caps);
+  bool DrawRays(ShaderPass pass, bool fromEntries, const DrawnBrick& br, const BrickView& view,
     const std::vector<int>& eyeCells = std::vector<int>());
 
   vtkOpenGLRenderWindow* Window;

@@ -21,81 +21,45 @@ namespace hv
 {
 namespace
 {
-// Bytes of the texture buffers an unstructured brick uploads (as TextureBuffer::Upload
-// does: an empty buffer holds one texel).
 template <typename T>
-vtkIdType BufferBytes(const std::vector<T>& v, std::size_t components)
+std::size_t Bytes(const std::vector<T>& v, std::size_t components)
 {
-  return static_cast<vtkIdType>(std::max(v.size(), components) * sizeof(T));
+  return BufferBytes(v.size(), components, sizeof(T));
 }
-// Bytes of the element buffer of the mesh boundary's entries (neighbour -1; the
-// interactive coverage pass draws them, hvGPUBrick.h BoundaryCorners).
-vtkIdType BoundaryCornerBytes(const std::vector<int>& triangles, const std::vector<int>& entries)
+// The entries' two corner element buffers (hvBrickResources.h): every entry's
+// corners, and the mesh boundary's (neighbour -1) alone.
+std::size_t CornerBytes(const std::vector<int>& triangles, const std::vector<int>& entries)
 {
   const auto boundary = std::count_if(entries.begin(), entries.end(),
     [&](int t) { return triangles[4 * static_cast<std::size_t>(t) + 3] == -1; });
-  return static_cast<vtkIdType>(std::max<std::ptrdiff_t>(boundary, 1) * 3 * sizeof(unsigned int));
+  return BufferBytes(3 * entries.size(), 3, sizeof(unsigned int)) +
+    BufferBytes(3 * static_cast<std::size_t>(boundary), 3, sizeof(unsigned int));
+}
 }
 
-}
-
-std::string FieldKey(const std::string& fields, const GPUBrick& b)
-{
-  return fields + (b.Class == hv::BrickClass::Unstructured ? ":u" : ":s");
-}
-
-vtkIdType UnstructuredBrickBytes(const GPUMesh& m)
+std::size_t WalkFormBytes(const GPUMesh& m)
 {
   const std::size_t np = m.NumberOfPoints, nc = m.CellSizes.size();
-  return BufferBytes(m.Points, 4) + BufferBytes(m.Triangles, 4) + BufferBytes(m.TriangleCells, 2) +
-    4 * BufferBytes(m.EntryTriangles(), 1) + BoundaryCornerBytes(m.Triangles, m.EntryTriangles()) +
-    BufferBytes(m.Cells, 4) + BufferBytes(m.Interior, 4) +
-    BufferBytes(m.CellPoints, 4) + BufferBytes(m.CellPointIds, 1) + BufferBytes(m.CellEdges, 1) +
-    static_cast<vtkIdType>(std::max<std::size_t>(2 * np, 2) * sizeof(float)) +
-    static_cast<vtkIdType>(std::max<std::size_t>(4 * nc, 4) * sizeof(float));
+  return Bytes(m.Points, 4) + Bytes(m.Triangles, 4) + Bytes(m.TriangleCells, 2) +
+    Bytes(m.EntryTriangles(), 1) + CornerBytes(m.Triangles, m.EntryTriangles()) +
+    Bytes(m.Cells, 4) + Bytes(m.Interior, 4) + Bytes(m.CellPoints, 4) + Bytes(m.CellPointIds, 1) +
+    Bytes(m.CellEdges, 1) + BufferBytes(2 * np, 2, sizeof(float)) +
+    BufferBytes(4 * nc, 4, sizeof(float));
 }
 
-// Bytes a structured brick holds: its boundary shell (hvGPUMesh.h BoundaryShell) and
-// its RGBA16 3D texture at the resampler's resolution for the brick's box.
-vtkIdType StructuredBrickBytes(GPUBrick& b, double resolutionScale)
+std::size_t ShellFormBytes(const BoundaryShell& shell)
 {
-  if (b.ShellBytes < 0)
-  {
-    BoundaryShell shell;
-    ExtractBoundaryShell(b.Mesh, shell);
-    b.ShellBytes = BufferBytes(shell.Points, 4) + BufferBytes(shell.Triangles, 4) +
-      4 * BufferBytes(shell.Boundary, 1) + BoundaryCornerBytes(shell.Triangles, shell.Boundary);
-  }
-  double box[6];
-  vtkDataArray* bb = b.Grid->GetFieldData()->GetArray("hvBrickBounds");
-  if (bb && bb->GetNumberOfValues() == 6)
-  {
-    for (int k = 0; k < 6; ++k)
-    {
-      box[k] = bb->GetComponent(k / bb->GetNumberOfComponents(), k % bb->GetNumberOfComponents());
-    }
-  }
-  else
-  {
-    b.Grid->GetBounds(box);
-  }
+  return Bytes(shell.Points, 4) + Bytes(shell.Triangles, 4) + Bytes(shell.Boundary, 1) +
+    CornerBytes(shell.Triangles, shell.Boundary);
+}
+
+std::size_t VolumeBytes(const BrickGeometry& g, double resolutionScale)
+{
+  const double* box = g.PartitionBox;
   const double ext[3] = { box[1] - box[0], box[3] - box[2], box[5] - box[4] };
   int dims[3];
-  ResampleResolution(b.Grid->GetNumberOfCells(), ext, resolutionScale, dims);
-  return b.ShellBytes + static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2] * 8;
-}
-
-
-// The texture bytes the budget counts for a brick (TextureBuffer::Bytes, the element
-// buffers and the 3D texture).
-vtkIdType HeldBytes(GPUBrick& b)
-{
-  vtkIdType bytes = static_cast<vtkIdType>(b.VolumeBytes + b.EntryCornerBytes);
-  for (TextureBuffer* t : b.Buffers())
-  {
-    bytes += static_cast<vtkIdType>(t->Bytes);
-  }
-  return bytes;
+  ResampleResolution(g.Grid->GetNumberOfCells(), ext, resolutionScale, dims);
+  return static_cast<std::size_t>(dims[0]) * dims[1] * dims[2] * 4 * sizeof(unsigned short);
 }
 
 namespace
@@ -103,7 +67,7 @@ namespace
 // Marks (4th cell value 1) the cells with scheme samples whose point scalars and DOI
 // are linear within the tolerances: the walk's linear samples are the scheme's there
 // (linear precision), so it skips the scheme samples. Returns how many.
-int MarkLinearCells(const GPUBrick& b, const FieldArrays& fields,
+int MarkLinearCells(const BrickGeometry& b, const FieldArrays& fields,
   const std::vector<float>& pointValues, std::vector<float>& cellValues,
   const double linearTolerance[2])
 {
@@ -147,7 +111,7 @@ int MarkLinearCells(const GPUBrick& b, const FieldArrays& fields,
 }
 }
 
-int BrickValues(const GPUBrick& b, const FieldArrays& fields, int component,
+int BrickValues(const BrickGeometry& b, const FieldArrays& fields, int component,
   std::vector<float>* pointValues, std::vector<float>* cellValues, double range[2],
   const double linearTolerance[2])
 {
@@ -204,8 +168,8 @@ int BrickValues(const GPUBrick& b, const FieldArrays& fields, int component,
 
 
 
-bool UploadBrickVolume(
-  GPUBrick& b, vtkImageData* image, vtkOpenGLRenderWindow* window, std::string& error)
+bool UploadBrickVolume(const BrickGeometry& b, vtkImageData* image,
+  vtkOpenGLRenderWindow* window, BrickVolume& volume, std::string& error)
 {
   vtkDataArray* s = image ? image->GetPointData()->GetArray("hvScalar") : nullptr;
   vtkDataArray* d = image ? image->GetPointData()->GetArray("DOI") : nullptr;
@@ -273,117 +237,117 @@ bool UploadBrickVolume(
     error = "cannot upload its 3D texture";
     return false;
   }
-  b.VolumeRange[0] = static_cast<float>(lo);
-  b.VolumeRange[1] = static_cast<float>(span);
-  b.Volume = t;
-  b.VolumeBytes = voxels.size() * sizeof(unsigned short);
+  volume.Range[0] = static_cast<float>(lo);
+  volume.Range[1] = static_cast<float>(span);
+  volume.Texture = t;
+  volume.Bytes = static_cast<std::size_t>(t->GetWidth()) * t->GetHeight() * t->GetDepth() *
+    t->GetComponents() * sizeof(unsigned short);
   for (int k = 0; k < 3; ++k)
   {
-    b.VolumeOrigin[k] = static_cast<float>(origin[k] - b.Mesh.Origin[k]);
-    b.VolumeSpacing[k] = static_cast<float>(spacing[k]);
-    b.VolumeDims[k] = static_cast<float>(dims[k]);
+    volume.Origin[k] = static_cast<float>(origin[k] - b.Mesh.Origin[k]);
+    volume.Spacing[k] = static_cast<float>(spacing[k]);
+    volume.Dims[k] = static_cast<float>(dims[k]);
   }
   return true;
 }
 
 
-bool UploadBrick(GPUBrick& b, vtkOpenGLRenderWindow* window, const FieldArrays& fields,
-  int component, const std::string& fieldKey, const double linearTolerance[2], std::string& error)
+bool UploadBrick(const BrickGeometry& g, BrickResources& r, BrickClass drawn,
+  BrickClass interactive, vtkOpenGLRenderWindow* window, const FieldArrays& fields,
+  int component, const BrickValuesKey& values, std::string& error)
 {
-  if (b.Class != hv::BrickClass::Structured && b.InteractiveClass != hv::BrickClass::Structured && b.Volume)
+  if (drawn != BrickClass::Structured && interactive != BrickClass::Structured)
   {
-    b.Volume->ReleaseGraphicsResources(window); // promoted in both presets: no 3D texture
-    b.Volume = nullptr;
-    b.VolumeBytes = 0;
+    r.Volume.Release(window); // promoted in both presets: no 3D texture
   }
   // Geometry: unstructured bricks walk through every face triangle; structured and
   // empty bricks only peel through their boundary, so they hold just the boundary
   // triangles and their points (a 64K-cell brick: ~10x fewer triangles).
-  const int geometry = b.Class == hv::BrickClass::Unstructured ? 1 : 2;
-  if (b.Uploaded != geometry)
+  const bool walk = drawn == BrickClass::Unstructured;
+  const HeldGeometry geometry = walk ? HeldGeometry::WalkMesh : HeldGeometry::BoundaryShell;
+  if (r.Geometry != geometry)
   {
+    const GPUMesh& m = g.Mesh;
+    const BoundaryShell& shell = g.Shell;
     bool ok = true;
-    if (geometry == 1)
+    if (walk)
     {
-      ok = b.Points.Upload(window, b.Mesh.Points, 4, VTK_FLOAT, GL_RGBA32F);
-      ok = ok && b.Triangles.Upload(window, b.Mesh.Triangles, 4, VTK_INT, GL_RGBA32I);
-      ok = ok && b.TriangleCells.Upload(window, b.Mesh.TriangleCells, 2, VTK_INT, GL_RG32I);
-      ok = ok &&
-        UploadEntries(b, window, b.Mesh.Points, b.Mesh.Triangles, b.Mesh.EntryTriangles(),
-          b.Mesh.EntryGroupEnd);
+      ok = r.Points.Upload(window, m.Points, 4, VTK_FLOAT, GL_RGBA32F);
+      ok = ok && r.Triangles.Upload(window, m.Triangles, 4, VTK_INT, GL_RGBA32I);
+      ok = ok && r.TriangleCells.Upload(window, m.TriangleCells, 2, VTK_INT, GL_RG32I);
+      ok = ok && r.UploadEntries(g, window, m.Points, m.Triangles, m.EntryTriangles(), m.EntryGroupEnd);
     }
     else
     {
-      BoundaryShell shell;
-      ExtractBoundaryShell(b.Mesh, shell);
-      ok = b.Points.Upload(window, shell.Points, 4, VTK_FLOAT, GL_RGBA32F);
-      ok = ok && b.Triangles.Upload(window, shell.Triangles, 4, VTK_INT, GL_RGBA32I);
-      ok = ok &&
-        UploadEntries(b, window, shell.Points, shell.Triangles, shell.Boundary, nullptr);
-      b.TriangleCells.Release(window);
+      ok = r.Points.Upload(window, shell.Points, 4, VTK_FLOAT, GL_RGBA32F);
+      ok = ok && r.Triangles.Upload(window, shell.Triangles, 4, VTK_INT, GL_RGBA32I);
+      ok = ok && r.UploadEntries(g, window, shell.Points, shell.Triangles, shell.Boundary, nullptr);
+      r.TriangleCells.Release(window);
     }
     if (!ok)
     {
       error = "cannot upload the mesh to texture buffers";
       return false;
     }
-    b.Uploaded = geometry;
+    r.Geometry = geometry;
   }
-  if (b.Class == hv::BrickClass::Unstructured && !b.UploadedCells)
+  if (walk && !r.CellSets)
   {
     // The walk's cell sets: unstructured bricks only.
-    bool ok = b.Cells.Upload(window, b.Mesh.Cells, 4, VTK_INT, GL_RGBA32I);
-    ok = ok && b.Interior.Upload(window, b.Mesh.Interior, 4, VTK_INT, GL_RGBA32I);
-    ok = ok && b.CellPoints.Upload(window, b.Mesh.CellPoints, 4, VTK_FLOAT, GL_RGBA32F);
-    ok = ok && b.CellPointIds.Upload(window, b.Mesh.CellPointIds, 1, VTK_INT, GL_R32I);
-    ok = ok && b.CellEdges.Upload(window, b.Mesh.CellEdges, 1, VTK_INT, GL_R32I);
+    const GPUMesh& m = g.Mesh;
+    bool ok = r.Cells.Upload(window, m.Cells, 4, VTK_INT, GL_RGBA32I);
+    ok = ok && r.Interior.Upload(window, m.Interior, 4, VTK_INT, GL_RGBA32I);
+    ok = ok && r.CellPoints.Upload(window, m.CellPoints, 4, VTK_FLOAT, GL_RGBA32F);
+    ok = ok && r.CellPointIds.Upload(window, m.CellPointIds, 1, VTK_INT, GL_R32I);
+    ok = ok && r.CellEdges.Upload(window, m.CellEdges, 1, VTK_INT, GL_R32I);
     if (!ok)
     {
       error = "cannot upload the mesh to texture buffers";
       return false;
     }
-    b.UploadedCells = true;
+    r.CellSets = true;
   }
-  else if (b.Class != hv::BrickClass::Unstructured && b.UploadedCells)
+  else if (!walk && r.CellSets)
   {
-    for (TextureBuffer* t : { &b.Cells, &b.Interior, &b.CellPoints, &b.CellPointIds, &b.CellEdges,
-           &b.PointValues, &b.CellValues })
+    for (TextureBuffer* t : r.CellSetBuffers())
     {
       t->Release(window);
     }
-    b.UploadedCells = false;
+    r.CellSets = false;
   }
-  if (b.FieldKey == FieldKey(fieldKey, b) && b.RangeKey == fieldKey)
+  BrickValuesKey held = values;
+  held.Buffers = walk;
+  if (r.ValuesKey == held && r.RangeKey == values.Fields)
   {
     return true;
   }
   std::vector<float> pointValues, cellValues;
-  b.LinearCells =
-    BrickValues(b, fields, component, &pointValues, &cellValues, b.ValueRange, linearTolerance);
-  b.RangeKey = fieldKey;
-  if (b.Class == hv::BrickClass::Unstructured &&
-    (!b.PointValues.Upload(window, pointValues, 2, VTK_FLOAT, GL_RG32F) ||
-      !b.CellValues.Upload(window, cellValues, 4, VTK_FLOAT, GL_RGBA32F)))
+  r.LinearCells = BrickValues(
+    g, fields, component, &pointValues, &cellValues, r.ValueRange, values.LinearTolerance);
+  r.RangeKey = values.Fields;
+  if (walk &&
+    (!r.PointValues.Upload(window, pointValues, 2, VTK_FLOAT, GL_RG32F) ||
+      !r.CellValues.Upload(window, cellValues, 4, VTK_FLOAT, GL_RGBA32F)))
   {
     error = "cannot upload the field values";
     return false;
   }
-  b.FieldKey = FieldKey(fieldKey, b);
+  r.ValuesKey = held;
   return true;
 }
 
-bool EvictBrick(GPUBrick& b, vtkOpenGLRenderWindow* window, const FieldArrays& fields,
-  int component, const std::string& fieldKey)
+bool EvictBrick(const BrickGeometry& g, BrickResources& r, vtkOpenGLRenderWindow* window,
+  const FieldArrays& fields, int component, const FieldsKey& fieldsKey)
 {
-  const bool held = b.Uploaded != 0 || b.Volume;
+  const bool held = r.Holds();
   if (held)
   {
-    b.Release(window);
+    r.Release(window);
   }
-  if (b.RangeKey != fieldKey)
+  if (r.RangeKey != fieldsKey)
   {
-    BrickValues(b, fields, component, nullptr, nullptr, b.ValueRange);
-    b.RangeKey = fieldKey;
+    BrickValues(g, fields, component, nullptr, nullptr, r.ValueRange);
+    r.RangeKey = fieldsKey;
   }
   return held;
 }

@@ -8,7 +8,10 @@
 #ifndef hvBrickUpload_h
 #define hvBrickUpload_h
 
-#include "hvGPUBrick.h"
+#include "hvBrickClassify.h"
+#include "hvBrickGeometry.h"
+#include "hvBrickResources.h"
+#include "hvCacheKeys.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -16,6 +19,7 @@
 #include "vtkType.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -48,17 +52,13 @@ inline float ClampedDOI(double d)
   return std::isnan(d) ? std::nanf("") : static_cast<float>(std::min(1.0, std::max(0.0, d)));
 }
 
-/** The key of the field values brick b holds: the fields' identity and whether it
- *  holds them as buffers (unstructured) or not (structured, empty). */
-std::string FieldKey(const std::string& fields, const GPUBrick& b);
-
-/** Texture bytes of an unstructured brick with mesh m (its walk's buffers). */
-vtkIdType UnstructuredBrickBytes(const GPUMesh& m);
-/** Texture bytes of structured brick b: its boundary shell (computed once) and its
- *  RGBA16 3D texture at the resampler's resolution for the brick's box. */
-vtkIdType StructuredBrickBytes(GPUBrick& b, double resolutionScale);
-/** Texture bytes brick b holds now: buffers, element buffers and 3D texture. */
-vtkIdType HeldBytes(GPUBrick& b);
+/** The bytes one form of a brick takes on the GPU: its texture buffers, element
+ *  buffers and (structured) 3D texture, listed once for the budget's estimates and
+ *  checked against what the uploads allocate (ResidencyManager). */
+std::size_t WalkFormBytes(const GPUMesh& m);
+std::size_t ShellFormBytes(const BoundaryShell& shell);
+/** The RGBA16 3D texture of a structured brick of g at the resampler's resolution. */
+std::size_t VolumeBytes(const BrickGeometry& g, double resolutionScale);
 
 /**
  * The field values of brick b as the walk reads them (when pointValues is given):
@@ -68,27 +68,29 @@ vtkIdType HeldBytes(GPUBrick& b);
  * (hvLinearFit.h): the walk takes no scheme samples in it. Tolerances <= 0: none.
  * Returns how many cells are linear.
  */
-int BrickValues(const GPUBrick& b, const FieldArrays& fields, int component,
+int BrickValues(const BrickGeometry& b, const FieldArrays& fields, int component,
   std::vector<float>* pointValues, std::vector<float>* cellValues, double range[2],
   const double linearTolerance[2] = nullptr);
 
-/** Structured brick b's resampled image (hvScalar, DOI, vtkValidPointMask) as its
- *  RGBA16 3D texture; false with error set on failure. */
-bool UploadBrickVolume(
-  GPUBrick& b, vtkImageData* image, vtkOpenGLRenderWindow* window, std::string& error);
+/** A structured brick's resampled image (hvScalar, DOI, vtkValidPointMask) as its
+ *  RGBA16 3D texture in `volume`, in g's local frame; false with error set on failure. */
+bool UploadBrickVolume(const BrickGeometry& g, vtkImageData* image,
+  vtkOpenGLRenderWindow* window, BrickVolume& volume, std::string& error);
 
 /**
- * What resident brick b's class needs: its geometry (walk mesh or boundary shell),
- * the walk's cell sets, and the field values (cached by fieldKey, the fields'
- * identity); what its class no longer needs is released. False with error set.
+ * What a resident brick of class `drawn` (and `interactive` in interactive frames)
+ * needs in r: its geometry (walk mesh or boundary shell), the walk's cell sets, and
+ * the field values (cached by `values`); what its classes no longer need is
+ * released. False with error set.
  */
-bool UploadBrick(GPUBrick& b, vtkOpenGLRenderWindow* window, const FieldArrays& fields,
-  int component, const std::string& fieldKey, const double linearTolerance[2], std::string& error);
+bool UploadBrick(const BrickGeometry& g, BrickResources& r, BrickClass drawn,
+  BrickClass interactive, vtkOpenGLRenderWindow* window, const FieldArrays& fields,
+  int component, const BrickValuesKey& values, std::string& error);
 
 /** A brick that is not resident holds nothing on the GPU; its scalar range is kept
- *  for fieldKey. True when it held something. */
-bool EvictBrick(GPUBrick& b, vtkOpenGLRenderWindow* window, const FieldArrays& fields,
-  int component, const std::string& fieldKey);
+ *  for `fields`. True when it held something. */
+bool EvictBrick(const BrickGeometry& g, BrickResources& r, vtkOpenGLRenderWindow* window,
+  const FieldArrays& fields, int component, const FieldsKey& fieldsKey);
 }
 
 #endif

@@ -10,7 +10,7 @@
 
 namespace hv
 {
-BrickView MakeBrickView(const GPUBrick& b, const glm::dvec3& eye, vtkMatrix4x4* wcdc)
+BrickView MakeBrickView(const BrickGeometry& b, const glm::dvec3& eye, vtkMatrix4x4* wcdc)
 {
   BrickView v;
   const glm::dvec3 o = b.Mesh.Origin;
@@ -45,7 +45,7 @@ BrickView MakeBrickView(const GPUBrick& b, const glm::dvec3& eye, vtkMatrix4x4* 
   return v;
 }
 
-bool OutsideFrustum(const GPUBrick& b, vtkMatrix4x4* wcdc)
+bool OutsideFrustum(const BrickGeometry& b, vtkMatrix4x4* wcdc)
 {
   // The brick's cells lie in its CellBox (its box cut to their bounds; without a box,
   // their bounds).
@@ -73,7 +73,7 @@ bool OutsideFrustum(const GPUBrick& b, vtkMatrix4x4* wcdc)
   return false;
 }
 
-void ScreenRect(const GPUBrick& b, vtkMatrix4x4* wcdc, int width, int height, int rect[4])
+void ScreenRect(const BrickGeometry& b, vtkMatrix4x4* wcdc, int width, int height, int rect[4])
 {
   rect[0] = 0;
   rect[1] = 0;
@@ -122,7 +122,7 @@ void ScreenRect(const GPUBrick& b, vtkMatrix4x4* wcdc, int width, int height, in
   }
 }
 
-bool EyeInCellBox(const GPUBrick& b, const glm::dvec3& eye)
+bool EyeInCellBox(const BrickGeometry& b, const glm::dvec3& eye)
 {
   return eye.x >= b.CellBox[0] && eye.x <= b.CellBox[1] && eye.y >= b.CellBox[2] &&
     eye.y <= b.CellBox[3] && eye.z >= b.CellBox[4] && eye.z <= b.CellBox[5];

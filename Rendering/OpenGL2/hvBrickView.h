@@ -7,7 +7,7 @@
 #ifndef hvBrickView_h
 #define hvBrickView_h
 
-#include "hvGPUBrick.h"
+#include "hvBrickGeometry.h"
 
 #include <glm/glm.hpp>
 
@@ -29,20 +29,20 @@ struct BrickView
 };
 
 /** The view of brick b from eye (world) with world-to-clip matrix wcdc. */
-BrickView MakeBrickView(const GPUBrick& b, const glm::dvec3& eye, vtkMatrix4x4* wcdc);
+BrickView MakeBrickView(const BrickGeometry& b, const glm::dvec3& eye, vtkMatrix4x4* wcdc);
 
 /** Whether b's cells (its CellBox) lie beyond one of the view frustum's side planes. */
-bool OutsideFrustum(const GPUBrick& b, vtkMatrix4x4* wcdc);
+bool OutsideFrustum(const BrickGeometry& b, vtkMatrix4x4* wcdc);
 
 /**
  * The pixels of a width x height target b can cover (x, y, width, height): its cells'
  * bounds cut to its box, projected, with a pixel of margin; the whole target when a
  * corner lies behind the eye or without a box.
  */
-void ScreenRect(const GPUBrick& b, vtkMatrix4x4* wcdc, int width, int height, int rect[4]);
+void ScreenRect(const BrickGeometry& b, vtkMatrix4x4* wcdc, int width, int height, int rect[4]);
 
 /** Whether the eye lies in b's CellBox (then a box march would sample behind it). */
-bool EyeInCellBox(const GPUBrick& b, const glm::dvec3& eye);
+bool EyeInCellBox(const BrickGeometry& b, const glm::dvec3& eye);
 }
 
 #endif

@@ -80,7 +80,7 @@ void Magnifier::Release(vtkWindow* window)
 }
 
 bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
-  const std::string& vs, const std::string& fs, const std::vector<GPUBrick*>& bricks,
+  const std::string& vs, const std::string& fs, const std::vector<const GPUBrick*>& bricks,
   const glm::dvec3& eye, vtkMatrix4x4* wcdc, Counting counting, std::string& error)
 {
   vtkOpenGLState* state = window->GetState();
@@ -112,7 +112,7 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
   glEnable(GL_DEPTH_CLAMP);
   vao->Bind();
   this->LastCounting = counting;
-  // Each brick's boundary triangles: those it owns come first (hvGPUBrick.h
+  // Each brick's boundary triangles: those it owns come first (hvBrickResources.h
   // BoundaryCorners), then those a neighbour owns.
   enum Triangles
   {
@@ -122,23 +122,24 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
   };
   auto drawBricks = [&](Triangles which)
   {
-    for (GPUBrick* br : bricks)
+    for (const GPUBrick* brick : bricks)
     {
+      const BrickResources* br = &brick->GPU;
       const int first = which == Shared ? br->OwnBoundaryTriangleCount : 0;
       const int count = (which == Own ? br->OwnBoundaryTriangleCount : br->BoundaryTriangleCount) - first;
-      if (!br->BoundaryCorners || !br->Points.Texture || count <= 0)
+      if (!br->BoundaryCorners.Buffer || !br->Points.Texture || count <= 0)
       {
         continue;
       }
-      const BrickView view = MakeBrickView(*br, eye, wcdc);
+      const BrickView view = MakeBrickView(*brick->Geometry, eye, wcdc);
       br->Points.Texture->Activate();
       program->SetUniformi("in_points", br->Points.Texture->GetTextureUnit());
       program->SetUniformMatrix4x4("in_mcdc", const_cast<float*>(view.MCDC));
       program->SetUniform3f("in_eye", view.Eye);
-      br->BoundaryCorners->Bind();
+      br->BoundaryCorners.Buffer->Bind();
       glDrawElements(GL_TRIANGLES, 3 * count, GL_UNSIGNED_INT,
         reinterpret_cast<const void*>(3 * sizeof(unsigned int) * static_cast<std::size_t>(first)));
-      br->BoundaryCorners->Release();
+      br->BoundaryCorners.Buffer->Release();
       br->Points.Texture->Deactivate();
     }
   };

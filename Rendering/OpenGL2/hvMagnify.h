@@ -77,7 +77,7 @@ public:
    * prepared. False with `error` set if the shader fails.
    */
   bool CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
-    const std::string& vs, const std::string& fs, const std::vector<GPUBrick*>& bricks,
+    const std::string& vs, const std::string& fs, const std::vector<const GPUBrick*>& bricks,
     const glm::dvec3& eye, vtkMatrix4x4* wcdc, Counting counting, std::string& error);
   /** The boundary samples as the walk composites them (optical-model.md). */
   struct BoundaryOptics

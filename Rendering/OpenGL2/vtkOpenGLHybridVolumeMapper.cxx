@@ -183,19 +183,23 @@ std::vector<int> vtkOpenGLHybridVolumeMapper::FrontToBackOrder(const double eye[
   return order;
 }
 
-std::string vtkOpenGLHybridVolumeMapper::ProgressKey(vtkMatrix4x4* wcdc, int rw, int rh,
-  int preset, vtkVolumeProperty* property, vtkUnstructuredGrid* input, const std::string& fields)
+hv::ProgressKey vtkOpenGLHybridVolumeMapper::ProgressKey(vtkMatrix4x4* wcdc, int rw, int rh,
+  int preset, vtkVolumeProperty* property, vtkUnstructuredGrid* input, const hv::FieldsKey& fields)
 {
-  std::ostringstream progressKey;
-  progressKey.precision(17);
+  hv::ProgressKey key;
   for (int k = 0; k < 16; ++k)
   {
-    progressKey << wcdc->GetElement(k / 4, k % 4) << ' ';
+    key.WorldToClip[k] = wcdc->GetElement(k / 4, k % 4);
   }
-  progressKey << rw << ' ' << rh << ' ' << preset << ' ' << this->GetMTime() << ' '
-              << (property ? property->GetMTime() : 0) << ' ' << input->GetMTime() << ' '
-              << this->Internals->ClassKey << ' ' << fields;
-  return progressKey.str();
+  key.Size[0] = rw;
+  key.Size[1] = rh;
+  key.Preset = preset;
+  key.MapperTime = this->GetMTime();
+  key.PropertyTime = property ? property->GetMTime() : 0;
+  key.InputTime = input->GetMTime();
+  key.Classes = this->Internals->ClassKey;
+  key.Fields = fields;
+  return key;
 }
 
 // The interactive preset's image, magnified to full resolution (hvMagnify.h) among
@@ -204,12 +208,12 @@ bool vtkOpenGLHybridVolumeMapper::Magnify(
   vtkOpenGLRenderWindow* window, const std::string& quadVS, const double eye[3], vtkMatrix4x4* wcdc)
 {
   vtkInternals& in = *this->Internals;
-  std::vector<Brick*> resident;
-  for (auto& b : in.Bricks)
+  std::vector<const Brick*> resident;
+  for (std::size_t p = 0; p < in.Bricks.size(); ++p)
   {
-    if (b->Resident)
+    if (in.Residency.Resident(p))
     {
-      resident.push_back(b.get());
+      resident.push_back(in.Bricks[p].get());
     }
   }
   std::string error;
@@ -290,14 +294,15 @@ bool vtkOpenGLHybridVolumeMapper::PrepareFrame(
   f.MaxBrickCells = 0;
   for (auto& b : in.Bricks)
   {
-    f.MaxBrickCells = std::max(f.MaxBrickCells, static_cast<int>(b->Mesh.CellSizes.size()));
+    f.MaxBrickCells =
+      std::max(f.MaxBrickCells, static_cast<int>(b->Geometry->Mesh.CellSizes.size()));
   }
   if (f.MaxBrickCells == 0)
   {
     return false;
   }
   in.Window = window;
-  return this->EnsureFields(input, f.Preset, f.Scheme, meshTime, f.FieldKey);
+  return this->EnsureFields(input, f.Preset, f.Scheme, meshTime, f.FieldsKey);
 }
 
 // Render's second step: the camera, the bricks the GPU holds for this view, the
@@ -326,12 +331,12 @@ bool vtkOpenGLHybridVolumeMapper::PrepareView(
   std::vector<char> visible(in.Bricks.size(), 0);
   for (std::size_t p = 0; p < in.Bricks.size(); ++p)
   {
-    const Brick& b = *in.Bricks[p];
+    const hv::BrickGeometry& b = *in.Bricks[p]->Geometry;
     visible[p] = !b.Mesh.Boundary.empty() && !hv::OutsideFrustum(b, f.WCDC);
   }
   this->AssignResidency(visible);
   const double uploadStart = vtkTimerLog::GetUniversalTime();
-  if (!this->UploadBricks(window, f.FieldKey))
+  if (!this->UploadBricks(window, f.FieldsKey))
   {
     return false;
   }
@@ -351,9 +356,10 @@ bool vtkOpenGLHybridVolumeMapper::PrepareView(
   bool nonTetrahedra = false;
   for (auto& b : in.Bricks)
   {
-    maxCellPoints = std::max(maxCellPoints, b->Mesh.MaxCellPoints);
-    maxCellEdges = std::max(maxCellEdges, b->Mesh.MaxCellEdges);
-    nonTetrahedra = nonTetrahedra || b->Mesh.HasNonTetrahedra;
+    const hv::GPUMesh& m = b->Geometry->Mesh;
+    maxCellPoints = std::max(maxCellPoints, m.MaxCellPoints);
+    maxCellEdges = std::max(maxCellEdges, m.MaxCellEdges);
+    nonTetrahedra = nonTetrahedra || m.HasNonTetrahedra;
   }
   f.Order = this->FrontToBackOrder(f.Eye);
   this->SetFrameUniforms(scalarWindow);
@@ -421,11 +427,61 @@ void vtkOpenGLHybridVolumeMapper::SetFrameUniforms(const double scalarWindow[2])
   }
 }
 
-// Render's third step: the bricks front to back into the accumulation, from position
-// firstBrick of the order; with `progressive`, ProgressiveBricks of them. False on
-// error.
-bool vtkOpenGLHybridVolumeMapper::DrawBricks(
-  vtkOpenGLRenderWindow* window, std::size_t firstBrick, bool progressive)
+// Render's third step, its plan: the bricks it draws from position firstBrick of the
+// front-to-back order (with `progressive`, ProgressiveBricks of them; ProgressNext
+// where the next render goes on), each with its class in this frame and how it is
+// drawn.
+void vtkOpenGLHybridVolumeMapper::PlanBricks(std::size_t firstBrick, bool progressive)
+{
+  vtkInternals& in = *this->Internals;
+  vtkInternals::FrameState& f = in.Frame;
+  const hv::ResidencyManager& r = in.Residency;
+  f.Plan.clear();
+  int interactiveResamples = 0;
+  for (std::size_t position = firstBrick; position < f.Order.size(); ++position)
+  {
+    const int p = f.Order[position];
+    if (!r.Resident(p))
+    {
+      continue; // outside the view
+    }
+    if (progressive && static_cast<int>(f.Plan.size()) == this->ProgressiveBricks)
+    {
+      in.ProgressNext = position;
+      this->LastRenderComplete = false;
+      break;
+    }
+    const hv::GPUBrick& br = *in.Bricks[p];
+    vtkInternals::FrameState::BrickDraw draw{ p, hv::BrickClass::Unstructured, false, false };
+    // Interactive frames draw a brick that still frames walk structured once its
+    // structured form is made (InteractiveResampleLimit per frame; until then walked).
+    draw.Class = f.Preset == INTERACTIVE ? r.InteractiveClass(p) : r.Class(p);
+    const bool hasVolume = br.GPU.Volume.Texture != nullptr;
+    if (draw.Class == hv::BrickClass::Structured && !hasVolume &&
+      r.Class(p) == hv::BrickClass::Unstructured)
+    {
+      if (interactiveResamples == this->InteractiveResampleLimit)
+      {
+        draw.Class = hv::BrickClass::Unstructured;
+      }
+      else
+      {
+        ++interactiveResamples;
+      }
+    }
+    draw.MakeVolume = draw.Class == hv::BrickClass::Structured && !hasVolume;
+    // Structured and empty bricks inside the mesh draw in one box march (boundary
+    // samples only at walls on the box). Empty bricks draw only boundary samples.
+    const hv::BrickGeometry& g = *br.Geometry;
+    draw.BoxMarch = draw.Class != hv::BrickClass::Unstructured && g.Clip && g.Contact.Inside &&
+      !hv::EyeInCellBox(g, f.Pinhole.Eye);
+    f.Plan.push_back(draw);
+  }
+}
+
+// Render's third step: the plan's bricks front to back into the accumulation. False
+// on error.
+bool vtkOpenGLHybridVolumeMapper::DrawBricks(vtkOpenGLRenderWindow* window)
 {
   vtkInternals& in = *this->Internals;
   const vtkInternals::FrameState& f = in.Frame;
@@ -434,77 +490,49 @@ bool vtkOpenGLHybridVolumeMapper::DrawBricks(
   this->LastNumberOfRenderedBricks = 0;
   this->LastNumberOfBoxMarchedBricks = 0;
   this->LastNumberOfWalkedBricks = 0;
-  int interactiveResamples = 0;
   hv::BrickPasses passes(window, in.Targets, in.ColorMap, in.OpacityMap, f.Sources, f.Uniforms);
-  int drawnThisRender = 0;
-  for (std::size_t position = firstBrick; position < f.Order.size(); ++position)
+  for (const vtkInternals::FrameState::BrickDraw& draw : f.Plan)
   {
-    const int brickIndex = f.Order[position];
-    Brick& br = *in.Bricks[brickIndex];
-    if (!br.Resident)
+    hv::GPUBrick& br = *in.Bricks[draw.Brick];
+    const hv::BrickGeometry& g = *br.Geometry;
+    if (draw.MakeVolume)
     {
-      continue; // outside the view
-    }
-    if (progressive && drawnThisRender == this->ProgressiveBricks)
-    {
-      in.ProgressNext = position;
-      this->LastRenderComplete = false;
-      break;
-    }
-    ++drawnThisRender;
-    // Interactive frames draw a brick that still frames walk structured once its
-    // structured form is made (InteractiveResampleLimit per frame; until then walked).
-    br.DrawClass = f.Preset == INTERACTIVE ? br.InteractiveClass : br.Class;
-    if (br.DrawClass == hv::BrickClass::Structured && !br.Volume && br.Class == hv::BrickClass::Unstructured)
-    {
-      if (interactiveResamples == this->InteractiveResampleLimit)
-      {
-        br.DrawClass = hv::BrickClass::Unstructured;
-      }
-      else
-      {
-        ++interactiveResamples;
-      }
-    }
-    if (br.DrawClass == hv::BrickClass::Structured && !br.Volume)
-    {
-      if (!this->UploadBrickVolume(brickIndex))
+      if (!this->UploadBrickVolume(draw.Brick))
       {
         return false;
       }
-      (br.Class == hv::BrickClass::Unstructured ? this->UnstructuredTextureBytes : this->StructuredTextureBytes) +=
-        static_cast<vtkIdType>(br.VolumeBytes);
-      this->TextureBytes += static_cast<vtkIdType>(br.VolumeBytes);
+      const auto bytes = static_cast<vtkIdType>(br.GPU.Volume.Bytes);
+      (in.Residency.Class(draw.Brick) == hv::BrickClass::Unstructured
+          ? this->UnstructuredTextureBytes
+          : this->StructuredTextureBytes) += bytes;
+      this->TextureBytes += bytes;
     }
-    // Structured and empty bricks inside the mesh draw in one box march (boundary
-    // samples only at walls on the box). Empty bricks draw only boundary samples.
-    const bool boxMarch =
-      br.DrawClass != hv::BrickClass::Unstructured && br.Clip && br.Contact.Inside && !hv::EyeInCellBox(br, E);
-    if (br.DrawClass == hv::BrickClass::Empty &&
-      (this->BoundaryMode == BOUNDARY_NONE || (boxMarch && br.Contact.WallFaces == 0)))
+    if (draw.Class == hv::BrickClass::Empty &&
+      (this->BoundaryMode == BOUNDARY_NONE || (draw.BoxMarch && g.Contact.WallFaces == 0)))
     {
       continue;
     }
     ++this->LastNumberOfRenderedBricks;
-    const hv::BrickView view = hv::MakeBrickView(br, E, f.WCDC);
+    const hv::BrickView view = hv::MakeBrickView(g, E, f.WCDC);
     int rect[4];
-    hv::ScreenRect(br, f.WCDC, f.RaySize[0], f.RaySize[1], rect);
+    hv::ScreenRect(g, f.WCDC, f.RaySize[0], f.RaySize[1], rect);
     state->vtkglScissor(rect[0], rect[1], rect[2], rect[3]);
     state->vtkglEnable(GL_SCISSOR_TEST);
     int peels = 0;
-    const bool drawn = boxMarch
-      ? passes.BoxMarch(br, view)
-      : passes.Peel(br, view, f.Preset == INTERACTIVE && this->InteractiveSinglePeel,
+    const hv::DrawnBrick drawn{ g, br.GPU, draw.Class };
+    const bool ok = draw.BoxMarch
+      ? passes.BoxMarch(drawn, view)
+      : passes.Peel(drawn, view, f.Preset == INTERACTIVE && this->InteractiveSinglePeel,
           this->MaximumNumberOfPeels, peels,
-          brickIndex == in.EyeBrick ? in.EyeCells : std::vector<int>());
-    if (!drawn)
+          draw.Brick == in.EyeBrick ? in.EyeCells : std::vector<int>());
+    if (!ok)
     {
       vtkErrorMacro(<< passes.GetError());
       return false;
     }
-    this->LastNumberOfPeels += boxMarch ? 1 : peels;
-    this->LastNumberOfBoxMarchedBricks += boxMarch ? 1 : 0;
-    this->LastNumberOfWalkedBricks += br.DrawClass == hv::BrickClass::Unstructured ? 1 : 0;
+    this->LastNumberOfPeels += draw.BoxMarch ? 1 : peels;
+    this->LastNumberOfBoxMarchedBricks += draw.BoxMarch ? 1 : 0;
+    this->LastNumberOfWalkedBricks += draw.Class == hv::BrickClass::Unstructured ? 1 : 0;
   }
   return true;
 }
@@ -575,9 +603,9 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // operations in the same order as one full render: the same final image).
   const int* rs = f.RaySize;
   const bool progressive = this->ProgressiveBricks > 0 && f.Preset != INTERACTIVE;
-  const std::string progressKey = progressive
-    ? this->ProgressKey(f.WCDC, rs[0], rs[1], f.Preset, f.Property, input, f.FieldKey)
-    : std::string();
+  const hv::ProgressKey progressKey = progressive
+    ? this->ProgressKey(f.WCDC, rs[0], rs[1], f.Preset, f.Property, input, f.FieldsKey)
+    : hv::ProgressKey();
   const bool resume = progressive && !previousComplete && in.ProgressKey == progressKey;
   in.ProgressKey = progressKey;
 
@@ -593,7 +621,8 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   hv::PeelTargets::ClearExits();
   targets.VAO->Bind();
-  bool failed = !this->DrawBricks(window, resume ? in.ProgressNext : 0, progressive);
+  this->PlanBricks(resume ? in.ProgressNext : 0, progressive);
+  bool failed = !this->DrawBricks(window);
   state->vtkglDisable(GL_SCISSOR_TEST);
   targets.VAO->Release();
   if (!failed && f.Scale > 1)

@@ -52,6 +52,11 @@
 
 class vtkDataArray;
 class vtkMatrix4x4;
+namespace hv
+{
+struct FieldsKey;
+struct ProgressKey;
+}
 class vtkOpenGLRenderWindow;
 class vtkUnstructuredGrid;
 class vtkVolumeProperty;
@@ -93,18 +98,18 @@ private:
   /** Bricks and GPU meshes of the input, cached on its geometry; false on error. */
   bool EnsureMesh(vtkUnstructuredGrid* input, bool prepareInterior, vtkMTimeType& meshTime);
   /** Classification and DOI for the frame's fields; false on error. */
-  bool EnsureFields(
-    vtkUnstructuredGrid* input, int preset, int scheme, vtkMTimeType meshTime, std::string& key);
+  bool EnsureFields(vtkUnstructuredGrid* input, int preset, int scheme, vtkMTimeType meshTime,
+    hv::FieldsKey& key);
   /** Uploads each resident brick's buffers and field values, evicts the others; false on error. */
-  bool UploadBricks(vtkOpenGLRenderWindow* window, const std::string& key);
+  bool UploadBricks(vtkOpenGLRenderWindow* window, const hv::FieldsKey& key);
   /** The bricks' cells around an eye (world coordinates) inside the mesh. */
   void FindEye(const double eye[3]);
   /** The bricks front to back from the eye (the kD-tree's order). */
   std::vector<int> FrontToBackOrder(const double eye[3]);
   /** What a progressive render goes on with only if unchanged: the view, the target
    *  size, the preset, the mapper, property and input, the classes and the fields. */
-  std::string ProgressKey(vtkMatrix4x4* wcdc, int rw, int rh, int preset,
-    vtkVolumeProperty* property, vtkUnstructuredGrid* input, const std::string& fields);
+  hv::ProgressKey ProgressKey(vtkMatrix4x4* wcdc, int rw, int rh, int preset,
+    vtkVolumeProperty* property, vtkUnstructuredGrid* input, const hv::FieldsKey& fields);
   /** TextureBytes and its parts for what the GPU holds, with rw x rh screen targets
    *  (and the magnification's w x h ones at scale > 1). */
   void CountTextureBytes(int w, int h, int rw, int rh, int scale);
@@ -112,7 +117,8 @@ private:
   bool PrepareFrame(vtkOpenGLRenderWindow* window, vtkUnstructuredGrid* input);
   bool PrepareView(vtkRenderer* ren, vtkVolume* vol, vtkOpenGLRenderWindow* window);
   void SetFrameUniforms(const double scalarWindow[2]);
-  bool DrawBricks(vtkOpenGLRenderWindow* window, std::size_t firstBrick, bool progressive);
+  void PlanBricks(std::size_t firstBrick, bool progressive);
+  bool DrawBricks(vtkOpenGLRenderWindow* window);
   /** The interactive preset's accumulation magnified to the frame (hvMagnify.h); the
    *  shaders' sources prepared. False on error. */
   bool Magnify(vtkOpenGLRenderWindow* window, const std::string& quadVS, const double eye[3],

@@ -6,7 +6,6 @@
 #include "vtkOpenGLHybridVolumeMapper.h"
 #include "vtkOpenGLHybridVolumeMapperInternals.h"
 
-#include "hvBrickBudget.h"
 #include "hvBrickPasses.h"
 #include "hvBrickUpload.h"
 #include "hvBrickView.h"
@@ -19,6 +18,7 @@
 #include "hvRGBAImage.h"
 #include "hvOpenGL.h"
 #include "hvProgramCache.h"
+#include "hvResidencyManager.h"
 #include "hvVTKArrays.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
@@ -63,6 +63,8 @@ bool vtkOpenGLHybridVolumeMapper::PrepareBricks(vtkUnstructuredGrid* input, bool
   in.MaxCellDiameter = 0.0;
   double root[6];
   input->GetBounds(root);
+  // Built here, then frozen: a brick's geometry never changes after (hvBrickGeometry.h).
+  std::vector<std::unique_ptr<hv::BrickGeometry>> geometry;
   if (this->MaxCellsPerBrick > 0 && input->GetNumberOfCells() > this->MaxCellsPerBrick)
   {
     in.Partition->SetInputData(input);
@@ -72,7 +74,7 @@ bool vtkOpenGLHybridVolumeMapper::PrepareBricks(vtkUnstructuredGrid* input, bool
     in.Parts = in.Partition->GetOutput();
     for (unsigned int p = 0; p < in.Parts->GetNumberOfPartitions(); ++p)
     {
-      auto brick = std::make_unique<Brick>();
+      auto brick = std::make_unique<hv::BrickGeometry>();
       brick->Grid = vtkUnstructuredGrid::SafeDownCast(in.Parts->GetPartition(p));
       if (!brick->Grid)
       {
@@ -97,21 +99,23 @@ bool vtkOpenGLHybridVolumeMapper::PrepareBricks(vtkUnstructuredGrid* input, bool
         const double v =
           box->GetComponent(k / box->GetNumberOfComponents(), k % box->GetNumberOfComponents());
         brick->Box[k] = v == root[k] ? (k % 2 ? VTK_DOUBLE_MAX : -VTK_DOUBLE_MAX) : v;
+        brick->PartitionBox[k] = v;
       }
-      in.Bricks.push_back(std::move(brick));
+      geometry.push_back(std::move(brick));
     }
     input->BuildLinks(); // for the cut faces below
   }
   else
   {
-    auto brick = std::make_unique<Brick>();
+    auto brick = std::make_unique<hv::BrickGeometry>();
     brick->Grid = input;
-    in.Bricks.push_back(std::move(brick));
+    std::copy(root, root + 6, brick->PartitionBox);
+    geometry.push_back(std::move(brick));
   }
 
   // The bricks' GPU meshes are independent: built in parallel (vtkSMPTools; the
   // input is only read, its links were built above). Messages are reported after.
-  const vtkIdType nb = static_cast<vtkIdType>(in.Bricks.size());
+  const vtkIdType nb = static_cast<vtkIdType>(geometry.size());
   std::vector<std::string> errors(nb);
   std::vector<hv::MeshReport> reports(nb);
   vtkSMPTools::For(0, nb, 1,
@@ -119,9 +123,9 @@ bool vtkOpenGLHybridVolumeMapper::PrepareBricks(vtkUnstructuredGrid* input, bool
     {
       for (vtkIdType p = begin; p < end; ++p)
       {
-        Brick& b = *in.Bricks[p];
+        hv::BrickGeometry& b = *geometry[p];
         if (b.Grid->GetNumberOfCells() > 0 &&
-          !hv::BuildBrickMesh(b, input, interior, errors[p], reports[p]) && errors[p].empty())
+          !hv::BuildBrickGeometry(b, input, interior, errors[p], reports[p]) && errors[p].empty())
         {
           errors[p] = "cannot prepare brick " + std::to_string(p);
         }
@@ -141,8 +145,13 @@ bool vtkOpenGLHybridVolumeMapper::PrepareBricks(vtkUnstructuredGrid* input, bool
     total.DegenerateCells += reports[p].DegenerateCells;
     total.NonClosedCells += reports[p].NonClosedCells;
     total.NonManifoldTriangles += reports[p].NonManifoldTriangles;
-    in.MaxCellDiameter = std::max(in.MaxCellDiameter, in.Bricks[p]->Mesh.MaxCellDiameter);
+    in.MaxCellDiameter = std::max(in.MaxCellDiameter, geometry[p]->Mesh.MaxCellDiameter);
   }
+  for (auto& g : geometry)
+  {
+    in.Bricks.push_back(std::make_unique<Brick>(std::move(g)));
+  }
+  in.Residency.Reset(in.Bricks.size());
   const std::string warning = hv::MeshWarning(total);
   if (!warning.empty())
   {
@@ -158,18 +167,18 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
   const double classifyStart = vtkTimerLog::GetUniversalTime();
   double resampleStart = classifyStart;
   const int nb = static_cast<int>(in.Bricks.size());
-  for (auto& b : in.Bricks)
+  if (!classify)
   {
-    b->Class = hv::BrickClass::Unstructured;
+    in.Residency.ClearClassification(in.Bricks, in.Window);
   }
-  if (classify)
+  else
   {
     // The bricks with the two point fields the classifier and resampler read.
     vtkNew<vtkPartitionedDataSet> parts;
     parts->SetNumberOfPartitions(nb);
     for (int p = 0; p < nb; ++p)
     {
-      Brick& b = *in.Bricks[p];
+      const hv::BrickGeometry& b = *in.Bricks[p]->Geometry;
       auto g = vtkSmartPointer<vtkUnstructuredGrid>::New();
       g->ShallowCopy(b.Grid);
       const vtkIdType np = g->GetNumberOfPoints();
@@ -205,10 +214,6 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
     in.Resampler->SetResolutionScale(this->ResampleResolutionScale);
     in.Resampler->OnDemandOn();
     in.Resampler->Update();
-    for (int p = 0; p < nb && p < in.Classifier->GetNumberOfBricks(); ++p)
-    {
-      in.Bricks[p]->Class = static_cast<hv::BrickClass>(in.Classifier->GetBrickClass(p));
-    }
     // The budget covers every texture the bricks hold (AssignResidency, per view:
     // hvBrickBudget.h). Each visible non-empty brick holds at least its structured
     // form; the most important ones, in the classifier's order, are promoted to cell
@@ -216,38 +221,24 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
     // sets from topology counts, about half of what this mapper uploads, and leaves
     // the structured bricks out: it decides which bricks are empty, the budget the
     // rest.)
-    hv::BrickBudget& bb = in.Budget;
-    bb.BaseClass.assign(nb, hv::BrickClass::Empty);
-    bb.StructuredBytes.assign(nb, 0);
-    bb.UnstructuredBytes.assign(nb, 0);
-    bb.ByImportance.clear();
+    hv::BrickBudget bb;
+    bb.BaseClass.assign(nb, hv::BrickClass::Unstructured);
     for (int p = 0; p < nb; ++p)
     {
-      Brick& b = *in.Bricks[p];
-      bb.BaseClass[p] = b.Class;
-      if (b.Class != hv::BrickClass::Empty)
+      if (p < in.Classifier->GetNumberOfBricks())
+      {
+        bb.BaseClass[p] = static_cast<hv::BrickClass>(in.Classifier->GetBrickClass(p));
+      }
+      if (bb.BaseClass[p] != hv::BrickClass::Empty)
       {
         bb.ByImportance.push_back(p);
-        bb.StructuredBytes[p] = hv::StructuredBrickBytes(b, this->ResampleResolutionScale);
-        bb.UnstructuredBytes[p] = hv::UnstructuredBrickBytes(b.Mesh);
       }
     }
     std::stable_sort(bb.ByImportance.begin(), bb.ByImportance.end(),
       [&](int x, int y)
       { return in.Classifier->GetBrickImportance(x) > in.Classifier->GetBrickImportance(y); });
-  }
-  in.Budgeted = classify;
-  in.BudgetBytes = budget;
-  in.ResidencyKey.clear();
-  for (int p = 0; p < nb; ++p)
-  {
-    Brick& b = *in.Bricks[p];
-    if (b.Volume)
-    {
-      b.Volume->ReleaseGraphicsResources(in.Window);
-      b.Volume = nullptr;
-      b.VolumeBytes = 0;
-    }
+    in.Residency.SetClassification(
+      in.Bricks, std::move(bb), budget, this->ResampleResolutionScale, in.Window);
   }
   this->NumberOfResampledBricks = 0;
   // Structured bricks are resampled when first drawn (UploadBrickVolume).
@@ -269,7 +260,7 @@ void vtkOpenGLHybridVolumeMapper::FindEye(const double eye[3])
     in.EyeCells.clear();
     for (std::size_t p = 0; p < in.Bricks.size() && in.EyeBrick < 0; ++p)
     {
-      const Brick& b = *in.Bricks[p];
+      const hv::BrickGeometry& b = *in.Bricks[p]->Geometry;
       bool inBox = true;
       for (int k = 0; k < 3; ++k)
       {
@@ -290,15 +281,12 @@ void vtkOpenGLHybridVolumeMapper::FindEye(const double eye[3])
 void vtkOpenGLHybridVolumeMapper::CountTextureBytes(int w, int h, int rw, int rh, int scale)
 {
   vtkInternals& in = *this->Internals;
-  this->TextureBytes = static_cast<vtkIdType>(in.ColorMap.Bytes + in.OpacityMap.Bytes);
-  this->UnstructuredTextureBytes = 0;
-  this->StructuredTextureBytes = 0;
-  for (auto& b : in.Bricks)
-  {
-    const vtkIdType bytes = hv::HeldBytes(*b);
-    (b->Class == hv::BrickClass::Unstructured ? this->UnstructuredTextureBytes : this->StructuredTextureBytes) += bytes;
-    this->TextureBytes += bytes;
-  }
+  long long unstructured = 0, structured = 0;
+  in.Residency.HeldBytes(in.Bricks, unstructured, structured);
+  this->UnstructuredTextureBytes = static_cast<vtkIdType>(unstructured);
+  this->StructuredTextureBytes = static_cast<vtkIdType>(structured);
+  this->TextureBytes = static_cast<vtkIdType>(in.ColorMap.Bytes + in.OpacityMap.Bytes) +
+    this->UnstructuredTextureBytes + this->StructuredTextureBytes;
   this->TextureBytes += static_cast<vtkIdType>(hv::PeelTargets::Bytes(rw, rh));
   if (scale > 1)
   {
@@ -312,57 +300,38 @@ void vtkOpenGLHybridVolumeMapper::CountTextureBytes(int w, int h, int rw, int rh
 void vtkOpenGLHybridVolumeMapper::AssignResidency(const std::vector<char>& visible)
 {
   vtkInternals& in = *this->Internals;
-  std::string key(visible.begin(), visible.end());
-  key += in.ClassKey + ':' + std::to_string(in.EyeBrick) + ':' +
-    std::to_string(this->InteractiveUnstructuredShare);
-  if (key == in.ResidencyKey)
+  hv::ResidencyKey key;
+  key.Visible = visible;
+  key.Classes = in.ClassKey;
+  key.EyeBrick = in.EyeBrick;
+  key.InteractiveShare = this->InteractiveUnstructuredShare;
+  hv::ResidencyManager& r = in.Residency;
+  if (!r.Assign(key))
   {
     return;
   }
-  in.ResidencyKey = key;
-  const int nb = static_cast<int>(in.Bricks.size());
-  hv::Residency r;
-  if (in.Budgeted)
+  this->TextureBudgetExceeded = r.Exceeded();
+  if (r.Exceeded())
   {
-    r = hv::AssignResidency(in.Budget, visible, in.BudgetBytes, this->InteractiveUnstructuredShare);
-  }
-  else
-  {
-    r.Class.assign(nb, hv::BrickClass::Unstructured);
-    r.InteractiveClass = r.Class;
-    r.Resident = visible;
-  }
-  if (in.EyeBrick >= 0)
-  {
-    // Rays from an eye inside the mesh start in its cell: only the walk can (its
-    // brick is cell by cell whatever the budget; the budget may be exceeded by it).
-    r.Class[in.EyeBrick] = r.InteractiveClass[in.EyeBrick] = hv::BrickClass::Unstructured;
-    r.Resident[in.EyeBrick] = 1;
-  }
-  this->TextureBudgetExceeded = r.Exceeded;
-  if (r.Exceeded)
-  {
-    vtkWarningMacro("the texture budget (" << in.BudgetBytes / 1048576.0
+    vtkWarningMacro("the texture budget (" << r.BudgetBytes() / 1048576.0
                                            << " MiB) is below what the visible structured bricks "
                                               "need ("
-                                           << r.StructuredBytes / 1048576.0
+                                           << r.StructuredBytesNeeded() / 1048576.0
                                            << " MiB): every brick is structured; lower "
                                               "ResampleResolutionScale to fit it");
   }
   this->NumberOfEmptyBricks = this->NumberOfUnstructuredBricks = this->NumberOfStructuredBricks = 0;
   this->NumberOfResidentBricks = 0;
-  for (int p = 0; p < nb; ++p)
+  for (std::size_t p = 0; p < in.Bricks.size(); ++p)
   {
-    Brick& b = *in.Bricks[p];
-    b.Class = r.Class[p];
-    b.InteractiveClass = r.InteractiveClass[p];
-    b.Resident = r.Resident[p] != 0;
-    this->NumberOfResidentBricks += b.Resident ? 1 : 0;
-    if (b.Grid->GetNumberOfCells() > 0)
+    this->NumberOfResidentBricks += r.Resident(p) ? 1 : 0;
+    if (in.Bricks[p]->Geometry->Grid->GetNumberOfCells() > 0)
     {
-      ++(b.Class == hv::BrickClass::Empty
+      const hv::BrickClass c = r.Class(p);
+      ++(c == hv::BrickClass::Empty
           ? this->NumberOfEmptyBricks
-          : (b.Class == hv::BrickClass::Unstructured ? this->NumberOfUnstructuredBricks : this->NumberOfStructuredBricks));
+          : (c == hv::BrickClass::Unstructured ? this->NumberOfUnstructuredBricks
+                                               : this->NumberOfStructuredBricks));
     }
   }
 }
@@ -375,7 +344,7 @@ bool vtkOpenGLHybridVolumeMapper::UploadBrickVolume(int p)
   vtkInternals& in = *this->Internals;
   const double start = vtkTimerLog::GetUniversalTime();
   std::string error;
-  if (!hv::UploadBrickVolume(*in.Bricks[p], in.Resampler->GetBrickImage(p), in.Window, error))
+  if (!in.Residency.MakeVolume(*in.Bricks[p], in.Resampler->GetBrickImage(p), in.Window, error))
   {
     vtkErrorMacro("brick " << p << ": " << error);
     return false;
@@ -390,49 +359,40 @@ bool vtkOpenGLHybridVolumeMapper::UploadBrickVolume(int p)
 // evicts the bricks that are not resident (AssignResidency). The scalar range covers
 // every brick, resident or not.
 bool vtkOpenGLHybridVolumeMapper::UploadBricks(
-  vtkOpenGLRenderWindow* window, const std::string& key)
+  vtkOpenGLRenderWindow* window, const hv::FieldsKey& key)
 {
   vtkInternals& in = *this->Internals;
   const hv::FieldArrays& fields = in.Frame.Fields;
   // Linear cells (LinearCellTolerance): relative to the scalars' finite range; the
   // values are uploaded again when the tolerance changes. Not in the REFERENCE preset,
   // which converges to the continuous image.
-  double linearTolerance[2] = { 0.0, 0.0 };
+  hv::BrickValuesKey values;
+  values.Fields = key;
   if (this->LinearCellTolerance > 0.0 && fields.Scalars && !fields.ScalarsOnCells &&
     in.Frame.Preset != REFERENCE)
   {
     double range[2] = { 0.0, 0.0 };
     fields.Scalars->GetFiniteRange(range, this->ScalarComponent);
-    linearTolerance[0] = this->LinearCellTolerance * std::max(range[1] - range[0], 0.0);
-    linearTolerance[1] = this->LinearCellTolerance;
+    values.LinearTolerance[0] = this->LinearCellTolerance * std::max(range[1] - range[0], 0.0);
+    values.LinearTolerance[1] = this->LinearCellTolerance;
   }
-  std::ostringstream valuesKey;
-  valuesKey.precision(17);
-  valuesKey << key << ":linear " << linearTolerance[0] << ' ' << linearTolerance[1];
-  this->NumberOfLinearCells = 0;
-  for (auto& brick : in.Bricks)
+  std::string error;
+  long long linearCells = 0;
+  const bool applied = in.Residency.Apply(in.Bricks, window, fields, this->ScalarComponent, values,
+    this->NumberOfEvictedBricks, linearCells, error);
+  this->NumberOfLinearCells = static_cast<vtkIdType>(linearCells);
+  if (!applied)
   {
-    std::string error;
-    if (!brick->Resident)
-    {
-      // Out of view: the GPU holds nothing of it.
-      this->NumberOfEvictedBricks +=
-        hv::EvictBrick(*brick, window, fields, this->ScalarComponent, valuesKey.str()) ? 1 : 0;
-    }
-    else if (!hv::UploadBrick(*brick, window, fields, this->ScalarComponent, valuesKey.str(),
-               linearTolerance, error))
-    {
-      vtkErrorMacro(<< error);
-      return false;
-    }
-    this->NumberOfLinearCells += brick->Resident && brick->Class == hv::BrickClass::Unstructured ? brick->LinearCells : 0;
+    vtkErrorMacro(<< error);
+    return false;
   }
+  this->LastBudgetEstimateMismatches = in.Residency.EstimateMismatches(in.Bricks);
   in.ScalarRange[0] = VTK_DOUBLE_MAX;
   in.ScalarRange[1] = -VTK_DOUBLE_MAX;
   for (auto& b : in.Bricks)
   {
-    in.ScalarRange[0] = std::min(in.ScalarRange[0], b->ValueRange[0]);
-    in.ScalarRange[1] = std::max(in.ScalarRange[1], b->ValueRange[1]);
+    in.ScalarRange[0] = std::min(in.ScalarRange[0], b->GPU.ValueRange[0]);
+    in.ScalarRange[1] = std::max(in.ScalarRange[1], b->GPU.ValueRange[1]);
   }
   if (!(in.ScalarRange[0] <= in.ScalarRange[1]))
   {
@@ -596,13 +556,10 @@ bool vtkOpenGLHybridVolumeMapper::EnsureMesh(
     in.MeshValid = false;
     if (in.Window)
     {
-      for (auto& b : in.Bricks)
-      {
-        b->Release(in.Window);
-      }
+      in.Residency.Release(in.Bricks, in.Window);
     }
     in.Bricks.clear();
-    in.ClassKey.clear();
+    in.ClassKey = {};
     const double t0 = vtkTimerLog::GetUniversalTime();
     const bool prepared = this->PrepareBricks(input, prepareInterior);
     this->LastPartitionSeconds = vtkTimerLog::GetUniversalTime() - t0;
@@ -625,7 +582,7 @@ bool vtkOpenGLHybridVolumeMapper::EnsureMesh(
 // budget or the scheme change, the DOI of brushes, and the value uploads; `key` gets
 // the fields' identity. False on error.
 bool vtkOpenGLHybridVolumeMapper::EnsureFields(
-  vtkUnstructuredGrid* input, int preset, int scheme, vtkMTimeType meshTime, std::string& key)
+  vtkUnstructuredGrid* input, int preset, int scheme, vtkMTimeType meshTime, hv::FieldsKey& key)
 {
   vtkInternals& in = *this->Internals;
   hv::FieldArrays& fields = in.Frame.Fields;
@@ -633,53 +590,59 @@ bool vtkOpenGLHybridVolumeMapper::EnsureFields(
   const bool scalarsOnCells = fields.ScalarsOnCells;
   vtkDataArray* doiArray = fields.DOI;
   const bool doiOnCells = fields.DOIOnCells;
-  std::ostringstream fieldKey;
   // The DOI as a function of the scalar: the classes weigh its values.
   vtkPiecewiseFunction* doiFunction = fields.DOIFunction;
-  fieldKey << scalars << ':' << scalars->GetMTime() << ':' << this->ScalarComponent << ':' << doiArray
-      << ':' << (doiArray ? doiArray->GetMTime() : 0) << ':' << this->DOIGeneration << ':'
-      << meshTime << ':' << input->GetMTime() << ':' << doiFunction << ':'
-      << (doiFunction ? doiFunction->GetMTime() : 0);
+  key = hv::FieldsKey();
+  key.Scalars = scalars;
+  key.ScalarsTime = scalars->GetMTime();
+  key.Component = this->ScalarComponent;
+  key.DOI = doiArray;
+  key.DOITime = doiArray ? doiArray->GetMTime() : 0;
+  key.DOIGeneration = this->DOIGeneration;
+  key.MeshTime = meshTime;
+  key.InputTime = input->GetMTime();
+  key.DOIFunction = doiFunction;
+  key.DOIFunctionTime = doiFunction ? doiFunction->GetMTime() : 0;
   // Classification needs point fields and bricks.
   // PRESENTATION and REFERENCE resample nothing: every non-empty brick cell by cell.
-  const bool classify = in.Parts && in.Bricks.size() > 1 && !scalarsOnCells && !doiOnCells;
-  const vtkIdType budget =
+  hv::ClassKey classKey;
+  classKey.Fields = key;
+  classKey.Classify = in.Parts && in.Bricks.size() > 1 && !scalarsOnCells && !doiOnCells;
+  classKey.Budget =
     (preset == PRESENTATION || preset == REFERENCE) ? VTK_ID_MAX : this->TextureBudget;
-  std::ostringstream classKey;
-  classKey << fieldKey.str() << ':' << classify << ':' << budget << ':'
-           << this->ResampleResolutionScale << ':' << (scheme == ISOPARAMETRIC);
-  const bool reclassify = classKey.str() != in.ClassKey;
+  classKey.ResolutionScale = this->ResampleResolutionScale;
+  classKey.Isoparametric = scheme == ISOPARAMETRIC;
+  const bool classify = classKey.Classify;
+  const bool reclassify = classKey != in.ClassKey;
   vtkSmartPointer<vtkDataArray> pointDOI;
   if (doiArray && !doiOnCells)
   {
     pointDOI = doiArray;
   }
-  else if (!doiArray && this->DOIFilter)
+  else if (!doiArray && this->DOIFilter && ((reclassify && classify) || !fields.BrushDOI))
   {
-    // The classes need it, and the uploads unless the samples evaluate the brushes.
-    bool stale = reclassify && classify;
-    for (std::size_t i = 0; !fields.BrushDOI && i < in.Bricks.size(); ++i)
-    {
-      stale = stale || in.Bricks[i]->FieldKey != hv::FieldKey(fieldKey.str(), *in.Bricks[i]);
-    }
-    if (stale)
+    // The classes need it, and the uploads unless the samples evaluate the brushes;
+    // computed again only when the fields change.
+    if (!in.FilterDOI || in.FilterDOIKey != key)
     {
       vtkNew<vtkUnstructuredGrid> shallow;
       shallow->ShallowCopy(input);
       this->DOIFilter->SetInputData(shallow);
       this->DOIFilter->Update();
-      pointDOI = this->DOIFilter->GetOutput()
+      in.FilterDOI = this->DOIFilter->GetOutput()
         ? this->DOIFilter->GetOutput()->GetPointData()->GetArray(
             this->DOIFilter->GetOutputArrayName())
         : nullptr;
       this->DOIFilter->SetInputData(static_cast<vtkDataObject*>(nullptr));
-      if (!pointDOI)
+      in.FilterDOIKey = key;
+      if (!in.FilterDOI)
       {
         vtkErrorMacro(
           "the degree of interest could not be computed (" << hv::ListArrays(input) << ")");
         return false;
       }
     }
+    pointDOI = in.FilterDOI;
   }
   vtkSmartPointer<vtkDataArray> classDOI = pointDOI;
   if (doiFunction && !pointDOI && reclassify && classify)
@@ -695,13 +658,12 @@ bool vtkOpenGLHybridVolumeMapper::EnsureFields(
     }
     classDOI = d;
   }
-  if (reclassify && !this->ClassifyBricks(scalars, classDOI, classify, scheme, budget))
+  if (reclassify && !this->ClassifyBricks(scalars, classDOI, classify, scheme, classKey.Budget))
   {
     return false;
   }
-  in.ClassKey = classKey.str();
+  in.ClassKey = classKey;
   fields.PointDOI = fields.DOIFunction || fields.BrushDOI ? nullptr : pointDOI.GetPointer();
-  key = fieldKey.str();
   return true;
 }
 

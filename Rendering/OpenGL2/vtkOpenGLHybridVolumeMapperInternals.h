@@ -9,13 +9,14 @@
 
 #include "vtkOpenGLHybridVolumeMapper.h"
 
-#include "hvBrickBudget.h"
 #include "hvBrickPasses.h"
 #include "hvBrickUpload.h"
+#include "hvCacheKeys.h"
 #include "hvCamera.h"
 #include "hvGPUBrick.h"
 #include "hvMagnify.h"
 #include "hvProgramCache.h"
+#include "hvResidencyManager.h"
 
 #include "vtkHybridVolumeBrickClassifier.h"
 #include "vtkHybridVolumeBrickPartition.h"
@@ -43,14 +44,13 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
   // the fields, the budget or the resolution change (ClassKey).
   vtkNew<vtkHybridVolumeBrickClassifier> Classifier;
   vtkNew<vtkHybridVolumeBrickResampler> Resampler;
-  std::string ClassKey;
-  // The texture memory manager (hvBrickBudget.h): the bricks' bytes and importance
-  // order from the classification (Budgeted: the budget applies), and the view and
-  // classification the current residency was assigned for.
-  hv::BrickBudget Budget;
-  bool Budgeted = false;
-  vtkIdType BudgetBytes = 0;
-  std::string ResidencyKey;
+  hv::ClassKey ClassKey;
+  // The DOI filter's point DOI and the fields it was computed for.
+  vtkSmartPointer<vtkDataArray> FilterDOI;
+  hv::FieldsKey FilterDOIKey;
+  // The texture memory manager: the budget, each brick's class and residency for the
+  // view, and every upload and eviction (hvResidencyManager.h).
+  hv::ResidencyManager Residency;
   // An eye inside the mesh: the brick and cell around it (-1: none), found for the
   // eye position EyeAt of mesh build EyeBuild.
   int EyeBrick = -1, EyeBuild = -1;
@@ -90,12 +90,22 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
     bool WantInterior = false; // the scheme samples in the walk
     int MaxBrickCells = 0;
     hv::FieldArrays Fields{ nullptr, false, nullptr, false, nullptr, nullptr, false };
-    std::string FieldKey; // the fields' identity (names, arrays, modification times)
+    hv::FieldsKey FieldsKey; // the fields' identity (arrays, modification times)
     hv::PinholeCamera Pinhole; // the reference renderer's camera model (hvCamera.h)
     double Eye[3] = { 0, 0, 0 };
     vtkMatrix4x4* WCDC = nullptr; // the camera's world to clip (the camera owns it)
     vtkVolumeProperty* Property = nullptr;
     std::vector<int> Order; // the bricks front to back
+    // The plan of the bricks a render draws, in order: each brick's class in this
+    // frame and whether it is walked, marched through its box, or peeled.
+    struct BrickDraw
+    {
+      int Brick;
+      hv::BrickClass Class;
+      bool MakeVolume; // its structured form is made first (on demand)
+      bool BoxMarch;   // one pass from box face to box face
+    };
+    std::vector<BrickDraw> Plan;
     hv::PassSources Sources;
     hv::FrameUniforms Uniforms;
   } Frame;
@@ -105,18 +115,14 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
 
   // Progressive still rendering: the view and scene of the last render, and the
   // position in its front-to-back order where the next render goes on.
-  std::string ProgressKey;
+  hv::ProgressKey ProgressKey;
   std::size_t ProgressNext = 0;
 
   void ReleaseGL(vtkWindow* window)
   {
-    this->ClassKey.clear(); // the structured bricks' 3D textures go with the context
-    this->ResidencyKey.clear();
-    this->ProgressKey.clear(); // and the accumulation buffer
-    for (auto& b : this->Bricks)
-    {
-      b->Release(window);
-    }
+    this->ClassKey = {}; // the structured bricks' 3D textures go with the context
+    this->ProgressKey = {}; // and the accumulation buffer
+    this->Residency.Release(this->Bricks, window);
     this->ColorMap.Release(window);
     this->OpacityMap.Release(window);
     this->OpacityMapValues.clear();

@@ -36,9 +36,11 @@ void TestInteractiveStructured()
   vtkHybridVolumeScene* scene = kept.Scene;
   mapper->SetMaxCellsPerBrick(10000);
   long long worstBytes = 0;
+  int estimateMismatches = 0; // the budget's estimates against the allocations
   auto render = [&]()
   {
     window->Render();
+    estimateMismatches += mapper->GetLastBudgetEstimateMismatches();
     worstBytes = std::max<long long>(
       worstBytes, mapper->GetUnstructuredTextureBytes() + mapper->GetStructuredTextureBytes());
     return CapturedImage(mapper);
@@ -99,6 +101,9 @@ void TestInteractiveStructured()
       mapper->GetNumberOfResampledBricks() == interactiveResampled,
     "interactive structured: switching presets resamples nothing and gives each image exactly");
   hvtest::Check(mapper->GetLastOpenGLError() == 0, "interactive structured: no OpenGL error");
+  hvtest::Check(estimateMismatches == 0,
+    "interactive structured: each resident brick (one form or both) holds the bytes the "
+    "budget estimated");
   // Measured: 7.7e-3 float, 5.8e-3 window, as with every brick walked (7.6e-3, 5.7e-3
   // in TestMapperDemo): the magnification's error, not the resampling's. The same bound.
   Compare("interactive structured: demo mesh, interactive with structured bricks", im, 2.5 / 255.0,

@@ -40,6 +40,9 @@ void TestResidency()
   vtkRenderWindow* window = kept.Window;
   vtkHybridVolumeScene* scene = kept.Scene;
   vtkCamera* camera = renderer->GetActiveCamera();
+  // The budget's estimate of each resident brick's form against what its uploads
+  // allocated (one layout for both: they must agree), over every view below.
+  int estimateMismatches = 0;
   auto view = [&](const double eye[3], const double focal[3])
   {
     camera->SetPosition(eye[0], eye[1], eye[2]);
@@ -47,6 +50,7 @@ void TestResidency()
     camera->SetViewUp(up[0], up[1], up[2]);
     renderer->ResetCameraClippingRange();
     window->Render();
+    estimateMismatches += mapper->GetLastBudgetEstimateMismatches();
   };
   auto brickBytes = [&]()
   { return mapper->GetUnstructuredTextureBytes() + mapper->GetStructuredTextureBytes(); };
@@ -81,6 +85,8 @@ void TestResidency()
   hvtest::Check(zoomResident < fullResident && evicted == fullResident - zoomResident,
     "residency: zoomed in, the bricks out of view are evicted");
   hvtest::Check(zoomBytes <= budget, "residency: the brick textures stay within the budget");
+  hvtest::Check(estimateMismatches == 0,
+    "residency: each resident brick holds the bytes the budget estimated for its form");
   hvtest::Check(zoomUnstructured > 0 && zoomUnstructured <= zoomResident &&
       zoomUnstructured >= std::min(zoomResident, fullUnstructured),
     "residency: zoomed in, the budget goes to the visible bricks");

@@ -1,7 +1,6 @@
 // SPDX-FileCopyrightText: 2026 HybridVolume developers
 // SPDX-License-Identifier: BSD-3-Clause
-#include "hvGPUBrick.h"
-#include "hvOpenGL.h"
+#include "hvBrickGeometry.h"
 #include "hvPolygonTriangulation.h"
 #include "hvVTKMesh.h"
 
@@ -104,8 +103,8 @@ bool FaceHoldsPoints(vtkUnstructuredGrid* input, vtkIdType n, const vtkIdType id
 }
 }
 
-bool BuildBrickMesh(
-  GPUBrick& b, vtkUnstructuredGrid* input, bool interior, std::string& error, MeshReport& report)
+bool BuildBrickGeometry(BrickGeometry& b, vtkUnstructuredGrid* input, bool interior,
+  std::string& error, MeshReport& report)
 {
   MeshArrays arrays;
   ToMeshArrays(b.Grid, arrays);
@@ -159,17 +158,11 @@ bool BuildBrickMesh(
   }
   b.Contact = BoxMeetsBoundary(b.Mesh, b.CellBox);
   AddCaps(b);
+  ExtractBoundaryShell(b.Mesh, b.Shell);
   return true;
 }
 
-namespace
-{
-// Whether the centroid of triangle tr (brick-local points) lies in the brick's box,
-// within a slack of the brick's size for rounding. A kD brick holds the boundary
-// triangles of its straddling cells, which its neighbours hold too: the brick whose
-// box holds the centroid counts the triangle's crossings (hvMagnify.h), so that each
-// counts once (a triangle on a box face: in both).
-bool CentroidInBox(const GPUBrick& b, const std::vector<float>& points, const int* tr)
+bool CentroidInBox(const BrickGeometry& b, const std::vector<float>& points, const int* tr)
 {
   if (!b.Clip)
   {
@@ -193,58 +186,6 @@ bool CentroidInBox(const GPUBrick& b, const std::vector<float>& points, const in
   }
   return true;
 }
-}
-
-bool UploadEntries(GPUBrick& b, vtkOpenGLRenderWindow* window, const std::vector<float>& points,
-  const std::vector<int>& triangles, const std::vector<int>& entries, const int groupEnd[7])
-{
-  // Corners of every entry, and of the mesh boundary's (neighbour -1) alone: first
-  // those whose centroid lies in the box, then the others.
-  std::vector<unsigned int> corners, boundaryCorners, sharedCorners;
-  corners.reserve(3 * entries.size());
-  for (int t : entries)
-  {
-    const int* tr = &triangles[4 * static_cast<std::size_t>(t)];
-    auto& boundary = tr[3] == -1 && !CentroidInBox(b, points, tr) ? sharedCorners : boundaryCorners;
-    for (int k = 0; k < 3; ++k)
-    {
-      corners.push_back(static_cast<unsigned int>(tr[k]));
-      if (tr[3] == -1)
-      {
-        boundary.push_back(static_cast<unsigned int>(tr[k]));
-      }
-    }
-  }
-  b.OwnBoundaryTriangleCount = static_cast<int>(boundaryCorners.size() / 3);
-  boundaryCorners.insert(boundaryCorners.end(), sharedCorners.begin(), sharedCorners.end());
-  b.BoundaryTriangleCount = static_cast<int>(boundaryCorners.size() / 3);
-  for (auto* c : { &corners, &boundaryCorners })
-  {
-    if (c->empty())
-    {
-      c->assign(3, 0u); // an empty buffer cannot be bound; nothing is drawn from it
-    }
-  }
-  for (auto* buffer : { &b.EntryCorners, &b.BoundaryCorners })
-  {
-    if (!*buffer)
-    {
-      *buffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
-    }
-  }
-  if (!b.Boundary.Upload(window, entries, 1, VTK_INT, GL_R32I) ||
-    !b.EntryCorners->Upload(corners, vtkOpenGLBufferObject::ElementArrayBuffer) ||
-    !b.BoundaryCorners->Upload(boundaryCorners, vtkOpenGLBufferObject::ElementArrayBuffer))
-  {
-    return false;
-  }
-  b.EntryCornerBytes = (corners.size() + boundaryCorners.size()) * sizeof(unsigned int);
-  for (int g = 0; g < 7; ++g)
-  {
-    b.EntryGroupEnd[g] = groupEnd ? groupEnd[g] : static_cast<int>(entries.size());
-  }
-  return true;
-}
 
 int NearestBoxFace(const double box[6], const glm::dvec3& x)
 {
@@ -262,7 +203,7 @@ int NearestBoxFace(const double box[6], const glm::dvec3& x)
   return nearest;
 }
 
-void AddCaps(GPUBrick& b)
+void AddCaps(BrickGeometry& b)
 {
   // Rays enter the brick where it meets the mesh: through mesh boundary triangles
   // inside the box, and through the caps, the polygons where straddling cells meet

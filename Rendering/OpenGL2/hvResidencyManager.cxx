@@ -1,0 +1,158 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "hvResidencyManager.h"
+
+namespace hv
+{
+void ResidencyManager::Reset(std::size_t bricks)
+{
+  this->Classification = BrickBudget();
+  this->Budgeted = false;
+  this->Budget = 0;
+  this->Current = Residency();
+  this->Current.Class.assign(bricks, BrickClass::Unstructured);
+  this->Current.InteractiveClass = this->Current.Class;
+  this->Current.Resident.assign(bricks, 1);
+  this->Assigned = false;
+}
+
+void ResidencyManager::SetClassification(const Bricks& bricks, BrickBudget budget,
+  long long budgetBytes, double resolutionScale, vtkWindow* window)
+{
+  this->ClearClassification(bricks, window);
+  this->Classification = std::move(budget);
+  BrickBudget& bb = this->Classification;
+  const std::size_t nb = bricks.size();
+  bb.StructuredBytes.assign(nb, 0);
+  bb.UnstructuredBytes.assign(nb, 0);
+  for (std::size_t p = 0; p < nb; ++p)
+  {
+    if (bb.BaseClass[p] != BrickClass::Empty)
+    {
+      const BrickGeometry& g = *bricks[p]->Geometry;
+      bb.StructuredBytes[p] =
+        static_cast<long long>(ShellFormBytes(g.Shell) + VolumeBytes(g, resolutionScale));
+      bb.UnstructuredBytes[p] = static_cast<long long>(WalkFormBytes(g.Mesh));
+    }
+  }
+  this->Budgeted = true;
+  this->Budget = budgetBytes;
+  this->ResolutionScale = resolutionScale;
+}
+
+void ResidencyManager::ClearClassification(const Bricks& bricks, vtkWindow* window)
+{
+  // The structured forms belong to a classification: resampled again on demand.
+  for (const auto& b : bricks)
+  {
+    b->GPU.Volume.Release(window);
+  }
+  this->Classification = BrickBudget();
+  this->Budgeted = false;
+  this->Assigned = false;
+}
+
+bool ResidencyManager::Assign(const ResidencyKey& key)
+{
+  if (this->Assigned && key == this->Key)
+  {
+    return false;
+  }
+  this->Key = key;
+  this->Assigned = true;
+  const std::size_t nb = key.Visible.size();
+  if (this->Budgeted)
+  {
+    this->Current =
+      AssignResidency(this->Classification, key.Visible, this->Budget, key.InteractiveShare);
+  }
+  else
+  {
+    this->Current = Residency();
+    this->Current.Class.assign(nb, BrickClass::Unstructured);
+    this->Current.InteractiveClass = this->Current.Class;
+    this->Current.Resident = key.Visible;
+  }
+  if (key.EyeBrick >= 0 && static_cast<std::size_t>(key.EyeBrick) < nb)
+  {
+    // Rays from an eye inside the mesh start in its cell: only the walk can (its
+    // brick is cell by cell whatever the budget; the budget may be exceeded by it).
+    this->Current.Class[key.EyeBrick] = this->Current.InteractiveClass[key.EyeBrick] =
+      BrickClass::Unstructured;
+    this->Current.Resident[key.EyeBrick] = 1;
+  }
+  return true;
+}
+
+bool ResidencyManager::Apply(Bricks& bricks, vtkOpenGLRenderWindow* window,
+  const FieldArrays& fields, int component, const BrickValuesKey& values, int& evicted,
+  long long& linearCells, std::string& error)
+{
+  linearCells = 0;
+  for (std::size_t p = 0; p < bricks.size(); ++p)
+  {
+    GPUBrick& b = *bricks[p];
+    if (!this->Resident(p))
+    {
+      // Out of view: the GPU holds nothing of it.
+      evicted += EvictBrick(*b.Geometry, b.GPU, window, fields, component, values.Fields) ? 1 : 0;
+      continue;
+    }
+    if (!UploadBrick(*b.Geometry, b.GPU, this->Class(p), this->InteractiveClass(p), window, fields,
+          component, values, error))
+    {
+      return false;
+    }
+    linearCells += this->Class(p) == BrickClass::Unstructured ? b.GPU.LinearCells : 0;
+  }
+  return true;
+}
+
+bool ResidencyManager::MakeVolume(
+  GPUBrick& brick, vtkImageData* image, vtkOpenGLRenderWindow* window, std::string& error)
+{
+  return UploadBrickVolume(*brick.Geometry, image, window, brick.GPU.Volume, error);
+}
+
+void ResidencyManager::HeldBytes(
+  const Bricks& bricks, long long& unstructured, long long& structured) const
+{
+  unstructured = structured = 0;
+  for (std::size_t p = 0; p < bricks.size(); ++p)
+  {
+    const long long bytes = static_cast<long long>(bricks[p]->GPU.Bytes());
+    (this->Class(p) == BrickClass::Unstructured ? unstructured : structured) += bytes;
+  }
+}
+
+int ResidencyManager::EstimateMismatches(const Bricks& bricks) const
+{
+  int mismatches = 0;
+  for (std::size_t p = 0; p < bricks.size(); ++p)
+  {
+    const BrickGeometry& g = *bricks[p]->Geometry;
+    const BrickResources& r = bricks[p]->GPU;
+    if (!this->Resident(p) || r.Geometry == HeldGeometry::None)
+    {
+      continue;
+    }
+    std::size_t expected = r.Geometry == HeldGeometry::WalkMesh ? WalkFormBytes(g.Mesh)
+                                                                : ShellFormBytes(g.Shell);
+    if (r.Volume.Texture)
+    {
+      expected += VolumeBytes(g, this->ResolutionScale);
+    }
+    mismatches += r.Bytes() != expected ? 1 : 0;
+  }
+  return mismatches;
+}
+
+void ResidencyManager::Release(Bricks& bricks, vtkWindow* window)
+{
+  for (auto& b : bricks)
+  {
+    b->GPU.Release(window);
+  }
+  this->Assigned = false;
+}
+}
