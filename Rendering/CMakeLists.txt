@@ -4,6 +4,7 @@ set(classes
   vtkHybridVolumeEXRWriter
   vtkHybridVolumeMapper
   vtkHybridVolumeReferenceRenderer
+  vtkHybridVolumeRenderStatistics
   vtkHybridVolumeScene)
 
 # The adaptors of the core's ray walk (Filters/Core/hvRayMesh.h) to VTK grids

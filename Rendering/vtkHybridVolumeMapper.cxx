@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 HybridVolume developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHybridVolumeMapper.h"
+#include "vtkHybridVolumeRenderStatistics.h"
 #include "hvQualityPresets.h"
 #include "hvVTKArrays.h"
 
@@ -22,10 +23,19 @@
 // The OpenGL implementation (HybridVolume::RenderingOpenGL2) overrides New().
 vtkObjectFactoryNewMacro(vtkHybridVolumeMapper);
 
-vtkHybridVolumeMapper::vtkHybridVolumeMapper() = default;
+vtkHybridVolumeMapper::vtkHybridVolumeMapper()
+  : Statistics(vtkHybridVolumeRenderStatistics::New())
+{
+}
+
+hv::RenderStatistics& vtkHybridVolumeMapper::Stats()
+{
+  return this->Statistics->Values;
+}
 
 vtkHybridVolumeMapper::~vtkHybridVolumeMapper()
 {
+  this->Statistics->Delete();
   this->SetScalarArrayName(nullptr);
   this->SetDOIArrayName(nullptr);
   if (this->DOIFilter)
@@ -339,9 +349,9 @@ void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxCellsPerBrick: " << this->MaxCellsPerBrick << "\n";
   os << indent << "TextureBudget: " << this->TextureBudget << "\n";
   os << indent << "ResampleResolutionScale: " << this->ResampleResolutionScale << "\n";
-  os << indent << "Bricks (empty, unstructured, structured): " << this->NumberOfEmptyBricks << ", "
-     << this->NumberOfUnstructuredBricks << ", " << this->NumberOfStructuredBricks << "\n";
+  os << indent << "Bricks (empty, unstructured, structured): " << this->Stats().NumberOfEmptyBricks << ", "
+     << this->Stats().NumberOfUnstructuredBricks << ", " << this->Stats().NumberOfStructuredBricks << "\n";
   os << indent
-     << "Texture bytes (unstructured, structured, total): " << this->UnstructuredTextureBytes
-     << ", " << this->StructuredTextureBytes << ", " << this->TextureBytes << "\n";
+     << "Texture bytes (unstructured, structured, total): " << this->Stats().UnstructuredTextureBytes
+     << ", " << this->Stats().StructuredTextureBytes << ", " << this->Stats().TextureBytes << "\n";
 }

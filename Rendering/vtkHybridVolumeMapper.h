@@ -58,6 +58,7 @@
 #define vtkHybridVolumeMapper_h
 
 #include "HybridVolumeRenderingModule.h" // for export macro
+#include "vtkHybridVolumeRenderStatistics.h" // for GetLastRenderStatistics
 #include "vtkUnstructuredGridVolumeMapper.h"
 
 #include <string> // for std::string
@@ -258,11 +259,11 @@ public:
    * samples up to about twice that deviation (linear precision). Default 1/1024: a
    * smooth field on a fine mesh is walked at the linear scheme's cost. 0 (and the
    * REFERENCE preset): scheme samples in every non-tetrahedral cell.
-   * NumberOfLinearCells: such cells in the bricks the last render walked.
+   * (GetLastRenderStatistics()->GetNumberOfLinearCells(): such cells in the bricks
+   * the last render walked.)
    */
   vtkSetClampMacro(LinearCellTolerance, double, 0.0, 1.0);
   vtkGetMacro(LinearCellTolerance, double);
-  vtkGetMacro(NumberOfLinearCells, vtkIdType);
   ///@}
 
   ///@{
@@ -349,29 +350,6 @@ public:
   const char* GetSupportMessage() { return this->SupportMessage.c_str(); }
 
   ///@{
-  /** Statistics of the last render. */
-  vtkGetMacro(LastRenderSeconds, double);
-  vtkGetMacro(LastPrepareSeconds, double);
-  /**
-   * Parts of LastPrepareSeconds (0 when cached): partition and brick meshes;
-   * classification; resampling of the structured bricks (with their 3D textures);
-   * buffer uploads (geometry and field values).
-   */
-  vtkGetMacro(LastPartitionSeconds, double);
-  vtkGetMacro(LastClassifySeconds, double);
-  vtkGetMacro(LastResampleSeconds, double);
-  vtkGetMacro(LastUploadSeconds, double);
-  vtkGetMacro(LastNumberOfPeels, int);
-  vtkGetMacro(MaximumCellDiameter, double);
-  vtkGetMacro(TextureBytes, vtkIdType);
-  vtkGetMacro(LastQualityPreset, int);
-  /**
-   * How many times the mesh was prepared (face triangles, neighbours, GPU buffers).
-   * Field-only changes (another scalar or DOI array, new values, a new grid sharing
-   * the same points and cells) re-upload values only; new points or cells rebuild.
-   */
-  vtkGetMacro(NumberOfMeshBuilds, int);
-  ///@{
   /**
    * Progressive still rendering: with N > 0, a render that is not interactive draws at
    * most N bricks, front to back, and composites what it has accumulated; the next
@@ -385,62 +363,11 @@ public:
   vtkGetMacro(ProgressiveBricks, int);
   vtkGetMacro(LastRenderComplete, bool);
   ///@}
-  /** Bricks of the prepared mesh, and those drawn in the last render (not culled). */
-  vtkGetMacro(LastNumberOfBricks, int);
-  vtkGetMacro(LastNumberOfRenderedBricks, int);
   /**
-   * Of those, the structured and empty bricks drawn in one pass from box face to box
-   * face, without depth peels: their box lies inside the mesh (no boundary in it
-   * but on its faces) and the eye outside it.
+   * Statistics of the last render (times, bricks by class and pass, texture bytes,
+   * OpenGL errors): one object, owned by the mapper (vtkHybridVolumeRenderStatistics).
    */
-  vtkGetMacro(LastNumberOfBoxMarchedBricks, int);
-  /** Of those, the bricks walked cell by cell (the others were marched or drew their
-   *  boundary only): fewer in interactive frames (InteractiveUnstructuredShare). */
-  vtkGetMacro(LastNumberOfWalkedBricks, int);
-  /**
-   * Bricks of the prepared mesh by class (empty, unstructured, structured) for the
-   * last view: the texture budget goes to the bricks in view (see TextureBudget), and
-   * a brick out of view counts as structured.
-   */
-  vtkGetMacro(NumberOfEmptyBricks, int);
-  vtkGetMacro(NumberOfUnstructuredBricks, int);
-  vtkGetMacro(NumberOfStructuredBricks, int);
-  /**
-   * Structured bricks resampled since their classification: each is resampled (and
-   * its 3D texture made) when first drawn, so bricks outside the view so far cost no
-   * resampling and no texture.
-   */
-  vtkGetMacro(NumberOfResampledBricks, int);
-  /**
-   * The texture memory manager: bricks the GPU holds for the last view (those in the
-   * view frustum), and how many times a brick was evicted (its textures released)
-   * because it left the view, since the mapper was made.
-   */
-  vtkGetMacro(NumberOfResidentBricks, int);
-  vtkGetMacro(NumberOfEvictedBricks, int);
-  /**
-   * Texture bytes held by the unstructured bricks (their cell, face, vertex and value
-   * buffers; at most TextureBudget when classified) and by the structured and empty
-   * bricks (3D textures, plus the boundary triangles and points their peels raster).
-   * TextureBytes is the total with the colour map and the render targets.
-   */
-  vtkGetMacro(UnstructuredTextureBytes, vtkIdType);
-  vtkGetMacro(StructuredTextureBytes, vtkIdType);
-  /**
-   * Resident bricks of the last render whose textures took other bytes than the
-   * budget's estimate for their form (the budget's estimates and the uploads come from
-   * one layout: 0 unless they disagree).
-   */
-  vtkGetMacro(LastBudgetEstimateMismatches, int);
-  /** The first OpenGL error (glGetError) seen at the end of the last Render, 0 if none. */
-  vtkGetMacro(LastOpenGLError, unsigned int);
-  /**
-   * Whether the last classification found the texture budget below what the
-   * structured bricks alone need (then every non-empty brick is structured and the
-   * textures exceed the budget; a warning says by how much).
-   */
-  vtkGetMacro(TextureBudgetExceeded, bool);
-  ///@}
+  vtkHybridVolumeRenderStatistics* GetLastRenderStatistics() { return this->Statistics; }
 
   /**
    * The unit distance that gives a typical ray through the input an optical depth of 1
@@ -505,43 +432,21 @@ protected:
   double InteractiveUnstructuredShare = 0.25;
   int InteractiveResampleLimit = 2;
   double LinearCellTolerance = 1.0 / 1024.0;
-  vtkIdType NumberOfLinearCells = 0;
   int MaximumNumberOfPeels = 256;
   bool CaptureImage = false;
 
   std::string SupportMessage;
-  double LastRenderSeconds = 0.0;
-  double LastPrepareSeconds = 0.0;
-  double LastPartitionSeconds = 0.0;
-  double LastClassifySeconds = 0.0;
-  double LastResampleSeconds = 0.0;
-  double LastUploadSeconds = 0.0;
-  int LastNumberOfPeels = 0;
-  double MaximumCellDiameter = 0.0;
-  vtkIdType TextureBytes = 0;
-  int LastQualityPreset = STILL;
-  int NumberOfMeshBuilds = 0;
-  int LastNumberOfBricks = 0;
-  int LastNumberOfRenderedBricks = 0;
-  int LastNumberOfBoxMarchedBricks = 0;
-  int LastNumberOfWalkedBricks = 0;
+  vtkHybridVolumeRenderStatistics* Statistics;
+#ifndef __VTK_WRAP__
+  /** The statistics' values, for the implementations that fill them in. */
+  hv::RenderStatistics& Stats();
+#endif
   int ProgressiveBricks = 0;
   bool LastRenderComplete = true;
   vtkIdType MaxCellsPerBrick = 65536;
   vtkIdType TextureBudget = vtkIdType(128) << 20;
-  bool TextureBudgetExceeded = false;
   unsigned long DOIGeneration = 0; // bumped whenever ApplyScene sets new DOI brushes
   double ResampleResolutionScale = 1.0;
-  int NumberOfEmptyBricks = 0;
-  int NumberOfUnstructuredBricks = 0;
-  int NumberOfStructuredBricks = 0;
-  int NumberOfResampledBricks = 0;
-  int NumberOfResidentBricks = 0;
-  int NumberOfEvictedBricks = 0;
-  vtkIdType UnstructuredTextureBytes = 0;
-  vtkIdType StructuredTextureBytes = 0;
-  int LastBudgetEstimateMismatches = 0;
-  unsigned int LastOpenGLError = 0;
   vtkHybridVolumeDOIFilter* DOIFilter = nullptr; // brushes from ApplyScene
 
 private:

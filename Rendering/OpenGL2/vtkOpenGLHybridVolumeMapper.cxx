@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 HybridVolume developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkOpenGLHybridVolumeMapper.h"
+#include "vtkHybridVolumeRenderStatistics.h"
 #include "vtkOpenGLHybridVolumeMapperInternals.h"
 
 #include "hvBrickBudget.h"
@@ -265,7 +266,7 @@ bool vtkOpenGLHybridVolumeMapper::PrepareFrame(
   {
     f.Preset = INTERACTIVE;
   }
-  this->LastQualityPreset = f.Preset;
+  this->Stats().LastQualityPreset = f.Preset;
   // The interactive preset casts one ray per scale x scale pixels and magnifies the
   // image (hvMagnify.h): on a software rasterizer the frame rate scales with the rays.
   f.Scale = f.Preset == INTERACTIVE ? this->InteractiveSubsampling : 1;
@@ -289,8 +290,8 @@ bool vtkOpenGLHybridVolumeMapper::PrepareFrame(
   {
     return false;
   }
-  this->MaximumCellDiameter = in.MaxCellDiameter;
-  this->LastNumberOfBricks = static_cast<int>(in.Bricks.size());
+  this->Stats().MaximumCellDiameter = in.MaxCellDiameter;
+  this->Stats().LastNumberOfBricks = static_cast<int>(in.Bricks.size());
   f.MaxBrickCells = 0;
   for (auto& b : in.Bricks)
   {
@@ -340,7 +341,7 @@ bool vtkOpenGLHybridVolumeMapper::PrepareView(
   {
     return false;
   }
-  this->LastUploadSeconds = vtkTimerLog::GetUniversalTime() - uploadStart;
+  this->Stats().LastUploadSeconds = vtkTimerLog::GetUniversalTime() - uploadStart;
 
   // Transfer function: the CTF's node range is the window.
   f.Property = vol->GetProperty();
@@ -487,9 +488,9 @@ bool vtkOpenGLHybridVolumeMapper::DrawBricks(vtkOpenGLRenderWindow* window)
   const vtkInternals::FrameState& f = in.Frame;
   const glm::dvec3& E = f.Pinhole.Eye;
   vtkOpenGLState* state = window->GetState();
-  this->LastNumberOfRenderedBricks = 0;
-  this->LastNumberOfBoxMarchedBricks = 0;
-  this->LastNumberOfWalkedBricks = 0;
+  this->Stats().LastNumberOfRenderedBricks = 0;
+  this->Stats().LastNumberOfBoxMarchedBricks = 0;
+  this->Stats().LastNumberOfWalkedBricks = 0;
   hv::BrickPasses passes(window, in.Targets, in.ColorMap, in.OpacityMap, f.Sources, f.Uniforms);
   for (const vtkInternals::FrameState::BrickDraw& draw : f.Plan)
   {
@@ -503,16 +504,16 @@ bool vtkOpenGLHybridVolumeMapper::DrawBricks(vtkOpenGLRenderWindow* window)
       }
       const auto bytes = static_cast<vtkIdType>(br.GPU.Volume.Bytes);
       (in.Residency.Class(draw.Brick) == hv::BrickClass::Unstructured
-          ? this->UnstructuredTextureBytes
-          : this->StructuredTextureBytes) += bytes;
-      this->TextureBytes += bytes;
+          ? this->Stats().UnstructuredTextureBytes
+          : this->Stats().StructuredTextureBytes) += bytes;
+      this->Stats().TextureBytes += bytes;
     }
     if (draw.Class == hv::BrickClass::Empty &&
       (this->BoundaryMode == BOUNDARY_NONE || (draw.BoxMarch && g.Contact.WallFaces == 0)))
     {
       continue;
     }
-    ++this->LastNumberOfRenderedBricks;
+    ++this->Stats().LastNumberOfRenderedBricks;
     const hv::BrickView view = hv::MakeBrickView(g, E, f.WCDC);
     int rect[4];
     hv::ScreenRect(g, f.WCDC, f.RaySize[0], f.RaySize[1], rect);
@@ -530,9 +531,9 @@ bool vtkOpenGLHybridVolumeMapper::DrawBricks(vtkOpenGLRenderWindow* window)
       vtkErrorMacro(<< passes.GetError());
       return false;
     }
-    this->LastNumberOfPeels += draw.BoxMarch ? 1 : peels;
-    this->LastNumberOfBoxMarchedBricks += draw.BoxMarch ? 1 : 0;
-    this->LastNumberOfWalkedBricks += draw.Class == hv::BrickClass::Unstructured ? 1 : 0;
+    this->Stats().LastNumberOfPeels += draw.BoxMarch ? 1 : peels;
+    this->Stats().LastNumberOfBoxMarchedBricks += draw.BoxMarch ? 1 : 0;
+    this->Stats().LastNumberOfWalkedBricks += draw.Class == hv::BrickClass::Unstructured ? 1 : 0;
   }
   return true;
 }
@@ -545,9 +546,9 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
   vtkInternals& in = *this->Internals;
-  this->LastNumberOfPeels = 0;
-  this->LastPartitionSeconds = this->LastClassifySeconds = this->LastResampleSeconds = 0.0;
-  this->LastOpenGLError = 0;
+  this->Stats().LastNumberOfPeels = 0;
+  this->Stats().LastPartitionSeconds = this->Stats().LastClassifySeconds = this->Stats().LastResampleSeconds = 0.0;
+  this->Stats().LastOpenGLError = 0;
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren ? ren->GetRenderWindow() : nullptr);
   if (!window || !vol)
   {
@@ -583,7 +584,7 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   timer->StopTimer();
-  this->LastPrepareSeconds = timer->GetElapsedTime();
+  this->Stats().LastPrepareSeconds = timer->GetElapsedTime();
 
   vtkOpenGLState* state = window->GetState();
   vtkOpenGLState::ScopedglViewport savedViewport(state);
@@ -648,14 +649,14 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // Report (and clear) GL errors: the first one is kept for tests and callers.
   for (GLenum error = glGetError(); error != GL_NO_ERROR; error = glGetError())
   {
-    if (!this->LastOpenGLError)
+    if (!this->Stats().LastOpenGLError)
     {
-      this->LastOpenGLError = error;
+      this->Stats().LastOpenGLError = error;
       vtkErrorMacro("OpenGL error " << error << " while rendering the volume");
     }
   }
   timer->StopTimer();
-  this->LastRenderSeconds = timer->GetElapsedTime();
+  this->Stats().LastRenderSeconds = timer->GetElapsedTime();
 }
 
 void vtkOpenGLHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)

@@ -4,6 +4,7 @@
 // fields a frame renders, the classification and on-demand resampling, the texture
 // budget's residency and the uploads. (The render itself: vtkOpenGLHybridVolumeMapper.cxx.)
 #include "vtkOpenGLHybridVolumeMapper.h"
+#include "vtkHybridVolumeRenderStatistics.h"
 #include "vtkOpenGLHybridVolumeMapperInternals.h"
 
 #include "hvBrickPasses.h"
@@ -203,7 +204,7 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
     in.Classifier->SetByteBudget(budget);
     in.Classifier->Update();
     resampleStart = vtkTimerLog::GetUniversalTime();
-    this->LastClassifySeconds = resampleStart - classifyStart;
+    this->Stats().LastClassifySeconds = resampleStart - classifyStart;
     in.Resampler->SetInputConnection(in.Classifier->GetOutputPort());
     in.Resampler->SetMode(vtkHybridVolumeBrickResampler::EXACT);
     in.Resampler->SetInterpolationScheme(scheme == ISOPARAMETRIC
@@ -240,9 +241,9 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
     in.Residency.SetClassification(
       in.Bricks, std::move(bb), budget, this->ResampleResolutionScale, in.Window);
   }
-  this->NumberOfResampledBricks = 0;
+  this->Stats().NumberOfResampledBricks = 0;
   // Structured bricks are resampled when first drawn (UploadBrickVolume).
-  this->LastResampleSeconds = vtkTimerLog::GetUniversalTime() - resampleStart;
+  this->Stats().LastResampleSeconds = vtkTimerLog::GetUniversalTime() - resampleStart;
   return true;
 }
 
@@ -252,9 +253,9 @@ void vtkOpenGLHybridVolumeMapper::FindEye(const double eye[3])
 {
   vtkInternals& in = *this->Internals;
   const glm::dvec3 E(eye[0], eye[1], eye[2]);
-  if (in.EyeBuild != this->NumberOfMeshBuilds || in.EyeAt != E)
+  if (in.EyeBuild != this->Stats().NumberOfMeshBuilds || in.EyeAt != E)
   {
-    in.EyeBuild = this->NumberOfMeshBuilds;
+    in.EyeBuild = this->Stats().NumberOfMeshBuilds;
     in.EyeAt = E;
     in.EyeBrick = -1;
     in.EyeCells.clear();
@@ -283,14 +284,14 @@ void vtkOpenGLHybridVolumeMapper::CountTextureBytes(int w, int h, int rw, int rh
   vtkInternals& in = *this->Internals;
   long long unstructured = 0, structured = 0;
   in.Residency.HeldBytes(in.Bricks, unstructured, structured);
-  this->UnstructuredTextureBytes = static_cast<vtkIdType>(unstructured);
-  this->StructuredTextureBytes = static_cast<vtkIdType>(structured);
-  this->TextureBytes = static_cast<vtkIdType>(in.ColorMap.Bytes + in.OpacityMap.Bytes) +
-    this->UnstructuredTextureBytes + this->StructuredTextureBytes;
-  this->TextureBytes += static_cast<vtkIdType>(hv::PeelTargets::Bytes(rw, rh));
+  this->Stats().UnstructuredTextureBytes = static_cast<vtkIdType>(unstructured);
+  this->Stats().StructuredTextureBytes = static_cast<vtkIdType>(structured);
+  this->Stats().TextureBytes = static_cast<vtkIdType>(in.ColorMap.Bytes + in.OpacityMap.Bytes) +
+    this->Stats().UnstructuredTextureBytes + this->Stats().StructuredTextureBytes;
+  this->Stats().TextureBytes += static_cast<vtkIdType>(hv::PeelTargets::Bytes(rw, rh));
   if (scale > 1)
   {
-    this->TextureBytes += static_cast<vtkIdType>(hv::Magnifier::Bytes(w, h, rw, rh));
+    this->Stats().TextureBytes += static_cast<vtkIdType>(hv::Magnifier::Bytes(w, h, rw, rh));
   }
 }
 
@@ -310,7 +311,7 @@ void vtkOpenGLHybridVolumeMapper::AssignResidency(const std::vector<char>& visib
   {
     return;
   }
-  this->TextureBudgetExceeded = r.Exceeded();
+  this->Stats().TextureBudgetExceeded = r.Exceeded();
   if (r.Exceeded())
   {
     vtkWarningMacro("the texture budget (" << r.BudgetBytes() / 1048576.0
@@ -320,18 +321,18 @@ void vtkOpenGLHybridVolumeMapper::AssignResidency(const std::vector<char>& visib
                                            << " MiB): every brick is structured; lower "
                                               "ResampleResolutionScale to fit it");
   }
-  this->NumberOfEmptyBricks = this->NumberOfUnstructuredBricks = this->NumberOfStructuredBricks = 0;
-  this->NumberOfResidentBricks = 0;
+  this->Stats().NumberOfEmptyBricks = this->Stats().NumberOfUnstructuredBricks = this->Stats().NumberOfStructuredBricks = 0;
+  this->Stats().NumberOfResidentBricks = 0;
   for (std::size_t p = 0; p < in.Bricks.size(); ++p)
   {
-    this->NumberOfResidentBricks += r.Resident(p) ? 1 : 0;
+    this->Stats().NumberOfResidentBricks += r.Resident(p) ? 1 : 0;
     if (in.Bricks[p]->Geometry->Grid->GetNumberOfCells() > 0)
     {
       const hv::BrickClass c = r.Class(p);
       ++(c == hv::BrickClass::Empty
-          ? this->NumberOfEmptyBricks
-          : (c == hv::BrickClass::Unstructured ? this->NumberOfUnstructuredBricks
-                                               : this->NumberOfStructuredBricks));
+          ? this->Stats().NumberOfEmptyBricks
+          : (c == hv::BrickClass::Unstructured ? this->Stats().NumberOfUnstructuredBricks
+                                               : this->Stats().NumberOfStructuredBricks));
     }
   }
 }
@@ -349,8 +350,8 @@ bool vtkOpenGLHybridVolumeMapper::UploadBrickVolume(int p)
     vtkErrorMacro("brick " << p << ": " << error);
     return false;
   }
-  this->LastResampleSeconds += vtkTimerLog::GetUniversalTime() - start;
-  ++this->NumberOfResampledBricks;
+  this->Stats().LastResampleSeconds += vtkTimerLog::GetUniversalTime() - start;
+  ++this->Stats().NumberOfResampledBricks;
   return true;
 }
 
@@ -379,14 +380,14 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
   std::string error;
   long long linearCells = 0;
   const bool applied = in.Residency.Apply(in.Bricks, window, fields, this->ScalarComponent, values,
-    this->NumberOfEvictedBricks, linearCells, error);
-  this->NumberOfLinearCells = static_cast<vtkIdType>(linearCells);
+    this->Stats().NumberOfEvictedBricks, linearCells, error);
+  this->Stats().NumberOfLinearCells = static_cast<vtkIdType>(linearCells);
   if (!applied)
   {
     vtkErrorMacro(<< error);
     return false;
   }
-  this->LastBudgetEstimateMismatches = in.Residency.EstimateMismatches(in.Bricks);
+  this->Stats().LastBudgetEstimateMismatches = in.Residency.EstimateMismatches(in.Bricks);
   in.ScalarRange[0] = VTK_DOUBLE_MAX;
   in.ScalarRange[1] = -VTK_DOUBLE_MAX;
   for (auto& b : in.Bricks)
@@ -562,7 +563,7 @@ bool vtkOpenGLHybridVolumeMapper::EnsureMesh(
     in.ClassKey = {};
     const double t0 = vtkTimerLog::GetUniversalTime();
     const bool prepared = this->PrepareBricks(input, prepareInterior);
-    this->LastPartitionSeconds = vtkTimerLog::GetUniversalTime() - t0;
+    this->Stats().LastPartitionSeconds = vtkTimerLog::GetUniversalTime() - t0;
     if (!prepared)
     {
       return false;
@@ -572,7 +573,7 @@ bool vtkOpenGLHybridVolumeMapper::EnsureMesh(
     in.MeshPoints = input->GetPoints();
     in.MeshCells = input->GetCells();
     in.MeshCellsPerBrick = this->MaxCellsPerBrick;
-    ++this->NumberOfMeshBuilds;
+    ++this->Stats().NumberOfMeshBuilds;
     in.MeshInterior = prepareInterior;
   }
   return true;

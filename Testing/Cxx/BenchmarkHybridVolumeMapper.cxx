@@ -116,9 +116,9 @@ void WarmUp(vtkRenderWindow* window, vtkHybridVolumeMapper* mapper)
 {
   for (int k = 0; k < 64; ++k)
   {
-    const int resampled = mapper->GetNumberOfResampledBricks();
+    const int resampled = mapper->GetLastRenderStatistics()->GetNumberOfResampledBricks();
     window->Render();
-    if (mapper->GetNumberOfResampledBricks() == resampled)
+    if (mapper->GetLastRenderStatistics()->GetNumberOfResampledBricks() == resampled)
     {
       break;
     }
@@ -252,9 +252,9 @@ int main(int argc, char* argv[])
       }
       std::printf("%-34s %10.3f %10.3f %12.5f   (%d bricks, %d walked, %d peels, %.1f MB textures, "
                   "cpu %.3f s)\n",
-        names[p], first, frame, error, mapper->GetLastNumberOfBricks(),
-        mapper->GetLastNumberOfWalkedBricks(), mapper->GetLastNumberOfPeels(),
-        mapper->GetTextureBytes() / 1048576.0, LastCPUSeconds);
+        names[p], first, frame, error, mapper->GetLastRenderStatistics()->GetLastNumberOfBricks(),
+        mapper->GetLastRenderStatistics()->GetLastNumberOfWalkedBricks(), mapper->GetLastRenderStatistics()->GetLastNumberOfPeels(),
+        mapper->GetLastRenderStatistics()->GetTextureBytes() / 1048576.0, LastCPUSeconds);
     }
     // HV_BENCH_INTERACTIVE_SHARES=S,S,...: the interactive preset again under each
     // InteractiveUnstructuredShare (1: the still frames' classes), after its structured
@@ -276,8 +276,8 @@ int main(int argc, char* argv[])
         std::snprintf(name, sizeof(name), "hybrid mapper, interactive, share %g", share);
         std::printf("%-34s %10.3f %10.3f %12.5f   (x%.2f; %d walked of %d; %.1f MB textures, "
                     "cpu %.3f s)\n",
-          name, first, frame, error, frame / baseline, mapper->GetLastNumberOfWalkedBricks(),
-          mapper->GetLastNumberOfRenderedBricks(), mapper->GetTextureBytes() / 1048576.0,
+          name, first, frame, error, frame / baseline, mapper->GetLastRenderStatistics()->GetLastNumberOfWalkedBricks(),
+          mapper->GetLastRenderStatistics()->GetLastNumberOfRenderedBricks(), mapper->GetLastRenderStatistics()->GetTextureBytes() / 1048576.0,
           LastCPUSeconds);
       }
       mapper->SetInteractiveUnstructuredShare(0.25);
@@ -304,9 +304,9 @@ int main(int argc, char* argv[])
         std::snprintf(name, sizeof(name), "hybrid mapper, still, %g MiB", mib);
         std::printf("%-34s %10.3f %10.3f %12.5f   (%d bricks: %d unstructured, %d structured; "
                     "%d peels, %.1f MB textures, cpu %.3f s)\n",
-          name, first, frame, error, mapper->GetLastNumberOfBricks(),
-          mapper->GetNumberOfUnstructuredBricks(), mapper->GetNumberOfStructuredBricks(),
-          mapper->GetLastNumberOfPeels(), mapper->GetTextureBytes() / 1048576.0, LastCPUSeconds);
+          name, first, frame, error, mapper->GetLastRenderStatistics()->GetLastNumberOfBricks(),
+          mapper->GetLastRenderStatistics()->GetNumberOfUnstructuredBricks(), mapper->GetLastRenderStatistics()->GetNumberOfStructuredBricks(),
+          mapper->GetLastRenderStatistics()->GetLastNumberOfPeels(), mapper->GetLastRenderStatistics()->GetTextureBytes() / 1048576.0, LastCPUSeconds);
       }
     }
     renderer->RemoveVolume(volume);

@@ -142,14 +142,16 @@ for ext in ("vtk", "pvtu", "vtm"):
     diff = np.abs(load(out_png) - base).max() if code == 0 else -1
     # .pvtu pieces duplicate their shared points: the image may differ by rounding.
     check(code == 0 and 0 <= diff <= 1, ".%s reader gives the .vtu image (max diff %d/255) %s" % (ext, diff, err.strip()))
-# A progress bar on stderr (forced on without a terminal), silent with --quiet.
+# A progress bar on stderr (forced on without a terminal), silent with --quiet (the
+# reference backend's render has one; the OpenGL backend's frames have none).
 env = dict(os.environ, HYBRIDVOLUME_PROGRESS="1")
 p = subprocess.run([sys.executable, "-m", "hybridvolume", "render", mesh, "--array", "Temperature", "--size", "48", "48",
-                    "-o", os.path.join(tmp, "p.png")], capture_output=True, text=True, env=env)
+                    "--backend", "reference", "-o", os.path.join(tmp, "p.png")], capture_output=True, text=True, env=env)
 check(p.returncode == 0 and "rendering" in p.stderr and "100%" in p.stderr and "reading" in p.stderr,
       "progress bars for reading and rendering on stderr")
 p = subprocess.run([sys.executable, "-m", "hybridvolume", "render", mesh, "--array", "Temperature", "--size", "48", "48",
-                    "--quiet", "-o", os.path.join(tmp, "q.png")], capture_output=True, text=True, env=env)
+                    "--backend", "reference", "--quiet", "-o", os.path.join(tmp, "q.png")], capture_output=True, text=True,
+                   env=env)
 check(p.returncode == 0 and p.stderr.strip() == "" and p.stdout.strip() == "", "--quiet prints nothing")
 
 # The OpenGL backend draws the image of the reference backend (still preset, 8-bit).
@@ -194,7 +196,8 @@ if c3 == 0 and len(parts) > 1:
           "--progressive: culled bricks as a single render's (%s vs %s)" % (bp, bs))
 else:
     check(False, "--progressive 2 writes partial images (%d, %s)" % (len(parts), e3.strip()))
-code, _, err = run("render", mesh, "--array", "Temperature", "--progressive", "2", "-o", png, *small)
+code, _, err = run("render", mesh, "--array", "Temperature", "--backend", "reference", "--progressive", "2", "-o", png,
+                   *small)
 check(code == 2 and "--backend opengl" in err, "--progressive with the reference backend: exit 2 (%s)" % err.strip())
 
 # Bad input that renders, with a warning where the reference renderer gives one: both
@@ -302,4 +305,42 @@ p = subprocess.run([sys.executable, "-m", "hybridvolume", "render", mesh, "--arr
 lines = [l for l in p.stderr.splitlines() if l.strip()]
 check(p.returncode == 2 and len(lines) == 1 and "needs OpenGL 3.3" in lines[0] and "--backend reference" in lines[0],
       "no OpenGL 3.3: one clear line, exit 2 (%d, %r)" % (p.returncode, lines))
+
+
+# The default backend is the OpenGL mapper; without OpenGL 3.3 (Mesa told to offer 3.1,
+# or no X display) the reference backend renders, after one note on stderr; an explicit
+# --backend reference renders with the reference backend, without the note.
+def render_default(name, *extra, env=None):
+    out, st = os.path.join(tmp, name + ".png"), os.path.join(tmp, name + ".json")
+    p = subprocess.run([sys.executable, "-m", "hybridvolume", "render", mesh, "--array", "Temperature", "--size", "32", "32",
+                        "-o", out, "--stats", st, *extra], capture_output=True, text=True, env=env or os.environ)
+    try:
+        backend = json.load(open(st))["backend"]
+    except (OSError, ValueError, KeyError):
+        backend = None
+    return p.returncode, [l for l in p.stderr.splitlines() if l.strip()], backend, (load(out) if p.returncode == 0 else None)
+
+
+NOTE = "the OpenGL backend cannot run here"
+code, lines, backend, img_default = render_default("default")
+check(code == 0 and backend == "opengl" and not any(NOTE in l for l in lines),
+      "no --backend: the OpenGL backend renders (exit %d, stats backend %r, %r)" % (code, backend, lines))
+code, lines, backend, img_ref = render_default("explicit_ref", "--backend", "reference")
+check(code == 0 and backend == "reference" and not any(NOTE in l for l in lines),
+      "--backend reference: the reference backend renders, no note (exit %d, %r, %r)" % (code, backend, lines))
+code, lines, backend, img_gl31 = render_default("fallback31", env=env)
+check(code == 0 and backend == "reference" and len(lines) == 1 and NOTE in lines[0] and "needs OpenGL 3.3" in lines[0]
+      and "--backend reference" in lines[0],
+      "no --backend, no OpenGL 3.3: one note, then the reference backend (exit %d, %r, %r)" % (code, backend, lines))
+check(img_gl31 is not None and img_ref is not None and np.abs(img_gl31 - img_ref).max() == 0,
+      "the fallback's image is the reference backend's")
+no_x = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+code, lines, backend, _ = render_default("fallback_nox", env=no_x)
+check(code == 0 and backend == "reference" and len(lines) == 1 and NOTE in lines[0] and "no X display" in lines[0],
+      "no --backend, no X display: one note, then the reference backend (exit %d, %r, %r)" % (code, backend, lines))
+code, lines, _, _ = render_default("nox_opengl", "--backend", "opengl", env=no_x)
+check(code == 2 and len(lines) == 1 and NOTE in lines[0],
+      "--backend opengl without an X display: one line, exit 2 (%d, %r)" % (code, lines))
+code, lines, _, _ = render_default("fallback_quiet", "--quiet", env=env)
+check(code == 0 and lines == [], "the fallback with --quiet prints nothing (%d, %r)" % (code, lines))
 finish()

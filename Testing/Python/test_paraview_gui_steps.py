@@ -68,7 +68,7 @@ def _hv_first(view, display):
     _hv_screenshot(view, "first")
     # The same scene again: the noise floor of the image difference.
     _hv_screenshot(view, "first_again")
-    state["last_render_seconds"] = mapper.GetLastRenderSeconds()
+    state["last_render_seconds"] = mapper.GetLastRenderStatistics().GetLastRenderSeconds()
     state["renders_so_far"] = len(_hv_renders)
     return state
 

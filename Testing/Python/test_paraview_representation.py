@@ -97,9 +97,9 @@ import hybridvolume  # noqa: E402  (makes the mapper's Python class known)
 
 mapper = display.GetClientSideObject().GetActiveRepresentation().GetActor().GetMapper()
 view.InteractiveRender()
-interactive = mapper.GetLastQualityPreset()
+interactive = mapper.GetLastRenderStatistics().GetLastQualityPreset()
 view.StillRender()
-still = mapper.GetLastQualityPreset()
+still = mapper.GetLastRenderStatistics().GetLastQualityPreset()
 check(interactive == 0 and still == 1, "interactive render -> preset %d (0), still render -> preset %d (1)" % (interactive, still))
 # Interaction peels as still renders do unless the panel asks for the paper's single peel.
 check(not mapper.GetInteractiveSinglePeel(), "InteractiveSinglePeel is off by default")
@@ -145,9 +145,9 @@ shot3 = os.path.join(tmp, "structured.png")
 pvs.SaveScreenshot(shot3, view, ImageResolution=[W, H])
 check(mapper.GetMaxCellsPerBrick() == 10000 and mapper.GetTextureBudget() == 0,
       "the panel's MaxCellsPerBrick and TextureBudget reach the mapper")
-check(mapper.GetNumberOfStructuredBricks() >= 7 and mapper.GetNumberOfUnstructuredBricks() == 0,
+check(mapper.GetLastRenderStatistics().GetNumberOfStructuredBricks() >= 7 and mapper.GetLastRenderStatistics().GetNumberOfUnstructuredBricks() == 0,
       "budget 0: every brick structured (%d structured, %d unstructured)" % (
-          mapper.GetNumberOfStructuredBricks(), mapper.GetNumberOfUnstructuredBricks()))
+          mapper.GetLastRenderStatistics().GetNumberOfStructuredBricks(), mapper.GetLastRenderStatistics().GetNumberOfUnstructuredBricks()))
 e = load(shot3)
 rmse3 = float(np.sqrt(((e - a) ** 2).mean())) if e.shape == a.shape else 1.0
 check(rmse3 <= 10 / 255, "structured bricks vs the still image: RMSE %.4f (bound %.4f)" % (rmse3, 10 / 255))

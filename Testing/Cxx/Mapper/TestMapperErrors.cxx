@@ -50,7 +50,7 @@ void TestErrors()
   hvtest::Check(mapper->IsSupported(window),
     std::string("IsSupported(window): ") + mapper->GetSupportMessage());
   window->Render();
-  const unsigned int error = mapper->GetLastOpenGLError();
+  const unsigned int error = mapper->GetLastRenderStatistics()->GetLastOpenGLError();
   hvtest::Check(error == 0, "empty grid: no GL error (" + std::to_string(error) + ")");
   hvtest::Check(catcher->Error.empty(), "empty grid: no VTK error (" + catcher->Error + ")");
   double maxValue = 0.0;
@@ -119,25 +119,25 @@ void TestErrors()
   catcher->Clear();
   window->Render();
   hvtest::Check(catcher->Error.empty(), "valid arrays: no error");
-  hvtest::Check(mapper->GetLastOpenGLError() == 0, "valid render: no GL error");
-  hvtest::Check(mapper->GetLastNumberOfPeels() == 1,
-    "convex box: one peel (" + std::to_string(mapper->GetLastNumberOfPeels()) + ")");
+  hvtest::Check(mapper->GetLastRenderStatistics()->GetLastOpenGLError() == 0, "valid render: no GL error");
+  hvtest::Check(mapper->GetLastRenderStatistics()->GetLastNumberOfPeels() == 1,
+    "convex box: one peel (" + std::to_string(mapper->GetLastRenderStatistics()->GetLastNumberOfPeels()) + ")");
   // AutoInteractive: a window asking for more frames per second than the still rate
   // renders with the interactive preset (half resolution), else with the chosen one.
   mapper->AutoInteractiveOn();
   window->SetDesiredUpdateRate(15.0);
   window->Render();
-  hvtest::Check(mapper->GetLastQualityPreset() == vtkHybridVolumeMapper::INTERACTIVE,
+  hvtest::Check(mapper->GetLastRenderStatistics()->GetLastQualityPreset() == vtkHybridVolumeMapper::INTERACTIVE,
     "AutoInteractive: DesiredUpdateRate 15 renders interactive");
   window->SetDesiredUpdateRate(0.0001);
   window->Render();
-  hvtest::Check(mapper->GetLastQualityPreset() == vtkHybridVolumeMapper::STILL,
+  hvtest::Check(mapper->GetLastRenderStatistics()->GetLastQualityPreset() == vtkHybridVolumeMapper::STILL,
     "AutoInteractive: DesiredUpdateRate 0.0001 renders still");
   mapper->AutoInteractiveOff();
   hvtest::Check(catcher->Error.empty(), "AutoInteractive renders: no error");
   mapper->ReleaseGraphicsResources(window);
   window->Render();
-  hvtest::Check(catcher->Error.empty() && mapper->GetLastNumberOfPeels() == 1,
+  hvtest::Check(catcher->Error.empty() && mapper->GetLastRenderStatistics()->GetLastNumberOfPeels() == 1,
     "renders again after ReleaseGraphicsResources");
 }
 }

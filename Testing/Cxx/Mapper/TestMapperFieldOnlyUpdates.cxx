@@ -58,11 +58,11 @@ void TestFieldOnlyUpdates()
   vtkNew<vtkHybridVolumeMapper> mapper;
   const std::vector<float> first = render(g, "s", mapper);
   hvtest::Check(
-    mapper->GetNumberOfMeshBuilds() == 1, "field updates: first render prepares the mesh");
+    mapper->GetLastRenderStatistics()->GetNumberOfMeshBuilds() == 1, "field updates: first render prepares the mesh");
 
   const std::vector<float> channel = render(g, "doi", mapper);
   hvtest::Check(
-    mapper->GetNumberOfMeshBuilds() == 1, "another scalar channel: no mesh preparation");
+    mapper->GetLastRenderStatistics()->GetNumberOfMeshBuilds() == 1, "another scalar channel: no mesh preparation");
   hvtest::Check(maxDiff(channel, first) > 1e-3 && maxDiff(channel, fresh(g, "doi")) == 0.0,
     "another scalar channel: the image of a fresh mapper");
 
@@ -73,7 +73,7 @@ void TestFieldOnlyUpdates()
   }
   s->Modified();
   const std::vector<float> values = render(g, "s", mapper);
-  hvtest::Check(mapper->GetNumberOfMeshBuilds() == 1, "new values: no mesh preparation");
+  hvtest::Check(mapper->GetLastRenderStatistics()->GetNumberOfMeshBuilds() == 1, "new values: no mesh preparation");
   hvtest::Check(maxDiff(values, fresh(g, "s")) == 0.0, "new values: the image of a fresh mapper");
 
   // A new time step: a new grid sharing points and cells, with its own arrays.
@@ -86,7 +86,7 @@ void TestFieldOnlyUpdates()
   step->GetPointData()->AddArray(s2);
   const std::vector<float> timeStep = render(step, "s", mapper);
   hvtest::Check(
-    mapper->GetNumberOfMeshBuilds() == 1, "new time step on the same mesh: no mesh preparation");
+    mapper->GetLastRenderStatistics()->GetNumberOfMeshBuilds() == 1, "new time step on the same mesh: no mesh preparation");
   hvtest::Check(
     maxDiff(timeStep, fresh(step, "s")) == 0.0, "new time step: the image of a fresh mapper");
 
@@ -101,8 +101,8 @@ void TestFieldOnlyUpdates()
   }
   pts->Modified();
   const std::vector<float> moved = render(g, "s", mapper);
-  hvtest::Check(mapper->GetNumberOfMeshBuilds() == 2,
-    "moved points: the mesh is prepared again (" + std::to_string(mapper->GetNumberOfMeshBuilds()) +
+  hvtest::Check(mapper->GetLastRenderStatistics()->GetNumberOfMeshBuilds() == 2,
+    "moved points: the mesh is prepared again (" + std::to_string(mapper->GetLastRenderStatistics()->GetNumberOfMeshBuilds()) +
       " preparations)");
   hvtest::Check(maxDiff(moved, fresh(g, "s")) == 0.0, "moved points: the image of a fresh mapper");
 }

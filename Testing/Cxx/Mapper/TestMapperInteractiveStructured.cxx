@@ -40,39 +40,39 @@ void TestInteractiveStructured()
   auto render = [&]()
   {
     window->Render();
-    estimateMismatches += mapper->GetLastBudgetEstimateMismatches();
+    estimateMismatches += mapper->GetLastRenderStatistics()->GetLastBudgetEstimateMismatches();
     worstBytes = std::max<long long>(
-      worstBytes, mapper->GetUnstructuredTextureBytes() + mapper->GetStructuredTextureBytes());
+      worstBytes, mapper->GetLastRenderStatistics()->GetUnstructuredTextureBytes() + mapper->GetLastRenderStatistics()->GetStructuredTextureBytes());
     return CapturedImage(mapper);
   };
   // Budget: all bricks structured, plus 60% of what walking every brick adds.
   mapper->SetTextureBudget(0);
   render();
-  const long long structuredBytes = mapper->GetStructuredTextureBytes();
+  const long long structuredBytes = mapper->GetLastRenderStatistics()->GetStructuredTextureBytes();
   mapper->SetTextureBudget(vtkIdType(1) << 30);
   render();
-  const long long unstructuredBytes = mapper->GetUnstructuredTextureBytes();
+  const long long unstructuredBytes = mapper->GetLastRenderStatistics()->GetUnstructuredTextureBytes();
   const long long budget = structuredBytes + 6 * (unstructuredBytes - structuredBytes) / 10;
   mapper->SetTextureBudget(budget);
   mapper->SetInteractiveUnstructuredShare(0.25);
   mapper->SetInteractiveResampleLimit(2);
   worstBytes = 0;
   const std::vector<float> still = render();
-  const int stillWalked = mapper->GetLastNumberOfWalkedBricks();
-  const int stillResampled = mapper->GetNumberOfResampledBricks();
+  const int stillWalked = mapper->GetLastRenderStatistics()->GetLastNumberOfWalkedBricks();
+  const int stillResampled = mapper->GetLastRenderStatistics()->GetNumberOfResampledBricks();
 
   mapper->SetQualityPreset(vtkHybridVolumeMapper::INTERACTIVE);
   std::vector<float> interactive;
   int frames = 0, mostPerFrame = 0, firstWalked = -1;
-  for (int before = -1; before != mapper->GetNumberOfResampledBricks() && frames < 64; ++frames)
+  for (int before = -1; before != mapper->GetLastRenderStatistics()->GetNumberOfResampledBricks() && frames < 64; ++frames)
   {
-    before = mapper->GetNumberOfResampledBricks();
+    before = mapper->GetLastRenderStatistics()->GetNumberOfResampledBricks();
     interactive = render();
-    mostPerFrame = std::max(mostPerFrame, mapper->GetNumberOfResampledBricks() - before);
-    firstWalked = firstWalked < 0 ? mapper->GetLastNumberOfWalkedBricks() : firstWalked;
+    mostPerFrame = std::max(mostPerFrame, mapper->GetLastRenderStatistics()->GetNumberOfResampledBricks() - before);
+    firstWalked = firstWalked < 0 ? mapper->GetLastRenderStatistics()->GetLastNumberOfWalkedBricks() : firstWalked;
   }
-  const int interactiveWalked = mapper->GetLastNumberOfWalkedBricks();
-  const int interactiveResampled = mapper->GetNumberOfResampledBricks();
+  const int interactiveWalked = mapper->GetLastRenderStatistics()->GetLastNumberOfWalkedBricks();
+  const int interactiveResampled = mapper->GetLastRenderStatistics()->GetNumberOfResampledBricks();
   Images im;
   im.Mapper = interactive;
   im.Window = WindowPixels(window);
@@ -82,13 +82,13 @@ void TestInteractiveStructured()
 
   mapper->SetQualityPreset(vtkHybridVolumeMapper::STILL);
   const std::vector<float> stillAgain = render();
-  const int stillAgainWalked = mapper->GetLastNumberOfWalkedBricks();
+  const int stillAgainWalked = mapper->GetLastRenderStatistics()->GetLastNumberOfWalkedBricks();
   mapper->SetQualityPreset(vtkHybridVolumeMapper::INTERACTIVE);
   const std::vector<float> interactiveAgain = render();
   std::printf("  interactive structured: budget %lld; still walks %d of %d bricks, interactive %d "
               "(%d in its first frame), after %d frames resampling at most %d bricks each; %d "
               "resampled before, %d after; most brick texture bytes %lld\n",
-    budget, stillWalked, mapper->GetLastNumberOfRenderedBricks(), interactiveWalked, firstWalked,
+    budget, stillWalked, mapper->GetLastRenderStatistics()->GetLastNumberOfRenderedBricks(), interactiveWalked, firstWalked,
     frames, mostPerFrame, stillResampled, interactiveResampled, worstBytes);
   hvtest::Check(
     stillWalked > 1 && interactiveWalked < stillWalked && firstWalked > interactiveWalked,
@@ -98,9 +98,9 @@ void TestInteractiveStructured()
   hvtest::Check(worstBytes <= budget, "interactive structured: brick textures within the budget");
   hvtest::Check(MaxDifference(still, stillAgain) == 0.0 && stillAgainWalked == stillWalked &&
       MaxDifference(interactive, interactiveAgain) == 0.0 &&
-      mapper->GetNumberOfResampledBricks() == interactiveResampled,
+      mapper->GetLastRenderStatistics()->GetNumberOfResampledBricks() == interactiveResampled,
     "interactive structured: switching presets resamples nothing and gives each image exactly");
-  hvtest::Check(mapper->GetLastOpenGLError() == 0, "interactive structured: no OpenGL error");
+  hvtest::Check(mapper->GetLastRenderStatistics()->GetLastOpenGLError() == 0, "interactive structured: no OpenGL error");
   hvtest::Check(estimateMismatches == 0,
     "interactive structured: each resident brick (one form or both) holds the bytes the "
     "budget estimated");
@@ -112,10 +112,10 @@ void TestInteractiveStructured()
   // Share 1: interactive frames walk what still frames walk.
   mapper->SetInteractiveUnstructuredShare(1.0);
   render();
-  const int shareOneWalked = mapper->GetLastNumberOfWalkedBricks();
+  const int shareOneWalked = mapper->GetLastRenderStatistics()->GetLastNumberOfWalkedBricks();
   mapper->SetQualityPreset(vtkHybridVolumeMapper::STILL);
   render();
-  hvtest::Check(shareOneWalked == mapper->GetLastNumberOfWalkedBricks(),
+  hvtest::Check(shareOneWalked == mapper->GetLastRenderStatistics()->GetLastNumberOfWalkedBricks(),
     "interactive structured: share 1 walks the still frames' bricks");
 }
 }

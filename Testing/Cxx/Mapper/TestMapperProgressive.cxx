@@ -37,7 +37,7 @@ void TestProgressive()
   auto grab = [&]() { return CapturedImage(mapper); };
   window->Render();
   const std::vector<float> single = grab();
-  const int bricks = mapper->GetLastNumberOfRenderedBricks();
+  const int bricks = mapper->GetLastRenderStatistics()->GetLastNumberOfRenderedBricks();
   hvtest::Check(mapper->GetLastRenderComplete(), "progressive: off, one render is complete");
 
   mapper->SetProgressiveBricks(3);
@@ -48,8 +48,8 @@ void TestProgressive()
   {
     window->Render();
     ++renders;
-    drawn += mapper->GetLastNumberOfRenderedBricks();
-    bounded = bounded && mapper->GetLastNumberOfRenderedBricks() <= 3;
+    drawn += mapper->GetLastRenderStatistics()->GetLastNumberOfRenderedBricks();
+    bounded = bounded && mapper->GetLastRenderStatistics()->GetLastNumberOfRenderedBricks() <= 3;
     const std::vector<float> image = grab();
     for (std::size_t i = 3; i < image.size(); i += 4)
     {

@@ -50,10 +50,10 @@ void TestResidency()
     camera->SetViewUp(up[0], up[1], up[2]);
     renderer->ResetCameraClippingRange();
     window->Render();
-    estimateMismatches += mapper->GetLastBudgetEstimateMismatches();
+    estimateMismatches += mapper->GetLastRenderStatistics()->GetLastBudgetEstimateMismatches();
   };
   auto brickBytes = [&]()
-  { return mapper->GetUnstructuredTextureBytes() + mapper->GetStructuredTextureBytes(); };
+  { return mapper->GetLastRenderStatistics()->GetUnstructuredTextureBytes() + mapper->GetLastRenderStatistics()->GetStructuredTextureBytes(); };
   // The budget: the full view's structured forms and a third of what promoting every
   // brick would add.
   mapper->SetTextureBudget(0);
@@ -65,16 +65,16 @@ void TestResidency()
   const vtkIdType budget = structured + (unstructured - structured) / 3;
   mapper->SetTextureBudget(budget);
   view(fullEye, fullFocal);
-  const int bricks = mapper->GetLastNumberOfBricks();
-  const int fullResident = mapper->GetNumberOfResidentBricks();
-  const int fullUnstructured = mapper->GetNumberOfUnstructuredBricks();
+  const int bricks = mapper->GetLastRenderStatistics()->GetLastNumberOfBricks();
+  const int fullResident = mapper->GetLastRenderStatistics()->GetNumberOfResidentBricks();
+  const int fullUnstructured = mapper->GetLastRenderStatistics()->GetNumberOfUnstructuredBricks();
   const std::vector<float> full = CapturedImage(mapper);
-  const int evictedBefore = mapper->GetNumberOfEvictedBricks();
+  const int evictedBefore = mapper->GetLastRenderStatistics()->GetNumberOfEvictedBricks();
 
   view(zoomEye, zoomFocal);
-  const int zoomResident = mapper->GetNumberOfResidentBricks();
-  const int zoomUnstructured = mapper->GetNumberOfUnstructuredBricks();
-  const int evicted = mapper->GetNumberOfEvictedBricks() - evictedBefore;
+  const int zoomResident = mapper->GetLastRenderStatistics()->GetNumberOfResidentBricks();
+  const int zoomUnstructured = mapper->GetLastRenderStatistics()->GetNumberOfUnstructuredBricks();
+  const int evicted = mapper->GetLastRenderStatistics()->GetNumberOfEvictedBricks() - evictedBefore;
   const vtkIdType zoomBytes = brickBytes();
   std::printf("  residency: %d bricks, budget %.2f MiB; full view %d resident, %d unstructured; "
               "zoomed %d resident, %d unstructured, %d evicted, %.2f MiB\n",
@@ -102,8 +102,8 @@ void TestResidency()
 
   view(fullEye, fullFocal);
   const double back = MaxDifference(CapturedImage(mapper), full);
-  hvtest::Check(mapper->GetNumberOfResidentBricks() == fullResident &&
-      mapper->GetNumberOfUnstructuredBricks() == fullUnstructured && back < 1e-6,
+  hvtest::Check(mapper->GetLastRenderStatistics()->GetNumberOfResidentBricks() == fullResident &&
+      mapper->GetLastRenderStatistics()->GetNumberOfUnstructuredBricks() == fullUnstructured && back < 1e-6,
     "residency: back in the full view, the first render's classes and image (max difference " +
       std::to_string(back) + ")");
 }

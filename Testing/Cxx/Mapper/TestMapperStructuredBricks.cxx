@@ -180,21 +180,21 @@ void TestStructuredBricks()
     };
     const auto maxDiff = MaxDifference;
     const std::vector<float> first = render();
-    const int unstructuredFirst = mapper->GetNumberOfUnstructuredBricks();
+    const int unstructuredFirst = mapper->GetLastRenderStatistics()->GetNumberOfUnstructuredBricks();
     mapper->SetTextureBudget(0);
     const std::vector<float> zero = render();
-    const int structuredZero = mapper->GetNumberOfStructuredBricks();
+    const int structuredZero = mapper->GetLastRenderStatistics()->GetNumberOfStructuredBricks();
     mapper->SetTextureBudget(vtkIdType(512) << 20);
     const std::vector<float> back = render();
     std::printf("  budget switch: %d unstructured, then %d structured; difference %.3g, back %.3g; "
                 "%d mesh preparations\n",
       unstructuredFirst, structuredZero, maxDiff(first, zero), maxDiff(first, back),
-      mapper->GetNumberOfMeshBuilds());
+      mapper->GetLastRenderStatistics()->GetNumberOfMeshBuilds());
     hvtest::Check(unstructuredFirst > 1 && structuredZero == unstructuredFirst &&
-        mapper->GetNumberOfStructuredBricks() == 0 && mapper->GetNumberOfMeshBuilds() == 1,
+        mapper->GetLastRenderStatistics()->GetNumberOfStructuredBricks() == 0 && mapper->GetLastRenderStatistics()->GetNumberOfMeshBuilds() == 1,
       "structured: budget changes reclassify without preparing the mesh again");
     hvtest::Check(maxDiff(first, zero) > 0.0 && maxDiff(first, back) == 0.0 &&
-        mapper->GetLastOpenGLError() == 0,
+        mapper->GetLastRenderStatistics()->GetLastOpenGLError() == 0,
       "structured: back to the large budget gives the first image exactly");
   }
 }

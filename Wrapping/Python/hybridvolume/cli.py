@@ -100,7 +100,7 @@ def cmd_render(args):
     if args.doi and args.brush:
         raise UserError("give either --doi or --brush, not both")
     _check_numbers(args)
-    if args.progressive is not None and (args.progressive < 1 or args.backend != "opengl"):
+    if args.progressive is not None and (args.progressive < 1 or args.backend == "reference"):
         raise UserError("--progressive needs a brick count of at least 1 and --backend opengl")
     if args.progressive is not None and args.quality == "interactive":
         raise UserError("--progressive is not for --quality interactive (which draws every brick in "
@@ -118,7 +118,21 @@ def cmd_render(args):
         raise UserError("unknown DOI array '%s' named by the scene's \"doi\" (arrays: %s; --doi none "
                         "renders a DOI of 1)" % (scene_doi, ", ".join(array_names(grid))))
     os.makedirs(os.path.dirname(os.path.abspath(args.output)), exist_ok=True)
-    if args.backend == "opengl":
+    if args.backend is None:
+        # The default: the OpenGL mapper; the reference backend where no OpenGL 3.3
+        # context can be made (one line on stderr, as ./hv demo does).
+        args.backend = "opengl"
+        try:
+            stats = _render_opengl(args, grid, scene, t_read)
+        except NoOpenGL as e:
+            if args.progressive is not None:
+                raise UserError("%s (--progressive needs it)" % e)
+            if not args.quiet:
+                print("hybridvolume: note: the OpenGL backend cannot run here (%s): using --backend reference"
+                      % e.reason, file=sys.stderr)
+            args.backend = "reference"
+            stats = _render_reference(args, grid, scene, t_read)
+    elif args.backend == "opengl":
         stats = _render_opengl(args, grid, scene, t_read)
     else:
         stats = _render_reference(args, grid, scene, t_read)
@@ -152,15 +166,38 @@ def _render_reference(args, grid, scene, t_read):
     return _stats(args, scene, renderer, t_read, t_render, ll, lc, converge)
 
 
+class NoOpenGL(UserError):
+    """No OpenGL 3.3 context here: an error with --backend opengl, the fallback by default."""
+
+    def __init__(self, reason):
+        UserError.__init__(self, "the OpenGL backend cannot run here: %s (use --backend reference)" % reason)
+        self.reason = reason
+
+
+def _opengl_unavailable():
+    """Why no OpenGL context can be made before trying one (VTK's X window aborts the
+    process without a display), or None."""
+    from .display import shared_display
+    from vtkmodules.vtkRenderingCore import vtkRenderWindow
+    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+
+    if "X" in vtkRenderWindow().GetClassName() and shared_display() is None:
+        return "no X display (DISPLAY=%s)" % (os.environ.get("DISPLAY") or "")
+    return None
+
+
 def _render_opengl(args, grid, scene, t_read):
     from .glrender import GLRenderer, write_exr, write_png
 
+    reason = _opengl_unavailable()
+    if reason:
+        raise NoOpenGL(reason)
     budget = None if args.budget is None else int(args.budget * 1024 * 1024)
     gl = GLRenderer(grid, args.array, scene, args.quality, args.scheme, args.bricks, budget,
                     component=args.component)
     ok, message = gl.supported()
     if not ok:
-        raise UserError("the OpenGL backend cannot run here: %s (use --backend reference)" % message)
+        raise NoOpenGL(message)
     first = gl.first_seconds  # the frame that prepared the mesh
     timed = [gl.render() for _ in range(max(1, args.frames))]
     if args.progressive:
@@ -190,6 +227,7 @@ def _render_opengl(args, grid, scene, t_read):
 
     cam = scene.GetCamera()
     m = gl.mapper
+    st = m.GetLastRenderStatistics()
     return {
         "first_frame_ms": first * 1000.0,
         "frame_ms": sorted(timed)[len(timed) // 2] * 1000.0,
@@ -198,24 +236,24 @@ def _render_opengl(args, grid, scene, t_read):
         "prep_ms": {"read": t_read * 1000.0, "prepare": gl.first_prepare[0] * 1000.0,
                     "partition": gl.first_prepare[1] * 1000.0, "classify": gl.first_prepare[2] * 1000.0,
                     "resample": gl.first_prepare[3] * 1000.0, "upload": gl.first_prepare[4] * 1000.0},
-        "bricks": {"unstructured": m.GetNumberOfUnstructuredBricks(), "structured": m.GetNumberOfStructuredBricks(),
-                   "empty": m.GetNumberOfEmptyBricks(),
+        "bricks": {"unstructured": st.GetNumberOfUnstructuredBricks(), "structured": st.GetNumberOfStructuredBricks(),
+                   "empty": st.GetNumberOfEmptyBricks(),
                    # Outside the view: not resident (under --progressive the last render
                    # draws only the last batch, so the rendered count says nothing of culling).
-                   "culled": m.GetLastNumberOfBricks() - m.GetNumberOfResidentBricks(),
-                   "box_marched": m.GetLastNumberOfBoxMarchedBricks(),
+                   "culled": st.GetLastNumberOfBricks() - st.GetNumberOfResidentBricks(),
+                   "box_marched": st.GetLastNumberOfBoxMarchedBricks(),
                    # Drawn cell by cell in the last render (interactive frames walk fewer).
-                   "walked": m.GetLastNumberOfWalkedBricks(),
+                   "walked": st.GetLastNumberOfWalkedBricks(),
                    # Cells of the walked bricks without scheme samples (LinearCellTolerance).
-                   "linear_cells": m.GetNumberOfLinearCells(),
-                   "resampled": m.GetNumberOfResampledBricks(),
+                   "linear_cells": st.GetNumberOfLinearCells(),
+                   "resampled": st.GetNumberOfResampledBricks(),
                    # The texture memory manager: bricks in view on the GPU, evictions so far.
-                   "resident": m.GetNumberOfResidentBricks(), "evicted": m.GetNumberOfEvictedBricks()},
+                   "resident": st.GetNumberOfResidentBricks(), "evicted": st.GetNumberOfEvictedBricks()},
         # Brick textures (what the budget bounds); the screen targets and colour map apart.
-        "texture_bytes": m.GetUnstructuredTextureBytes() + m.GetStructuredTextureBytes(),
-        "screen_texture_bytes": m.GetTextureBytes() - m.GetUnstructuredTextureBytes() - m.GetStructuredTextureBytes(),
+        "texture_bytes": st.GetUnstructuredTextureBytes() + st.GetStructuredTextureBytes(),
+        "screen_texture_bytes": st.GetTextureBytes() - st.GetUnstructuredTextureBytes() - st.GetStructuredTextureBytes(),
         "texture_budget_bytes": m.GetTextureBudget(),
-        "quality": {"preset": args.quality, "scheme": args.scheme, "peels": m.GetLastNumberOfPeels()},
+        "quality": {"preset": args.quality, "scheme": args.scheme, "peels": st.GetLastNumberOfPeels()},
         "camera": {"position": list(cam.GetPosition()), "focal_point": list(cam.GetFocalPoint()),
                    "view_up": list(cam.GetViewUp()), "view_angle": cam.GetViewAngle(),
                    "size": list(scene.GetSize())},
@@ -319,7 +357,9 @@ def build_parser():
     r.add_argument("--size", type=int, nargs=2, metavar=("W", "H"))
     r.add_argument("--quality", choices=sorted(QUALITY), default="still")
     r.add_argument("--scheme", choices=sorted(SCHEMES), default="mvc")
-    r.add_argument("--backend", choices=["opengl", "reference"], default="reference")
+    r.add_argument("--backend", choices=["opengl", "reference"], default=None,
+                   help="opengl: the hybrid mapper (default; the reference backend, with a note on "
+                        "stderr, where no OpenGL 3.3 context can be made); reference: the CPU renderer")
     r.add_argument("--time", type=float, help="time value (nearest step at or before it)")
     r.add_argument("--frames", type=int, default=3, help="OpenGL backend: timed frames after the first, which prepares the mesh (median)")
     r.add_argument("--bricks", type=int, metavar="CELLS",

@@ -136,10 +136,11 @@ class GLRenderer:
         return self.mapper.IsSupported(self.window), self.mapper.GetSupportMessage()
 
     def _record_prepare(self):
-        m = self.mapper
+        s = self.mapper.GetLastRenderStatistics()
         if self.first_prepare is None:
-            self.first_prepare = (m.GetLastPrepareSeconds(), m.GetLastPartitionSeconds(), m.GetLastClassifySeconds(),
-                                  m.GetLastResampleSeconds(), m.GetLastUploadSeconds())
+            self.first_prepare = (s.GetLastPrepareSeconds(), s.GetLastPartitionSeconds(),
+                                  s.GetLastClassifySeconds(), s.GetLastResampleSeconds(),
+                                  s.GetLastUploadSeconds())
 
     def image(self):
         """The last frame as a vtkImageData of premultiplied float RGBA (transparent when
