@@ -8,7 +8,8 @@ set(classes
 
 vtk_module_add_module(HybridVolume::Filters
   CLASSES ${classes}
-  PRIVATE_HEADERS hvVTKArrays.h)
-# Numerics is header-only and never installed: link it for the build tree only.
+  SOURCES hvBrickGrids.cxx
+  PRIVATE_HEADERS hvBrickGrids.h hvVTKArrays.h)
+# The core is a static library, never installed: link it for the build tree only.
 vtk_module_link(HybridVolume::Filters PRIVATE $<BUILD_INTERFACE:HybridVolumeCore>)
 vtk_module_compile_options(HybridVolume::Filters PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})

@@ -3,6 +3,8 @@
 #include "vtkHybridVolumeBrickClassifier.h"
 
 #include "hvBrickClassify.h"
+#include "hvBrickSetArrays.h"
+#include "hvVTKArrays.h"
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -46,7 +48,7 @@ struct vtkHybridVolumeBrickClassifier::vtkInternals
 vtkHybridVolumeBrickClassifier::vtkHybridVolumeBrickClassifier()
   : Internals(new vtkInternals)
 {
-  this->SetDOIArrayName("DOI");
+  this->SetDOIArrayName(hv::BrickArrays::DOI);
 }
 
 vtkHybridVolumeBrickClassifier::~vtkHybridVolumeBrickClassifier()
@@ -74,6 +76,8 @@ vtkIdType vtkHybridVolumeBrickClassifier::GetBrickBytes(int b) const
 
 namespace
 {
+namespace names = hv::BrickArrays;
+
 template <typename T>
 vtkSmartPointer<T> Named(const char* name, vtkIdType n)
 {
@@ -83,27 +87,13 @@ vtkSmartPointer<T> Named(const char* name, vtkIdType n)
   return a;
 }
 
+/// The values the statistics read: the scalar, or the magnitude of a vector (as ParaView colours).
 void Values(vtkDataArray* a, std::vector<double>& v)
 {
-  const vtkIdType n = a->GetNumberOfTuples();
-  v.resize(n);
-  const int nc = a->GetNumberOfComponents();
-  for (vtkIdType i = 0; i < n; ++i)
+  v.resize(a->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
   {
-    if (nc == 1)
-    {
-      v[i] = a->GetComponent(i, 0);
-    }
-    else
-    {
-      double s = 0;
-      for (int c = 0; c < nc; ++c)
-      {
-        const double x = a->GetComponent(i, c);
-        s += x * x;
-      }
-      v[i] = std::sqrt(s);
-    }
+    v[i] = hv::TupleValue(a, i);
   }
 }
 }
@@ -149,7 +139,8 @@ int vtkHybridVolumeBrickClassifier::RequestData(
       lo = std::min(lo, r[0]);
       hi = std::max(hi, r[1]);
     }
-    auto* topo = vtkIdTypeArray::SafeDownCast(g->GetFieldData()->GetAbstractArray("hvBrickTopology"));
+    auto* topo =
+      vtkIdTypeArray::SafeDownCast(g->GetFieldData()->GetAbstractArray(names::BrickTopology));
     hv::BrickTopology t;
     if (topo && topo->GetNumberOfComponents() == 5)
     {
@@ -205,56 +196,39 @@ int vtkHybridVolumeBrickClassifier::RequestData(
   }
   vtkSMPTools::For(0, nb, 1, [&](vtkIdType begin, vtkIdType end) {
     std::vector<double> v;
-    std::vector<long long> h;
     for (vtkIdType b = begin; b < end; ++b)
     {
       hv::BrickStatistics& s = in.Stats[b];
       if (redoDOI[b])
       {
-        s.meanDOI = s.maxDOI = s.doiEntropy = 0;
-        if (doi[b] && doi[b]->GetNumberOfTuples() > 0)
+        v.clear();
+        if (doi[b])
         {
           Values(doi[b], v);
-          double sum = 0, mx = 0;
-          size_t n = 0;
-          for (double x : v)
-          {
-            if (!std::isnan(x))
-            {
-              const double c = std::min(1.0, std::max(0.0, x));
-              sum += c;
-              mx = std::max(mx, c);
-              ++n;
-            }
-          }
-          s.meanDOI = n ? sum / n : 0.0;
-          s.maxDOI = mx;
-          hv::Histogram(v.data(), v.size(), 0.0, 1.0, bins, h);
-          s.doiEntropy = hv::NormalizedEntropy(h);
         }
+        hv::DOIStatistics(v.data(), v.size(), bins, s);
       }
       if (redoScalar[b])
       {
-        s.scalarEntropy = 0;
-        if (scalar[b] && scalar[b]->GetNumberOfTuples() > 0)
+        v.clear();
+        if (scalar[b])
         {
           Values(scalar[b], v);
-          hv::Histogram(v.data(), v.size(), lo, hi, bins, h);
-          s.scalarEntropy = hv::NormalizedEntropy(h);
         }
+        s.scalarEntropy = hv::ScalarEntropy(v.data(), v.size(), lo, hi, bins);
       }
     }
   });
 
   this->UnstructuredBytes = hv::ChooseClasses(in.Stats, in.Bytes, this->ByteBudget, in.Classes);
 
-  auto cls = Named<vtkIntArray>("hvBrickClass", nb);
-  auto imp = Named<vtkDoubleArray>("hvBrickImportance", nb);
-  auto mean = Named<vtkDoubleArray>("hvBrickMeanDOI", nb);
-  auto de = Named<vtkDoubleArray>("hvBrickDOIEntropy", nb);
-  auto se = Named<vtkDoubleArray>("hvBrickScalarEntropy", nb);
-  auto bytes = Named<vtkIdTypeArray>("hvBrickBytes", nb);
-  auto bpc = Named<vtkDoubleArray>("hvBrickBytesPerCell", nb);
+  auto cls = Named<vtkIntArray>(names::BrickClass, nb);
+  auto imp = Named<vtkDoubleArray>(names::BrickImportance, nb);
+  auto mean = Named<vtkDoubleArray>(names::BrickMeanDOI, nb);
+  auto de = Named<vtkDoubleArray>(names::BrickDOIEntropy, nb);
+  auto se = Named<vtkDoubleArray>(names::BrickScalarEntropy, nb);
+  auto bytes = Named<vtkIdTypeArray>(names::BrickBytes, nb);
+  auto bpc = Named<vtkDoubleArray>(names::BrickBytesPerCell, nb);
   for (int b = 0; b < nb; ++b)
   {
     const hv::BrickStatistics& s = in.Stats[b];

@@ -10,7 +10,9 @@
  * Cells are never tetrahedralized: a cell that straddles a split plane stays whole
  * and belongs to every brick its extent overlaps; the brick's box (its kD region)
  * clips it at render time. The split heuristic (median of owned cell centroids on
- * the axis of their largest extent) is documented in hvKdTree.h.
+ * the axis of their largest extent) is documented in hvKdTree.h. This class is the
+ * VTK adaptor of the partition's steps, which are plain C++ in hvPartition.h (classify,
+ * kD tree, gather, caps, topology); the array names below are in hvBrickSetArrays.h.
  *
  * Every brick carries all input point and cell arrays, plus
  * - point data `vtkOriginalPointIds`, cell data `vtkOriginalCellIds` (vtkIdType);
@@ -56,6 +58,7 @@
 
 class vtkIdList;
 class vtkPartitionedDataSet;
+class vtkUnstructuredGrid;
 #ifndef __VTK_WRAP__
 namespace hv
 {
@@ -149,6 +152,10 @@ protected:
 private:
   vtkHybridVolumeBrickPartition(const vtkHybridVolumeBrickPartition&) = delete;
   void operator=(const vtkHybridVolumeBrickPartition&) = delete;
+
+  // Builds the bricks and the tree of input into Internals: 0 on error, 1 otherwise
+  // (no bricks when the input has no 3D cells).
+  int Repartition(vtkUnstructuredGrid* input);
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

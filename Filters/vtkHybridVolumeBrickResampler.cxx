@@ -4,6 +4,7 @@
 
 #include "hvBrickClassify.h"
 #include "hvBrickResample.h"
+#include "hvBrickSetArrays.h"
 #include "hvConvexClip.h"
 #include "hvInterpolation.h"
 
@@ -138,7 +139,7 @@ struct vtkHybridVolumeBrickResampler::vtkInternals
 vtkHybridVolumeBrickResampler::vtkHybridVolumeBrickResampler()
   : Internals(new vtkInternals)
 {
-  this->SetDOIArrayName("DOI");
+  this->SetDOIArrayName(hv::BrickArrays::DOI);
 }
 
 vtkHybridVolumeBrickResampler::~vtkHybridVolumeBrickResampler()
@@ -172,7 +173,7 @@ vtkImageData* vtkHybridVolumeBrickResampler::GetBrickImage(int b)
     g->GetCells() ? g->GetCells()->GetMTime() : 0, this->Mode, this->InterpolationScheme, this->ResolutionScale };
   const ArrayKey sk{ scalar, scalar ? scalar->GetMTime() : 0,
     scalar && scalar->GetName() ? scalar->GetName() : "" };
-  const ArrayKey dk{ doi, doi ? doi->GetMTime() : 0, "DOI" };
+  const ArrayKey dk{ doi, doi ? doi->GetMTime() : 0, hv::BrickArrays::DOI };
   const bool redoGeometry = !cache.Image || !(cache.Geometry == gk);
   const bool redoScalar = redoGeometry || !(cache.Scalar == sk);
   const bool redoDOI = redoGeometry || !(cache.DOI == dk);
@@ -180,12 +181,14 @@ vtkImageData* vtkHybridVolumeBrickResampler::GetBrickImage(int b)
   {
     return cache.Image;
   }
-  auto* gids = vtkIdTypeArray::SafeDownCast(pd->GetAbstractArray("vtkOriginalPointIds"));
+  auto* gids =
+    vtkIdTypeArray::SafeDownCast(pd->GetAbstractArray(hv::BrickArrays::OriginalPointIds));
   const vtkIdType nc = g->GetNumberOfCells();
 
   // Grid over the brick's region.
   double bounds[6];
-  auto* bb = vtkDoubleArray::SafeDownCast(g->GetFieldData()->GetAbstractArray("hvBrickBounds"));
+  auto* bb =
+    vtkDoubleArray::SafeDownCast(g->GetFieldData()->GetAbstractArray(hv::BrickArrays::BrickBounds));
   if (bb && bb->GetNumberOfValues() == 6)
   {
     for (int k = 0; k < 6; ++k)
@@ -274,7 +277,7 @@ vtkImageData* vtkHybridVolumeBrickResampler::GetBrickImage(int b)
     });
     cache.Owner.resize(nvox);
     vtkNew<vtkCharArray> mask;
-    mask->SetName("vtkValidPointMask");
+    mask->SetName(hv::BrickArrays::ValidPointMask);
     mask->SetNumberOfTuples(nvox);
     for (vtkIdType v = 0; v < nvox; ++v)
     {
@@ -302,7 +305,7 @@ vtkImageData* vtkHybridVolumeBrickResampler::GetBrickImage(int b)
   }
   if (redoDOI)
   {
-    cache.Image->GetPointData()->RemoveArray("DOI");
+    cache.Image->GetPointData()->RemoveArray(hv::BrickArrays::DOI);
     if (doi)
     {
       sources.push_back(doi);
@@ -313,7 +316,7 @@ vtkImageData* vtkHybridVolumeBrickResampler::GetBrickImage(int b)
   for (vtkDataArray* src : sources)
   {
     auto t = vtkSmartPointer<vtkFloatArray>::New();
-    t->SetName(src == doi ? "DOI" : src->GetName());
+    t->SetName(src == doi ? hv::BrickArrays::DOI : src->GetName());
     t->SetNumberOfTuples(nvox);
     t->Fill(0.0f);
     targets.push_back(t);
@@ -520,7 +523,8 @@ int vtkHybridVolumeBrickResampler::RequestData(
   this->NumberOfGeometryUpdates = 0;
   output->Initialize();
   output->SetNumberOfPartitions(nb);
-  auto* classes = vtkIntArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("hvBrickClass"));
+  auto* classes =
+    vtkIntArray::SafeDownCast(input->GetFieldData()->GetAbstractArray(hv::BrickArrays::BrickClass));
   for (int b = 0; b < nb; ++b)
   {
     const bool wanted = this->ResampleAllBricks || !classes || classes->GetNumberOfTuples() != nb ||

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHybridVolumeDOIFilter.h"
 
+#include "hvBrickSetArrays.h"
 #include "hvBrush.h"
 #include "hvVTKArrays.h"
 
@@ -81,7 +82,7 @@ void CellToPointAverage(
 vtkHybridVolumeDOIFilter::vtkHybridVolumeDOIFilter()
   : Internals(new vtkInternals)
 {
-  this->SetOutputArrayName("DOI");
+  this->SetOutputArrayName(hv::BrickArrays::DOI);
 }
 
 vtkHybridVolumeDOIFilter::~vtkHybridVolumeDOIFilter()
@@ -369,7 +370,7 @@ int vtkHybridVolumeDOIFilter::RequestData(
   }
 
   vtkNew<vtkFloatArray> doi;
-  doi->SetName(this->OutputArrayName ? this->OutputArrayName : "DOI");
+  doi->SetName(this->OutputArrayName ? this->OutputArrayName : hv::BrickArrays::DOI);
   doi->SetNumberOfTuples(np);
   const auto mode = this->CombineMode == COMBINE_AND ? hv::BrushCombine::And : hv::BrushCombine::Or;
   vtkSMPTools::For(0, np,

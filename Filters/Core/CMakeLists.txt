@@ -4,6 +4,8 @@
 # core under thin VTK adaptors). The VTK modules (Filters, Rendering, RenderingOpenGL2)
 # adapt it; its tests (Testing/Numerics, Testing/Bricks) link it alone.
 #  - numerics: interpolation (mean value, isoparametric), clipping, kD split, brushes;
+#  - the brick partition's steps (hvPartition: classify cells, kD tree, gather a brick,
+#    caps, topology) and the names of the brick set's arrays (hvBrickSetArrays.h);
 #  - the reference renderer's ray walk and optical model (hvRayMesh, hvRayCaster,
 #    hvOptics), the camera model and the quality presets both renderers share;
 #  - the brick meshes as the shaders read them (hvGPUMesh) and the texture budget's
@@ -11,6 +13,8 @@
 set(hv_core_sources
   hvBrickBudget.cxx
   hvGPUMesh.cxx
+  hvPartition.cxx
+  hvPartitionBrick.cxx
   hvRayCaster.cxx
   hvRayMesh.cxx)
 # Static and position independent: linked privately into the shared VTK modules.

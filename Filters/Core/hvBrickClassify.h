@@ -117,6 +117,50 @@ struct BrickStatistics
 };
 
 /**
+ * The DOI terms of a brick's statistics from its point values: mean and maximum of the
+ * values clamped to [0,1], and the normalized entropy of their histogram over [0,1]
+ * (NaN skipped). No values: all 0.
+ */
+inline void DOIStatistics(const double* doi, size_t n, int bins, BrickStatistics& s)
+{
+  s.meanDOI = s.maxDOI = s.doiEntropy = 0;
+  if (n == 0)
+  {
+    return;
+  }
+  double sum = 0, mx = 0;
+  size_t counted = 0;
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (!std::isnan(doi[i]))
+    {
+      const double c = std::min(1.0, std::max(0.0, doi[i]));
+      sum += c;
+      mx = std::max(mx, c);
+      ++counted;
+    }
+  }
+  s.meanDOI = counted ? sum / counted : 0.0;
+  s.maxDOI = mx;
+  std::vector<long long> h;
+  Histogram(doi, n, 0.0, 1.0, bins, h);
+  s.doiEntropy = NormalizedEntropy(h);
+}
+
+/// The scalar term: normalized entropy of the values' histogram over [lo, hi] (the
+/// scalar's range over all bricks, so that bricks compare). No values: 0.
+inline double ScalarEntropy(const double* values, size_t n, double lo, double hi, int bins)
+{
+  if (n == 0)
+  {
+    return 0.0;
+  }
+  std::vector<long long> h;
+  Histogram(values, n, lo, hi, bins, h);
+  return NormalizedEntropy(h);
+}
+
+/**
  * Choose classes: empty bricks (max DOI 0) are empty; the others, by decreasing
  * importance (ties: lower brick index first), are unstructured while the running
  * sum of their bytes stays within the budget; from the first brick that does not

@@ -3,6 +3,7 @@
 // vtkHybridVolumeBrickClassifier on hand-made bricks (expected importance order,
 // classes, bytes, caching) and vtkHybridVolumeBrickResampler (exact mode on a
 // linear field, splat mode on a smooth field, validity mask, resolution, caching).
+#include "hvBrickSetArrays.h"
 #include "hvBrickTestMeshes.h"
 #include "hvBrickTestUtil.h"
 
@@ -28,7 +29,7 @@ vtkSmartPointer<vtkUnstructuredGrid> HandBrick(int kind)
 {
   auto g = hvtest::MakeMixedMesh(2, 2, 2, 0.0, false); // 8 hexes, 27 points
   vtkNew<vtkFloatArray> doi, s;
-  doi->SetName("DOI");
+  doi->SetName(hv::BrickArrays::DOI);
   s->SetName("S");
   for (vtkIdType p = 0; p < 27; ++p)
   {
@@ -36,12 +37,12 @@ vtkSmartPointer<vtkUnstructuredGrid> HandBrick(int kind)
     doi->InsertNextValue(static_cast<float>(kind == 0 ? 0.0 : kind == 1 ? 1.0 : kind == 2 ? spread : 0.5));
     s->InsertNextValue(static_cast<float>(kind == 2 ? p : 5.0));
   }
-  g->GetPointData()->RemoveArray("DOI");
+  g->GetPointData()->RemoveArray(hv::BrickArrays::DOI);
   g->GetPointData()->AddArray(doi);
   g->GetPointData()->AddArray(s);
   // Topology counts of a 2x2x2 hex block: 36 distinct faces, 48 face references.
   vtkNew<vtkIdTypeArray> topo;
-  topo->SetName("hvBrickTopology");
+  topo->SetName(hv::BrickArrays::BrickTopology);
   topo->SetNumberOfComponents(5);
   const vtkIdType t[5] = { 8, 27, 36, 48, 144 };
   topo->InsertNextTypedTuple(t);
@@ -51,7 +52,8 @@ vtkSmartPointer<vtkUnstructuredGrid> HandBrick(int kind)
 
 double ValidFraction(vtkImageData* img)
 {
-  auto* m = vtkCharArray::SafeDownCast(img->GetPointData()->GetAbstractArray("vtkValidPointMask"));
+  auto* m = vtkCharArray::SafeDownCast(
+    img->GetPointData()->GetAbstractArray(hv::BrickArrays::ValidPointMask));
   double n = 0;
   for (vtkIdType i = 0; i < m->GetNumberOfTuples(); ++i)
     n += m->GetValue(i);
@@ -62,7 +64,8 @@ double ValidFraction(vtkImageData* img)
 template <typename F>
 double WorstError(vtkImageData* img, const char* name, F f, double* rms = nullptr)
 {
-  auto* m = vtkCharArray::SafeDownCast(img->GetPointData()->GetAbstractArray("vtkValidPointMask"));
+  auto* m = vtkCharArray::SafeDownCast(
+    img->GetPointData()->GetAbstractArray(hv::BrickArrays::ValidPointMask));
   vtkDataArray* a = img->GetPointData()->GetArray(name);
   double worst = 0, sum = 0;
   long n = 0;
@@ -110,7 +113,8 @@ int main()
     Expect(cls->GetBrickBytes(1) == 1100 && cls->GetUnstructuredBytes() == 2200,
       "bytes of a 2x2x2 hex brick: " + std::to_string(cls->GetBrickBytes(1)) + " (expected 20*27 + 2*144 + 4*36 + 4*8 + 2*48 = 1100), " +
         std::to_string(cls->GetBytesPerCell()) + " bytes per cell");
-    auto* arr = vtkIntArray::SafeDownCast(cls->GetOutput()->GetFieldData()->GetAbstractArray("hvBrickClass"));
+    auto* arr = vtkIntArray::SafeDownCast(
+      cls->GetOutput()->GetFieldData()->GetAbstractArray(hv::BrickArrays::BrickClass));
     Expect(arr && arr->GetNumberOfTuples() == 4 && arr->GetValue(3) == 2, "classes in the output's field data");
     // Budget only: no statistics recomputed, classes change.
     cls->SetByteBudget(1100);
@@ -121,10 +125,10 @@ int main()
     // DOI change in one brick: only that brick's DOI histogram.
     auto* g3 = vtkUnstructuredGrid::SafeDownCast(bricks->GetPartition(3));
     vtkNew<vtkFloatArray> doi3;
-    doi3->SetName("DOI");
+    doi3->SetName(hv::BrickArrays::DOI);
     for (vtkIdType p = 0; p < 27; ++p)
       doi3->InsertNextValue(1.0f);
-    g3->GetPointData()->RemoveArray("DOI");
+    g3->GetPointData()->RemoveArray(hv::BrickArrays::DOI);
     g3->GetPointData()->AddArray(doi3);
     bricks->Modified();
     cls->Update();
@@ -215,11 +219,11 @@ int main()
     Expect(rs->GetNumberOfChannelUpdates() == 0, "re-execution without changes: 0 channels recomputed (" +
         std::to_string(rs->GetNumberOfChannelUpdates()) + ")");
     vtkNew<vtkFloatArray> doi;
-    doi->DeepCopy(warped->GetPointData()->GetArray("DOI"));
+    doi->DeepCopy(warped->GetPointData()->GetArray(hv::BrickArrays::DOI));
     doi->SetValue(0, 0.25f);
     vtkNew<vtkUnstructuredGrid> step;
     step->ShallowCopy(warped);
-    step->GetPointData()->RemoveArray("DOI");
+    step->GetPointData()->RemoveArray(hv::BrickArrays::DOI);
     step->GetPointData()->AddArray(doi);
     part->SetInputData(step);
     rs->Update();
@@ -255,7 +259,8 @@ int main()
     for (unsigned b = 0; b < rs->GetOutput()->GetNumberOfPartitions(); ++b)
     {
       auto* img = vtkImageData::SafeDownCast(rs->GetOutput()->GetPartition(b));
-      auto* m = vtkCharArray::SafeDownCast(img->GetPointData()->GetAbstractArray("vtkValidPointMask"));
+      auto* m = vtkCharArray::SafeDownCast(
+        img->GetPointData()->GetAbstractArray(hv::BrickArrays::ValidPointMask));
       for (vtkIdType i = 0; i < img->GetNumberOfPoints(); ++i)
       {
         double x[3];

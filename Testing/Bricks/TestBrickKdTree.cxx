@@ -1,14 +1,18 @@
 // SPDX-FileCopyrightText: 2026 HybridVolume developers
 // SPDX-License-Identifier: BSD-3-Clause
-// Plain C++ tests of hvKdTree.h and hvConvexClip.h (no pipeline): limits and
+// Plain C++ tests of hvKdTree.h, hvConvexClip.h and hvPartition.h (no pipeline): limits and
 // termination of BuildKdTree, front-to-back order as a visibility order, the flat
 // round trip, and cell clipping: cap area and orientation on a cube, volumes of
 // warped cells split by random planes adding up exactly, and the triangles of
-// non-convex caps (ear clipping) covering each cap once.
+// non-convex caps (ear clipping) covering each cap once; the partition's steps on
+// plain arrays (classify, tree, gather, caps, topology counts).
 #include "hvBrickTestMeshes.h"
 #include "hvConvexClip.h"
 #include "hvKdTree.h"
+#include "hvPartition.h"
 #include "hvPolygonTriangulation.h"
+
+#include <algorithm>
 
 #include <cmath>
 #include <cstdio>
@@ -320,6 +324,140 @@ int main()
     rotated.insert(rotated.end(), l.begin(), l.begin() + 3);
     ExpectBelow(CoverError(l, 0) + CoverError(reversed, 0) + CoverError(rotated, 0), 1e-12,
       "ear clipping: an L-shaped polygon, both orientations, rotated");
+  }
+  // The partition's steps on plain arrays (hvPartition.h): a 3x2x2 block of unit
+  // hexahedra and one triangle, in 64-bit and 32-bit connectivity.
+  {
+    std::vector<double> points;
+    for (int k = 0; k <= 2; ++k)
+      for (int j = 0; j <= 2; ++j)
+        for (int i = 0; i <= 3; ++i)
+          points.insert(points.end(), { double(i), double(j), double(k) });
+    auto pid = [](int i, int j, int k) { return static_cast<long long>(i + 4 * (j + 3 * k)); };
+    std::vector<long long> offsets{ 0 }, conn;
+    std::vector<unsigned char> types;
+    for (int k = 0; k < 2; ++k)
+      for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 3; ++i)
+        {
+          conn.insert(conn.end(),
+            { pid(i, j, k), pid(i + 1, j, k), pid(i + 1, j + 1, k), pid(i, j + 1, k),
+              pid(i, j, k + 1), pid(i + 1, j, k + 1), pid(i + 1, j + 1, k + 1),
+              pid(i, j + 1, k + 1) });
+          offsets.push_back(static_cast<long long>(conn.size()));
+          types.push_back(hv::Hexahedron);
+        }
+    conn.insert(conn.end(), { 0, 1, 4 });
+    offsets.push_back(static_cast<long long>(conn.size()));
+    types.push_back(5); // VTK_TRIANGLE
+    const std::vector<int> offsets32(offsets.begin(), offsets.end());
+    const std::vector<int> conn32(conn.begin(), conn.end());
+    for (bool wide : { true, false })
+    {
+      const std::string bits = wide ? " (64-bit cells)" : " (32-bit cells)";
+      hv::MeshArrays mesh;
+      mesh.points = points.data();
+      mesh.numberOfPoints = static_cast<long long>(points.size() / 3);
+      mesh.numberOfCells = static_cast<long long>(types.size());
+      mesh.types = types.data();
+      if (wide)
+      {
+        mesh.offsets64 = offsets.data();
+        mesh.connectivity64 = conn.data();
+      }
+      else
+      {
+        mesh.offsets32 = offsets32.data();
+        mesh.connectivity32 = conn32.data();
+      }
+      const hv::CellCensus census = hv::ClassifyCells(mesh);
+      Expect(
+        census.volumeCells.size() == 12 && census.otherCount[5] == 1 && census.firstOther[5] == 12,
+        "ClassifyCells: 12 hexahedra bricked, the triangle counted apart" + bits);
+      hv::KdBuildLimits one;
+      const hv::KdBuildResult whole = hv::BuildBrickTree(mesh, census.volumeCells, one, {});
+      hv::BrickScratch scratch;
+      hv::BrickCells cells;
+      hv::GatherBrick(mesh, whole.brickCells[0], scratch, cells);
+      const hv::BrickTopology t = hv::CountBrickTopology(cells);
+      Expect(whole.brickCells.size() == 1 && t.cells == 12 && t.points == 36 && t.faces == 52 &&
+          t.cellFaceRefs == 72 && t.faceVertexSlots == 208,
+        "one brick: 12 cells, 36 points, 52 distinct faces, 72 face references, 208 slots" + bits);
+      hv::KdBuildLimits six;
+      six.maxCells = 6;
+      const hv::KdBuildResult split = hv::BuildBrickTree(mesh, census.volumeCells, six, {});
+      bool renumbered = true, capped = true;
+      size_t capCount = 0;
+      std::vector<int> owners(12, 0);
+      for (size_t b = 0; b < split.brickCells.size(); ++b)
+      {
+        const std::vector<uint32_t>& list = split.brickCells[b];
+        hv::GatherBrick(mesh, list, scratch, cells);
+        renumbered = renumbered && std::is_sorted(cells.pointIds.begin(), cells.pointIds.end());
+        for (size_t k = 0; k < list.size(); ++k)
+        {
+          owners[list[k]] += split.brickOwned[b][k];
+          for (int j = 0; j < 8; ++j)
+            renumbered = renumbered &&
+              cells.pointIds[cells.connectivity[cells.offsets[k] + j]] ==
+                mesh.CellPoint(list[k], j);
+        }
+        // The lattice's median splits run through cell centres: those cells straddle,
+        // and each brick face one crosses has caps on that face's plane.
+        const hv::Box& box = split.tree.BrickBounds(static_cast<int>(b));
+        hv::BrickCaps caps;
+        hv::ComputeClipFacesAndCaps(mesh, list, box, split.tree.nodes[0].bounds, true, caps);
+        std::vector<unsigned char> capFaces(list.size(), 0);
+        for (size_t c = 0; c < caps.cell.size(); ++c)
+        {
+          const int axis = caps.face[c] / 2;
+          const double plane = caps.face[c] % 2 ? box.hi[axis] : box.lo[axis];
+          capFaces[caps.cell[c]] |= static_cast<unsigned char>(1u << caps.face[c]);
+          for (int i = caps.offsets[c]; i < caps.offsets[c + 1]; ++i)
+            capped = capped && caps.points[3 * i + axis] == plane;
+        }
+        capped = capped && capFaces == caps.clipFaces;
+        capCount += caps.cell.size();
+      }
+      Expect(split.brickCells.size() > 1 && hv::DuplicationFactor(split) > 1.0 &&
+          std::all_of(owners.begin(), owners.end(), [](int n) { return n == 1; }),
+        "bricks of 6 cells: each cell owned once, straddling cells duplicated" + bits);
+      Expect(renumbered, "GatherBrick: points by ascending input id, cells renumbered" + bits);
+      Expect(capped && capCount > 0,
+        "ComputeClipFacesAndCaps: caps on exactly the faces marked, on their planes" + bits);
+    }
+    // A cell straddling the box's upper x face: one unit square cap there, outward.
+    std::vector<double> cube;
+    for (int k = 0; k <= 1; ++k)
+      for (int j = 0; j <= 1; ++j)
+        for (int i = 0; i <= 1; ++i)
+          cube.insert(cube.end(), { double(i), double(j), double(k) });
+    const std::vector<long long> cubeOffsets{ 0, 8 }, cubeConn{ 0, 1, 3, 2, 4, 5, 7, 6 };
+    const unsigned char hexType = hv::Hexahedron;
+    hv::MeshArrays mesh;
+    mesh.points = cube.data();
+    mesh.numberOfPoints = 8;
+    mesh.numberOfCells = 1;
+    mesh.types = &hexType;
+    mesh.offsets64 = cubeOffsets.data();
+    mesh.connectivity64 = cubeConn.data();
+    hv::Box root, box;
+    for (int a = 0; a < 3; ++a)
+    {
+      root.hi[a] = box.hi[a] = 1;
+    }
+    box.hi[0] = 0.5;
+    hv::BrickCaps caps;
+    hv::ComputeClipFacesAndCaps(mesh, { 0 }, box, root, true, caps);
+    hv::Polygon cap;
+    for (int i = caps.offsets.empty() ? 0 : caps.offsets[0];
+         caps.offsets.size() == 2 && i < caps.offsets[1]; ++i)
+      cap.emplace_back(caps.points[3 * i], caps.points[3 * i + 1], caps.points[3 * i + 2]);
+    const glm::dvec3 area = hv::AreaVector(cap);
+    Expect(caps.clipFaces.size() == 1 && caps.clipFaces[0] == 2 && caps.cell.size() == 1 &&
+        caps.face[0] == 1 && std::abs(area.x - 1) < 1e-12 &&
+        std::abs(area.y) + std::abs(area.z) < 1e-12,
+      "ComputeClipFacesAndCaps: a cube cut at x = 0.5 has one unit cap there, along +x");
   }
   std::printf("%s: %d failure(s)\n", failures ? "FAILED" : "PASSED", failures);
   return failures ? 1 : 0;

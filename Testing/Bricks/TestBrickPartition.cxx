@@ -6,6 +6,7 @@
 // ids, the kD-tree's front-to-back order, determinism, field-only updates, edge
 // cases (1 cell, identical centroids, >64K cells at one spot, 2D/1D cells,
 // quadratic cells).
+#include "hvBrickSetArrays.h"
 #include "hvBrickTestMeshes.h"
 #include "hvBrickTestUtil.h"
 #include "hvKdTree.h"
@@ -56,9 +57,12 @@ void CheckPartition(const std::string& name, vtkUnstructuredGrid* input, vtkPart
   for (int b = 0; b < nb; ++b)
   {
     auto* brick = vtkUnstructuredGrid::SafeDownCast(out->GetPartition(b));
-    auto* cids = vtkIdTypeArray::SafeDownCast(brick->GetCellData()->GetAbstractArray("vtkOriginalCellIds"));
-    auto* pids = vtkIdTypeArray::SafeDownCast(brick->GetPointData()->GetAbstractArray("vtkOriginalPointIds"));
-    auto* own = vtkUnsignedCharArray::SafeDownCast(brick->GetCellData()->GetAbstractArray("hvOwned"));
+    auto* cids = vtkIdTypeArray::SafeDownCast(
+      brick->GetCellData()->GetAbstractArray(hv::BrickArrays::OriginalCellIds));
+    auto* pids = vtkIdTypeArray::SafeDownCast(
+      brick->GetPointData()->GetAbstractArray(hv::BrickArrays::OriginalPointIds));
+    auto* own = vtkUnsignedCharArray::SafeDownCast(
+      brick->GetCellData()->GetAbstractArray(hv::BrickArrays::Owned));
     if (!cids || !pids || !own)
     {
       idsOk = false;
@@ -86,8 +90,10 @@ void CheckPartition(const std::string& name, vtkUnstructuredGrid* input, vtkPart
     }
     {
       // Each cap lies exactly on its face's plane, area vector along the outward normal.
-      auto* capFace = vtkUnsignedCharArray::SafeDownCast(brick->GetFieldData()->GetAbstractArray("hvCapFace"));
-      auto* capCell = vtkIntArray::SafeDownCast(brick->GetFieldData()->GetAbstractArray("hvCapCell"));
+      auto* capFace = vtkUnsignedCharArray::SafeDownCast(
+        brick->GetFieldData()->GetAbstractArray(hv::BrickArrays::CapFace));
+      auto* capCell = vtkIntArray::SafeDownCast(
+        brick->GetFieldData()->GetAbstractArray(hv::BrickArrays::CapCell));
       std::vector<int> next(brick->GetNumberOfCells(), 0);
       for (vtkIdType i = 0; capFace && i < capFace->GetNumberOfTuples(); ++i)
       {
@@ -224,16 +230,18 @@ uint64_t Signature(vtkPartitionedDataSet* out)
   for (unsigned b = 0; b < out->GetNumberOfPartitions(); ++b)
   {
     auto* brick = vtkUnstructuredGrid::SafeDownCast(out->GetPartition(b));
-    for (const char* n : { "vtkOriginalCellIds" })
+    for (const char* n : { hv::BrickArrays::OriginalCellIds })
     {
       auto* a = vtkIdTypeArray::SafeDownCast(brick->GetCellData()->GetAbstractArray(n));
       for (vtkIdType i = 0; a && i < a->GetNumberOfTuples(); ++i)
         h = hvtest::Mix(h ^ static_cast<uint64_t>(a->GetValue(i)));
     }
-    auto* pids = vtkIdTypeArray::SafeDownCast(brick->GetPointData()->GetAbstractArray("vtkOriginalPointIds"));
+    auto* pids = vtkIdTypeArray::SafeDownCast(
+      brick->GetPointData()->GetAbstractArray(hv::BrickArrays::OriginalPointIds));
     for (vtkIdType i = 0; pids && i < pids->GetNumberOfTuples(); ++i)
       h = hvtest::Mix(h ^ static_cast<uint64_t>(pids->GetValue(i)));
-    auto* caps = vtkDoubleArray::SafeDownCast(brick->GetFieldData()->GetAbstractArray("hvCapPoints"));
+    auto* caps = vtkDoubleArray::SafeDownCast(
+      brick->GetFieldData()->GetAbstractArray(hv::BrickArrays::CapPoints));
     for (vtkIdType i = 0; caps && i < caps->GetNumberOfValues(); ++i)
     {
       double v = caps->GetValue(i);
@@ -327,7 +335,8 @@ int main()
     part->Update();
     const double refresh = hvtest::Seconds() - t;
     brick0 = vtkUnstructuredGrid::SafeDownCast(part->GetOutput()->GetPartition(0));
-    auto* pids = vtkIdTypeArray::SafeDownCast(brick0->GetPointData()->GetAbstractArray("vtkOriginalPointIds"));
+    auto* pids = vtkIdTypeArray::SafeDownCast(
+      brick0->GetPointData()->GetAbstractArray(hv::BrickArrays::OriginalPointIds));
     vtkDataArray* tb = brick0->GetPointData()->GetArray("Temperature");
     bool same = tb != nullptr;
     for (vtkIdType p = 0; same && p < brick0->GetNumberOfPoints(); ++p)

@@ -9,6 +9,7 @@
 // Meshes: synthetic mixed meshes (jittered lattice, hexahedra / wedges / tetrahedra
 // mixed by cube) of about 1M and 6.7M cells, built in process; --mesh replaces the
 // 1M one with a file (e.g. make_demo_mesh.py --resolution 40 --no-vtk-check).
+#include "hvBrickSetArrays.h"
 #include "hvBrickTestMeshes.h"
 #include "hvBrickTestUtil.h"
 
@@ -123,12 +124,12 @@ int main(int argc, char** argv)
   cls->SetByteBudget(vtkIdType(16) << 20);
   cls->Update();
   vtkNew<vtkFloatArray> doi;
-  doi->DeepCopy(m1->GetPointData()->GetArray("DOI"));
+  doi->DeepCopy(m1->GetPointData()->GetArray(hv::BrickArrays::DOI));
   for (vtkIdType i = 0; i < doi->GetNumberOfTuples(); i += 3)
     doi->SetValue(i, 1.0f - doi->GetValue(i));
   vtkNew<vtkUnstructuredGrid> step;
   step->ShallowCopy(m1);
-  step->GetPointData()->RemoveArray("DOI");
+  step->GetPointData()->RemoveArray(hv::BrickArrays::DOI);
   step->GetPointData()->AddArray(doi);
   p300->SetInputData(step);
   t = hvtest::Seconds();

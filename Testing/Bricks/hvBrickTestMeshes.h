@@ -8,6 +8,8 @@
 #ifndef hvBrickTestMeshes_h
 #define hvBrickTestMeshes_h
 
+#include "hvBrickSetArrays.h"
+
 #include "vtkCellType.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
@@ -36,7 +38,7 @@ inline double Unit(uint64_t x) { return (Mix(x) >> 11) * (1.0 / 9007199254740992
 
 /// nx*ny*nz cubes of size 1/n over [0,nx/n]x..., points jittered by `jitter`
 /// (fraction of the spacing), cell kinds mixed; point arrays "Linear" (1 + x + 2y
-/// - 3z), "Smooth" (sin(2x) cos(3y) + z^2) and "DOI" (in [0,1]).
+/// - 3z), "Smooth" (sin(2x) cos(3y) + z^2) and hv::BrickArrays::DOI (in [0,1]).
 /// polyhedra: false makes the 4th kind a plain hexahedron (a realistic mix for big meshes).
 inline vtkSmartPointer<vtkUnstructuredGrid> MakeMixedMesh(
   int nx, int ny, int nz, double jitter, bool mixed = true, bool polyhedra = true)
@@ -51,7 +53,7 @@ inline vtkSmartPointer<vtkUnstructuredGrid> MakeMixedMesh(
   vtkNew<vtkFloatArray> lin, smooth, doi;
   lin->SetName("Linear");
   smooth->SetName("Smooth");
-  doi->SetName("DOI");
+  doi->SetName(hv::BrickArrays::DOI);
   lin->SetNumberOfTuples(np);
   smooth->SetNumberOfTuples(np);
   doi->SetNumberOfTuples(np);

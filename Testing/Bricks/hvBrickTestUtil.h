@@ -6,6 +6,7 @@
 #ifndef hvBrickTestUtil_h
 #define hvBrickTestUtil_h
 
+#include "hvBrickSetArrays.h"
 #include "hvConvexClip.h"
 
 #include "vtkCellArray.h"
@@ -97,9 +98,9 @@ inline std::vector<std::vector<hv::Polygon>> BrickCaps(vtkUnstructuredGrid* bric
 {
   std::vector<std::vector<hv::Polygon>> caps(brick->GetNumberOfCells());
   vtkFieldData* fd = brick->GetFieldData();
-  auto* cell = vtkIntArray::SafeDownCast(fd->GetAbstractArray("hvCapCell"));
-  auto* off = vtkIntArray::SafeDownCast(fd->GetAbstractArray("hvCapOffsets"));
-  auto* pts = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray("hvCapPoints"));
+  auto* cell = vtkIntArray::SafeDownCast(fd->GetAbstractArray(hv::BrickArrays::CapCell));
+  auto* off = vtkIntArray::SafeDownCast(fd->GetAbstractArray(hv::BrickArrays::CapOffsets));
+  auto* pts = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(hv::BrickArrays::CapPoints));
   if (!cell || !off || !pts)
   {
     return caps;
@@ -121,7 +122,8 @@ inline std::vector<std::vector<hv::Polygon>> BrickCaps(vtkUnstructuredGrid* bric
 inline hv::Box BrickBox(vtkUnstructuredGrid* brick)
 {
   hv::Box b;
-  auto* bounds = vtkDoubleArray::SafeDownCast(brick->GetFieldData()->GetAbstractArray("hvBrickBounds"));
+  auto* bounds = vtkDoubleArray::SafeDownCast(
+    brick->GetFieldData()->GetAbstractArray(hv::BrickArrays::BrickBounds));
   for (int a = 0; a < 3 && bounds; ++a)
   {
     b.lo[a] = bounds->GetValue(2 * a);
