@@ -21,6 +21,12 @@
 
 namespace hv
 {
+/// A triangle's neighbour field (GPUMesh::Triangles, 4th entry) where it has no
+/// neighbour triangle; the shaders get them as HV_NEIGHBOUR_* defines.
+constexpr int kNeighbourMeshBoundary = -1; // on the mesh boundary
+constexpr int kNeighbourBrickCut = -2;     // cut by the brick (the mesh goes on beyond)
+constexpr int kNeighbourBoxCap = -4;       // a cap on the brick's box (AddCaps)
+
 struct GPUMesh
 {
   glm::dvec3 Origin{ 0.0 };        // brick origin (world, double)

@@ -31,6 +31,24 @@
 
 namespace hv
 {
+/// VTK's Newton iteration (hvIsoparametricFS.glsl gets these as HV_NEWTON_* defines):
+/// at most this many steps,
+constexpr int kNewtonMaxSteps = 10;
+/// converged when every parametric step is below this,
+constexpr double kNewtonStep = 1e-5;
+/// given up when a parametric coordinate exceeds this,
+constexpr double kNewtonDivergence = 1e6;
+/// or when |det J| (local units) falls below this.
+constexpr double kNewtonSingular = 1e-20;
+/// Pyramids start at (1/3, 1/3, 1/3) (VTK's start, rounded as VTK writes it).
+constexpr double kPyramidStart = 0.3333333;
+/// Squared distance to the apex, relative to the squared apex height, below which a
+/// pyramid point takes the apex value (VTK's 1e-3 of the height).
+constexpr double kApexSnap2 = 1e-6;
+}
+
+namespace hv
+{
 /// Barycentric weights of a tetrahedron from the four sub-volumes about x
 /// (normalised by their sum, so they sum to 1 to round-off). Returns false, with
 /// the fallback, for a degenerate tetrahedron or a non-tetrahedral cell.
@@ -92,8 +110,8 @@ bool IsoparametricWeights(
     const Vec3 base = (c.points[0] + c.points[1] + c.points[2] + c.points[3]) / Real(4);
     const Vec3 da = x - c.points[4], dl = base - c.points[4];
     const Real dist2 = glm::dot(da, da), length2 = glm::dot(dl, dl);
-    nearApex = dist2 == Real(0) || (length2 != Real(0) && dist2 / length2 < Real(1e-6));
-    pc[0] = pc[1] = pc[2] = Real(0.3333333);
+    nearApex = dist2 == Real(0) || (length2 != Real(0) && dist2 / length2 < Real(kApexSnap2));
+    pc[0] = pc[1] = pc[2] = Real(kPyramidStart);
   }
   if (c.degenerate || !c.hasIsoMap || CellPointCount(c.type) != n)
   {
@@ -114,7 +132,7 @@ bool IsoparametricWeights(
   const Real residual2 =
     Real(Tolerances<Real>::NewtonResidual) * Real(Tolerances<Real>::NewtonResidual);
   bool converged = false;
-  for (int it = 0; it < 10 && !converged; ++it)
+  for (int it = 0; it < kNewtonMaxSteps && !converged; ++it)
   {
     const Real r = pc[0], s = pc[1], t = pc[2];
     const Vec3 f = position(pc) - x;
@@ -128,24 +146,26 @@ bool IsoparametricWeights(
     const Vec3 dt = m[3] + s * m[5] + r * m[6] + (r * s) * m[7];
     const Vec3 a = glm::cross(ds, dt), b = glm::cross(dt, dr), e = glm::cross(dr, ds);
     const Real d = glm::dot(dr, a);
-    if (!(std::abs(d) >= Real(1e-20)))
+    if (!(std::abs(d) >= Real(kNewtonSingular)))
     {
       break; // singular Jacobian (local units: relative to the cell)
     }
     const Real inv = Real(1) / d;
     const Real next[3] = { r - glm::dot(f, a) * inv, s - glm::dot(f, b) * inv,
       t - glm::dot(f, e) * inv };
-    converged = std::abs(next[0] - r) < Real(1e-5) && std::abs(next[1] - s) < Real(1e-5) &&
-      std::abs(next[2] - t) < Real(1e-5);
+    const Real step = Real(kNewtonStep);
+    converged =
+      std::abs(next[0] - r) < step && std::abs(next[1] - s) < step && std::abs(next[2] - t) < step;
     pc[0] = next[0], pc[1] = next[1], pc[2] = next[2];
     if (!converged &&
-      (std::abs(pc[0]) > Real(1e6) || std::abs(pc[1]) > Real(1e6) || std::abs(pc[2]) > Real(1e6)))
+      (std::abs(pc[0]) > Real(kNewtonDivergence) || std::abs(pc[1]) > Real(kNewtonDivergence) ||
+        std::abs(pc[2]) > Real(kNewtonDivergence)))
     {
       break;
     }
   }
-  if (!converged && std::abs(pc[0]) <= Real(1e6) && std::abs(pc[1]) <= Real(1e6) &&
-    std::abs(pc[2]) <= Real(1e6))
+  if (!converged && std::abs(pc[0]) <= Real(kNewtonDivergence) &&
+    std::abs(pc[1]) <= Real(kNewtonDivergence) && std::abs(pc[2]) <= Real(kNewtonDivergence))
   {
     // Out of steps: accept if the point is reproduced to round-off anyway (near
     // a pyramid's apex r and s stay ill-determined while x is matched).

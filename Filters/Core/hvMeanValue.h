@@ -41,7 +41,11 @@
 
 namespace hv
 {
-/// Spherical triangles whose angles all have |sin| below this are "thin".
+/// Spherical triangles whose angles all have |sin| below this are "thin": the
+/// numerators are then rewritten exactly (ThinNumerators). The direct form loses
+/// about eps / this of a weight, so the switch is not for speed only. One value for
+/// the CPU and the GLSL (hvMeanValueFS.glsl gets it as HV_THIN_SPHERICAL);
+/// Documentation/numerics.md has the measurement that chose it.
 constexpr double kThinSpherical = 0.3;
 
 namespace detail

@@ -22,6 +22,19 @@ namespace hv
  *  renderers interpolate the DOI from the points. */
 constexpr std::size_t MaxSampleBrushes = 8;
 
+/** A sample's opacity is at most 1 - this, so that its extinction stays finite. */
+constexpr double MaxSampleOpacityGap = 1e-6;
+
+/** Where the DOI of a sample comes from (the OpenGL mapper's HV_DOI_MODE). */
+enum class DOISource : int
+{
+  Constant = 0,   // 1 everywhere
+  Points = 1,     // a point array, interpolated as the scalar is
+  Cells = 2,      // a cell array
+  OpacityMap = 3, // the scalar opacity function of the sample's scalar (OpacityDOI)
+  Brushes = 4     // the brushes of the sample's scalar (BrushDOI)
+};
+
 struct OpticalParameters
 {
   enum Model
@@ -140,7 +153,7 @@ inline void EvaluateOptics(
   }
   const double a = weight * p.FocusOpacity;
   c = weight * tf + (1.0 - weight) * glm::dvec3(p.ContextLuminance);
-  sigma = -std::log(1.0 - std::min(a, 1.0 - 1e-6)) / p.UnitDistance;
+  sigma = -std::log(1.0 - std::min(a, 1.0 - MaxSampleOpacityGap)) / p.UnitDistance;
 }
 
 /**

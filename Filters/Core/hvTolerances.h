@@ -37,6 +37,18 @@ struct Tolerances<float>
   static constexpr float VertexSnap = 2e-7f;
   static constexpr float NewtonResidual = 1e-7f;
 };
+
+/// The OpenGL mapper's snap distances (hvMeanValueFS.glsl, float, local units;
+/// hvProgramCache writes them as HV_FACE_SNAP, HV_EDGE_SNAP, HV_VERTEX_SNAP). Looser
+/// than Tolerances<float>: the shader tests a triangle for the snap only when x lies
+/// within EdgeSnap of its plane, and then also snaps points within EdgeSnap of its
+/// edges, so the rays' face crossings near edges take the face's exact values.
+struct ShaderTolerances
+{
+  static constexpr float FaceSnap = 1e-6f;
+  static constexpr float EdgeSnap = 3e-4f;
+  static constexpr float VertexSnap = 1e-6f;
+};
 }
 
 #endif

@@ -8,6 +8,7 @@
 #ifndef hvProgramCache_h
 #define hvProgramCache_h
 
+#include "HybridVolumeRenderingOpenGL2Module.h" // for the export macro
 #include "vtkSmartPointer.h"
 
 #include <cstddef>
@@ -42,9 +43,9 @@ struct ShaderVariant
   ShaderPass Pass = ShaderPass::Walk;
   int Model = 0;    // HV_MODEL: vtkHybridVolumeMapper's optical model
   int Boundary = 0; // HV_BOUNDARY: its boundary mode
-  int Scheme = 0;   // HV_SCHEME: 0 mean value, 1 isoparametric
+  int Scheme = 0;   // HV_SCHEME: hv::Scheme (HV_SCHEME_MEAN_VALUE, ...)
   bool ScalarOnCells = false;
-  int DOIMode = 0;       // HV_DOI_MODE
+  int DOIMode = 0;       // HV_DOI_MODE: hv::DOISource (HV_DOI_CONSTANT, ...)
   bool Interior = false; // HV_INTERIOR: scheme samples inside cells
   int MaxPoints = 0;     // HV_MAX_POINTS, HV_MAX_EDGES: the largest cell (with Interior)
   int MaxEdges = 0;
@@ -55,7 +56,8 @@ struct ShaderVariant
   int Structured() const;
   bool BoxMarch() const;
   bool RankByBox() const;
-  /** The HV_* defines of this variant (the one place they are written). */
+  /** The HV_* defines of this variant (the one place they are written), after
+   *  SharedDefines(). */
   std::string Defines() const;
   bool operator==(const ShaderVariant& o) const;
   bool operator!=(const ShaderVariant& o) const { return !(*this == o); }
@@ -67,6 +69,15 @@ struct ShaderVariantHash
 };
 
 /**
+ * The constants and enums the shaders share with the C++ core (Filters/Core), as
+ * "#define HV_... value" lines written from the core's constexprs: tolerances, the
+ * thin-triangle switch of mean value coordinates, Newton's limits, cell types, the
+ * scheme, optical model, boundary and DOI enums, neighbour codes. The .glsl files
+ * use these names instead of literals, so the two sides cannot drift apart.
+ */
+HYBRIDVOLUMERENDERINGOPENGL2_EXPORT std::string SharedDefines();
+
+/**
  * source with our #version (the shaders are GLSL 3.30: layout locations,
  * floatBitsToInt, instead of the shader cache's 1.50), the optional extensions and
  * the defines substituted.
@@ -75,6 +86,18 @@ std::string PrepareSource(const char* source, const std::string& defines = std::
 
 /** The vertex and fragment sources of variant v, its libraries joined in. */
 void ComposeSources(const ShaderVariant& v, std::string& vs, std::string& fs);
+
+/**
+ * Fragment main `main` (with the //VTK::System::Dec, //HV::Defines and //HV::...::Dec
+ * tags of the passes' mains) with the libraries that variant v selects joined in and
+ * v's defines: what ComposeSources does for the passes' own mains. For kernel tests
+ * that run the libraries alone (Testing/Cxx/TestShaderKernels.cxx).
+ */
+HYBRIDVOLUMERENDERINGOPENGL2_EXPORT std::string ComposeFragment(
+  const ShaderVariant& v, const char* main);
+
+/** The vertex shader of the full-screen triangle (hvQuadVS.glsl), prepared. */
+HYBRIDVOLUMERENDERINGOPENGL2_EXPORT std::string QuadVertexSource();
 
 // The brick passes' programs, one per variant, composed and compiled on first use.
 // The window's vtkOpenGLShaderCache owns them (and releases them with the context);

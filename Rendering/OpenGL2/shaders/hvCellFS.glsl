@@ -4,7 +4,7 @@
 // HV::Cell::Dec of hvFieldFS.glsl: a cell's points and values loaded once per cell
 // segment, the fallback of degenerate cells, and the scheme samples, mean value
 // (hvMeanValueFS.glsl at HV::MeanValue::Dec) or isoparametric
-// (hvIsoparametricFS.glsl at HV::Isoparametric::Dec, HV_SCHEME 1).
+// (hvIsoparametricFS.glsl at HV::Isoparametric::Dec, HV_SCHEME_ISOPARAMETRIC).
 uniform isamplerBuffer in_interior;     // per interior cell: first texel, ids, edges, edge count
 uniform samplerBuffer in_cellPoints;    // per interior cell: frame (4 texels), local points
 uniform isamplerBuffer in_cellPointIds; // point id per cell point
@@ -94,7 +94,7 @@ vec2 InteriorValues(int cell, ivec4 header, vec3 x)
   }
   else
   {
-#if HV_SCHEME == 1
+#if HV_SCHEME == HV_SCHEME_ISOPARAMETRIC
     v = IsoparametricValue(type, n, header.x, header.y, xl);
 #else
     v = MeanValue(n, header.x, header.y, xl);

@@ -158,11 +158,11 @@ int BoundaryAcross(int tri, int p, int q)
         other4 = c4;
       }
     }
-    if (other < 0 || other4.w < -1)
+    if (other < 0 || other4.w < HV_NEIGHBOUR_MESH_BOUNDARY)
     {
       return -1;
     }
-    if (other4.w == -1)
+    if (other4.w == HV_NEIGHBOUR_MESH_BOUNDARY)
     {
       return other;
     }

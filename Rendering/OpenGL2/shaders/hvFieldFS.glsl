@@ -21,15 +21,15 @@ vec2 PointValue(int p)
 // DOI replace.
 vec2 WithCellValues(vec2 v, int cell)
 {
-#if HV_SCALAR_ON_CELLS || HV_DOI_MODE == 2
+#if HV_SCALAR_ON_CELLS || HV_DOI_MODE == HV_DOI_CELLS
   vec2 cv = texelFetch(in_cellValues, cell).xy;
 #endif
 #if HV_SCALAR_ON_CELLS
   v.x = cv.x;
 #endif
-#if HV_DOI_MODE == 0
+#if HV_DOI_MODE == HV_DOI_CONSTANT
   v.y = 1.0;
-#elif HV_DOI_MODE == 2
+#elif HV_DOI_MODE == HV_DOI_CELLS
   v.y = cv.y;
 #endif
   return v;

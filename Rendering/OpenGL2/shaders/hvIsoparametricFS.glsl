@@ -1,14 +1,9 @@
 // SPDX-FileCopyrightText: 2026 HybridVolume developers
 // SPDX-License-Identifier: BSD-3-Clause
 // HybridVolume isoparametric interpolation (hvIsoparametric.h, in float) of the cell
-// hvCellFS.glsl loaded, joined in at HV::Isoparametric::Dec (HV_SCHEME 1); other
-// cells and points where Newton fails take the mean value.
-// VTK cell types.
-#define HV_TETRA 10
-#define HV_VOXEL 11
-#define HV_HEXAHEDRON 12
-#define HV_WEDGE 13
-#define HV_PYRAMID 14
+// hvCellFS.glsl loaded, joined in at HV::Isoparametric::Dec (HV_SCHEME_ISOPARAMETRIC); other
+// cells and points where Newton fails take the mean value. The cell types (HV_HEXAHEDRON,
+// ...) and Newton's limits (HV_NEWTON_*) are the core's (hvProgramCache SharedDefines).
 
 // hvIsoparametric.h: VTK's shape functions, inverted by Newton from the centre.
 int ShapeFunctions(int type, vec3 pc, out float sf[8], out float dr[8], out float ds[8],
@@ -82,14 +77,14 @@ vec2 IsoparametricValue(int type, int n, int first, int count, vec3 x)
     vec3 base = (g_p[0] + g_p[1] + g_p[2] + g_p[3]) / 4.0;
     vec3 da = x - g_p[4], dl = base - g_p[4];
     float dist2 = dot(da, da), length2 = dot(dl, dl);
-    if (dist2 == 0.0 || (length2 != 0.0 && dist2 / length2 < 1e-6))
+    if (dist2 == 0.0 || (length2 != 0.0 && dist2 / length2 < HV_APEX_SNAP2))
     {
       return g_pv[4];
     }
-    pc = vec3(0.3333333);
+    pc = vec3(HV_PYRAMID_START);
   }
   bool converged = false;
-  for (int it = 0; it < 10 && !converged; ++it)
+  for (int it = 0; it < HV_NEWTON_MAX_STEPS && !converged; ++it)
   {
     ShapeFunctions(type, pc, sf, dr, ds, dt);
     vec3 f = vec3(0.0), rc = vec3(0.0), sc = vec3(0.0), tc = vec3(0.0);
@@ -102,14 +97,14 @@ vec2 IsoparametricValue(int type, int n, int first, int count, vec3 x)
     }
     f -= x;
     float d = Det3(rc, sc, tc);
-    if (!(abs(d) >= 1e-20))
+    if (!(abs(d) >= HV_NEWTON_SINGULAR))
     {
       break;
     }
     vec3 next = vec3(pc.x - Det3(f, sc, tc) / d, pc.y - Det3(rc, f, tc) / d, pc.z - Det3(rc, sc, f) / d);
-    converged = all(lessThan(abs(next - pc), vec3(1e-5)));
+    converged = all(lessThan(abs(next - pc), vec3(HV_NEWTON_STEP)));
     pc = next;
-    if (!converged && any(greaterThan(abs(pc), vec3(1e6))))
+    if (!converged && any(greaterThan(abs(pc), vec3(HV_NEWTON_DIVERGENCE))))
     {
       break;
     }

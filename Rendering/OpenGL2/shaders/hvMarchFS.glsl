@@ -113,7 +113,7 @@ void main()
   float tIn = PlaneT(entry, g_dir, nd);
   ivec4 entry4 = texelFetch(in_triangles, entry);
   int exitTri = texelFetch(in_exitTri, px, 0).x;
-  if (entry4.w == -1 &&
+  if (entry4.w == HV_NEIGHBOUR_MESH_BOUNDARY &&
     OutsideEdgeTo(entry4, exitTri, texelFetch(in_triangles, max(exitTri, 0))))
   {
     // Past a silhouette edge (see OutsideEdgeTo): the ray misses the mesh here.
@@ -121,7 +121,7 @@ void main()
     fragOutput1 = ivec2(floatBitsToInt(PeelExit(tIn, tIn)), entry);
     return;
   }
-  if (entry4.w == -1 && InBox(tIn))
+  if (entry4.w == HV_NEIGHBOUR_MESH_BOUNDARY && InBox(tIn))
   {
     BoundarySample(TriangleNormal(entry));
   }
@@ -167,14 +167,14 @@ void main()
   fragOutput0 = g_acc;
   fragOutput1 = ivec2(floatBitsToInt(3.0e38), -1);
 #else
-  if (exitNeighbour == -1 && !Opaque() && InBox(tOut))
+  if (exitNeighbour == HV_NEIGHBOUR_MESH_BOUNDARY && !Opaque() && InBox(tOut))
   {
     BoundarySample(TriangleNormal(exitTri));
   }
   fragOutput0 = g_acc;
   // Done when opaque or past the box; a cut face (-2) lies outside the open box, so
   // leaving through one after reaching the box is leaving the box.
-  bool done = Opaque() || tOut >= g_tb1 || (exitNeighbour == -2 && tOut >= g_tb0);
+  bool done = Opaque() || tOut >= g_tb1 || (exitNeighbour == HV_NEIGHBOUR_BRICK_CUT && tOut >= g_tb0);
   fragOutput1 = ivec2(floatBitsToInt(done ? 3.0e38 : PeelExit(tIn, tOut)), entry);
 #endif
 }

@@ -7,7 +7,7 @@
 // snap distances, local units), and then its exact 2D barycentrics b.
 bool SnapToTriangle(ivec3 v, vec3 x, out vec3 b)
 {
-  const float faceSnap = 1e-6, edgeSnap = 3e-4;
+  const float faceSnap = HV_FACE_SNAP, edgeSnap = HV_EDGE_SNAP;
   b = vec3(0.0);
   vec3 p0 = g_p[v.x], p1 = g_p[v.y], p2 = g_p[v.z];
   vec3 nn = cross(p1 - p0, p2 - p0);
@@ -47,7 +47,7 @@ bool SnapToTriangle(ivec3 v, vec3 x, out vec3 b)
 // vertices; both give the vertex value at a vertex.)
 vec2 MeanValue(int n, int first, int count, vec3 x)
 {
-  const float edgeSnap = 3e-4, vertexSnap = 1e-6;
+  const float edgeSnap = HV_EDGE_SNAP, vertexSnap = HV_VERTEX_SNAP;
   vec3 u[HV_MAX_POINTS];
   float invD[HV_MAX_POINTS], dist[HV_MAX_POINTS];
   for (int i = 0; i < n; ++i)
@@ -110,13 +110,10 @@ vec2 MeanValue(int n, int first, int count, vec3 x)
     float num[3] = float[3](th[0] + th[1] * g01 + th[2] * g20, th[1] + th[2] * g12 + th[0] * g01,
       th[2] + th[0] * g20 + th[1] * g12);
     float minPair = min(st[0] * st[1], min(st[1] * st[2], st[2] * st[0]));
-    // Thin spherical triangle: the numerators cancel, take the exact rewrite. The CPU
-    // core switches at |det| < 0.1 minPair; the direct form loses about
-    // eps minPair / |det| of a weight, 1e-4 at the 1e-3 used here in float, far below
-    // what shows in an image, and the rewrite (four sines, an arcsine) then runs in
-    // few SIMD groups instead of most (measured: 0.4 s of 1.4 s on the demo mesh,
-    // still preset, 512x512, when it ran at 0.1).
-    HV_IF(abs(det) < 1e-3 * minPair)
+    // Thin spherical triangle: the numerators cancel, take the exact rewrite, at the
+    // CPU core's switch (hv::kThinSpherical, hvMeanValue.h; numerics.md has why that
+    // value).
+    HV_IF(abs(det) < HV_THIN_SPHERICAL * minPair)
     {
       // detail::ThinNumerators
       float sumTh = th[0] + th[1] + th[2];

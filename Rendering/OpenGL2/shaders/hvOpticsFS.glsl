@@ -7,7 +7,7 @@
 // optical-model.md. It mirrors hvOptics.h (double on the CPU) operation for
 // operation in float.
 uniform samplerBuffer in_colorMap;   // (x, r, g, b) control points
-uniform samplerBuffer in_opacityMap; // (x, d, 0, 0): the DOI as a function of s (HV_DOI_MODE 3)
+uniform samplerBuffer in_opacityMap; // (x, d, 0, 0): the DOI as a function of s (HV_DOI_OPACITY_MAP)
 uniform int in_colorMapSize;
 uniform int in_opacityMapSize;
 uniform float in_lc; // world units
@@ -47,7 +47,7 @@ vec3 ColorMap(float x)
   return a.yzw;
 }
 
-#if HV_DOI_MODE == 3
+#if HV_DOI_MODE == HV_DOI_OPACITY_MAP
 // The DOI at window position x (unclamped): piecewise linear, constant beyond the ends
 // (hvOptics.h EvaluateOpacityMap). A binary search for the first node at or after x: a
 // brush's function has about 130 nodes, and the same number of steps in every lane.
@@ -82,8 +82,8 @@ float OpacityMap(float x)
 }
 #endif
 
-#if HV_DOI_MODE == 4
-uniform vec4 in_brushes[8]; // (low, high, smooth, not) on the window axis (hvBrush.h)
+#if HV_DOI_MODE == HV_DOI_BRUSHES
+uniform vec4 in_brushes[HV_MAX_SAMPLE_BRUSHES]; // (low, high, smooth, not) on the window axis (hvBrush.h)
 uniform int in_brushCount;
 uniform int in_brushAnd; // combine by min (fuzzy AND), else by max (OR)
 
@@ -112,22 +112,22 @@ vec4 Optics(float s, float d)
     return vec4(0.0);
   }
   float x = (s - in_window.x) / (in_window.y - in_window.x);
-#if HV_DOI_MODE == 3
+#if HV_DOI_MODE == HV_DOI_OPACITY_MAP
   d = OpacityMap(x);
-#elif HV_DOI_MODE == 4
+#elif HV_DOI_MODE == HV_DOI_BRUSHES
   d = Brushes(x);
 #endif
   d = isnan(d) ? 0.0 : clamp(d, 0.0, 1.0);
   float v = clamp(x, 0.0, 1.0);
   vec3 tf = ColorMap(v);
-#if HV_MODEL == 1
+#if HV_MODEL == HV_MODEL_ISO
   float weight = d * max(0.0, 1.0 - abs(2.0 * v - 1.0));
 #else
   float weight = d;
 #endif
   float a = weight * in_focusOpacity;
   vec3 c = weight * tf + (1.0 - weight) * vec3(in_contextLuminance);
-  float sigma = -log(1.0 - min(a, 1.0 - 1e-6)) / in_unitDistance;
+  float sigma = -log(1.0 - min(a, 1.0 - HV_MAX_SAMPLE_OPACITY_GAP)) / in_unitDistance;
   return vec4(sigma, c);
 }
 
@@ -152,10 +152,10 @@ float OneMinusExp(float x)
 // The boundary sample (HV_BOUNDARY) of a crossing of the boundary with unit normal n.
 void BoundarySample(vec3 n)
 {
-#if HV_BOUNDARY == 1
+#if HV_BOUNDARY == HV_BOUNDARY_SILHOUETTE
   float nv = min(1.0, abs(dot(n, g_dir)));
   Composite(pow(1.0 - nv, 4.0) * in_contextOpacity, in_boundaryColor);
-#elif HV_BOUNDARY == 2
+#elif HV_BOUNDARY == HV_BOUNDARY_SURFACE
   float nv = min(1.0, abs(dot(n, g_dir)));
   Composite(in_contextOpacity, in_boundaryColor * (0.2 + 0.8 * nv));
 #endif

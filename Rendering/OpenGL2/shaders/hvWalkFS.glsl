@@ -125,7 +125,7 @@ void main()
       // just misses (within ~1/256 pixel of an edge). Across the edge the ray passes,
       // it enters by the next boundary triangle, or, past a silhouette edge, misses the
       // mesh there: nothing to draw, and the next peel goes on behind.
-      int across = t4.w == -1 ? EntryAcross(tri, t4, bIn, tIn, bIn) : tri;
+      int across = t4.w == HV_NEIGHBOUR_MESH_BOUNDARY ? EntryAcross(tri, t4, bIn, tIn, bIn) : tri;
       if (across < 0)
       {
         fragOutput0 = vec4(0.0);
@@ -154,7 +154,7 @@ void main()
     }
   }
   float tEntry = fromEye ? 0.0 : tIn;
-  if (t4.w == -4)
+  if (t4.w == HV_NEIGHBOUR_BOX_CAP)
   {
     // A cap: the ray enters the box inside `cell`. The walk starts where the ray
     // enters that cell, so that its knots (and values) are those the neighbouring
@@ -177,7 +177,7 @@ void main()
   vec2 vIn = FaceValues(tri, cell, bIn);
   // Faces cut by the brick (neighbour -2: the cell beyond is in another brick) are
   // entries but no boundary.
-  if (t4.w == -1 && InBox(tIn))
+  if (t4.w == HV_NEIGHBOUR_MESH_BOUNDARY && InBox(tIn))
   {
     BoundarySample(TriangleNormal(tri));
   }
@@ -244,7 +244,7 @@ void main()
         }
         if (neighbour < 0)
         {
-          if (neighbour == -1 && !Opaque() && InBox(tOut))
+          if (neighbour == HV_NEIGHBOUR_MESH_BOUNDARY && !Opaque() && InBox(tOut))
           {
             BoundarySample(TriangleNormal(exitTri));
           }
@@ -253,7 +253,8 @@ void main()
           // and, in a brick inside the mesh, through mesh boundary (walls on the box).
           // Before the box (a fallback entry in a straddling cell) it may meet the
           // mesh again.
-          beyond = tOut >= g_tb0 && (neighbour == -2 || (neighbour == -1 && in_insideMesh != 0));
+          beyond = tOut >= g_tb0 && (neighbour == HV_NEIGHBOUR_BRICK_CUT ||
+                      (neighbour == HV_NEIGHBOUR_MESH_BOUNDARY && in_insideMesh != 0));
           break;
         }
         tri = neighbour;
