@@ -14,8 +14,7 @@ void vtkHybridVolumeRenderStatistics::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastPrepareSeconds: " << v.LastPrepareSeconds << "\n";
   os << indent << "Bricks (empty, unstructured, structured): " << v.NumberOfEmptyBricks << ", "
      << v.NumberOfUnstructuredBricks << ", " << v.NumberOfStructuredBricks << "\n";
-  os << indent << "Texture bytes (unstructured, structured, total): "
-     << v.UnstructuredTextureBytes << ", " << v.StructuredTextureBytes << ", " << v.TextureBytes
-     << "\n";
+  os << indent << "Texture bytes (unstructured, structured, total): " << v.UnstructuredTextureBytes
+     << ", " << v.StructuredTextureBytes << ", " << v.TextureBytes << "\n";
   os << indent << "LastOpenGLError: " << v.LastOpenGLError << "\n";
 }

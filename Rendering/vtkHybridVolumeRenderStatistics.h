@@ -47,6 +47,7 @@ struct RenderStatistics
   vtkIdType StructuredTextureBytes = 0;
   int LastBudgetEstimateMismatches = 0;
   unsigned int LastOpenGLError = 0;
+  int NumberOfPrograms = 0;
 };
 }
 #endif
@@ -140,6 +141,11 @@ public:
    * textures exceed the budget; a warning says by how much).
    */
   bool GetTextureBudgetExceeded() const { return this->Values.TextureBudgetExceeded; }
+  /**
+   * The brick passes' programs the mapper holds: one per pass and variant of the scene
+   * (compiled once, whatever the number of bricks and peels).
+   */
+  int GetNumberOfPrograms() const { return this->Values.NumberOfPrograms; }
   ///@}
 
 #ifndef __VTK_WRAP__

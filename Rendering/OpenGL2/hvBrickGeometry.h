@@ -42,7 +42,10 @@ struct BrickGeometry
   // mesh (extracted once; empty for a brick that is never classified).
   hv::BoundaryShell Shell;
 
-  vtkIdType InputPoint(vtkIdType p) const { return this->PointIds ? this->PointIds->GetValue(p) : p; }
+  vtkIdType InputPoint(vtkIdType p) const
+  {
+    return this->PointIds ? this->PointIds->GetValue(p) : p;
+  }
   vtkIdType InputCell(vtkIdType c) const { return this->CellIds ? this->CellIds->GetValue(c) : c; }
 };
 

@@ -9,8 +9,8 @@
 #include "vtkType.h"
 
 #include <array>
-#include <utility>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 namespace hv

@@ -136,8 +136,8 @@ int ResidencyManager::EstimateMismatches(const Bricks& bricks) const
     {
       continue;
     }
-    std::size_t expected = r.Geometry == HeldGeometry::WalkMesh ? WalkFormBytes(g.Mesh)
-                                                                : ShellFormBytes(g.Shell);
+    std::size_t expected =
+      r.Geometry == HeldGeometry::WalkMesh ? WalkFormBytes(g.Mesh) : ShellFormBytes(g.Shell);
     if (r.Volume.Texture)
     {
       expected += VolumeBytes(g, this->ResolutionScale);

@@ -67,8 +67,8 @@ public:
     int component, const BrickValuesKey& values, int& evicted, long long& linearCells,
     std::string& error);
   /** Structured brick p's 3D texture from its resampled image, made when first drawn. */
-  bool MakeVolume(GPUBrick& brick, vtkImageData* image, vtkOpenGLRenderWindow* window,
-    std::string& error);
+  bool MakeVolume(
+    GPUBrick& brick, vtkImageData* image, vtkOpenGLRenderWindow* window, std::string& error);
 
   /** Bytes the bricks' allocations hold, by their class. */
   void HeldBytes(const Bricks& bricks, long long& unstructured, long long& structured) const;

@@ -655,6 +655,7 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       vtkErrorMacro("OpenGL error " << error << " while rendering the volume");
     }
   }
+  this->Stats().NumberOfPrograms = static_cast<int>(in.Programs.GetNumberOfPrograms());
   timer->StopTimer();
   this->Stats().LastRenderSeconds = timer->GetElapsedTime();
 }

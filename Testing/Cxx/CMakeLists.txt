@@ -56,7 +56,8 @@ set(mapper_tests
   AxisAlignedLattice
   Warped
   SilhouettePixels
-  InteractiveMagnification)
+  InteractiveMagnification
+  ProgramsPerVariant)
 
 foreach (scenario IN LISTS mapper_tests)
   set(test TestMapper${scenario})
@@ -74,6 +75,23 @@ foreach (scenario IN LISTS mapper_tests)
   set_tests_properties(cxx.Mapper.${scenario} PROPERTIES
     ENVIRONMENT "${HYBRIDVOLUME_TEST_ENV}" TIMEOUT 180)
 endforeach ()
+
+# The GLSL kernels (interpolation, optics) against the C++ core on the numerics
+# tests' cells: the shader libraries composed as the passes compose them
+# (hv::ComposeFragment, a private header of the OpenGL module).
+add_executable(TestShaderKernels TestShaderKernels.cxx)
+target_include_directories(TestShaderKernels PRIVATE
+  "${PROJECT_SOURCE_DIR}/Rendering/OpenGL2" "${PROJECT_SOURCE_DIR}/Testing/Numerics")
+find_package(OpenGL REQUIRED)
+target_link_libraries(TestShaderKernels PRIVATE hvMapperTestHarness hvNumericsTestUtil
+  HybridVolumeCore OpenGL::GL)
+target_compile_options(TestShaderKernels PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})
+vtk_module_autoinit(TARGETS TestShaderKernels
+  MODULES VTK::RenderingOpenGL2 HybridVolume::Rendering HybridVolume::RenderingOpenGL2)
+add_test(NAME cxx.ShaderKernels
+  COMMAND ${HYBRIDVOLUME_TEST_LAUNCHER} $<TARGET_FILE:TestShaderKernels>)
+set_tests_properties(cxx.ShaderKernels PROPERTIES ENVIRONMENT "${HYBRIDVOLUME_TEST_ENV}"
+  TIMEOUT 300)
 
 # Benchmark of the OpenGL mapper against vtkProjectedTetrahedraMapper (a program that
 # prints a table, not a test): BenchmarkHybridVolumeMapper MESH ARRAY TF CAMERA [SIZE] [FRAMES].
