@@ -1,9 +1,9 @@
 // SPDX-FileCopyrightText: 2026 HybridVolume developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHybridVolumeMapper.h"
-#include "vtkHybridVolumeRenderStatistics.h"
 #include "hvQualityPresets.h"
 #include "hvVTKArrays.h"
+#include "vtkHybridVolumeRenderStatistics.h"
 
 #include "vtkCamera.h"
 #include "vtkCellData.h"
@@ -76,8 +76,8 @@ vtkDataArray* vtkHybridVolumeMapper::FindScalarArray(vtkDataSet* input, bool* on
   {
     // VTK's own selection (active scalars by default), as other volume mappers read it.
     int cellFlag = 0;
-    vtkDataArray* a = vtkAbstractMapper::GetScalars(input, this->ScalarMode,
-      this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+    vtkDataArray* a = vtkAbstractMapper::GetScalars(
+      input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
     if (onCells)
     {
       *onCells = a && cellFlag == 1;
@@ -204,42 +204,7 @@ bool vtkHybridVolumeMapper::ApplyScene(
       vtkErrorMacro("ApplyScene: empty window [" << window[0] << ", " << window[1] << "]");
       return false;
     }
-    // The CTF's node range is the window: end nodes at 0 and 1 (the map is constant
-    // beyond its first and last control points, so they change nothing).
-    vtkNew<vtkColorTransferFunction> ctf;
-    vtkColorTransferFunction* map = scene->GetColorMap();
-    const int n = map->GetSize();
-    for (int i = 0; i < n; ++i)
-    {
-      double node[6];
-      map->GetNodeValue(i, node);
-      if (i == 0 && node[0] > 0.0)
-      {
-        ctf->AddRGBPoint(window[0], node[1], node[2], node[3]);
-      }
-      ctf->AddRGBPoint(window[0] + node[0] * (window[1] - window[0]), node[1], node[2], node[3]);
-      if (i == n - 1 && node[0] < 1.0)
-      {
-        ctf->AddRGBPoint(window[1], node[1], node[2], node[3]);
-      }
-    }
-    if (n == 0)
-    {
-      ctf->AddRGBPoint(window[0], 0.0, 0.0, 0.0);
-      ctf->AddRGBPoint(window[1], 1.0, 1.0, 1.0);
-    }
-    property->SetColor(ctf);
-    // The opacity map on the window axis becomes the property's scalar opacity
-    // function in data units, which ScalarOpacityDOI reads (as ParaView's editor sets it).
-    vtkNew<vtkPiecewiseFunction> pwf;
-    vtkPiecewiseFunction* opacity = scene->GetOpacityMap();
-    for (int i = 0; i < opacity->GetSize(); ++i)
-    {
-      double node[4];
-      opacity->GetNodeValue(i, node);
-      pwf->AddPoint(window[0] + node[0] * (window[1] - window[0]), node[1]);
-    }
-    property->SetScalarOpacity(pwf);
+    scene->ApplyToProperty(property, window);
     property->SetScalarOpacityUnitDistance(
       scene->GetUnitDistanceSet() ? scene->GetUnitDistance() : this->ComputeUnitDistance(property));
   }
@@ -349,9 +314,10 @@ void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxCellsPerBrick: " << this->MaxCellsPerBrick << "\n";
   os << indent << "TextureBudget: " << this->TextureBudget << "\n";
   os << indent << "ResampleResolutionScale: " << this->ResampleResolutionScale << "\n";
-  os << indent << "Bricks (empty, unstructured, structured): " << this->Stats().NumberOfEmptyBricks << ", "
-     << this->Stats().NumberOfUnstructuredBricks << ", " << this->Stats().NumberOfStructuredBricks << "\n";
-  os << indent
-     << "Texture bytes (unstructured, structured, total): " << this->Stats().UnstructuredTextureBytes
-     << ", " << this->Stats().StructuredTextureBytes << ", " << this->Stats().TextureBytes << "\n";
+  os << indent << "Bricks (empty, unstructured, structured): " << this->Stats().NumberOfEmptyBricks
+     << ", " << this->Stats().NumberOfUnstructuredBricks << ", "
+     << this->Stats().NumberOfStructuredBricks << "\n";
+  os << indent << "Texture bytes (unstructured, structured, total): "
+     << this->Stats().UnstructuredTextureBytes << ", " << this->Stats().StructuredTextureBytes
+     << ", " << this->Stats().TextureBytes << "\n";
 }

@@ -6,8 +6,8 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
-#include "vtkDataSet.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkDataSet.h"
 #include "vtkHybridVolumeDOIFilter.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
@@ -476,6 +476,46 @@ void vtkHybridVolumeScene::GetViewCamera(const double bounds[6], vtkCamera* came
   camera->DeepCopy(reset->GetCamera());
 }
 
+void vtkHybridVolumeScene::ApplyToProperty(vtkVolumeProperty* property, const double window[2])
+{
+  // The CTF's node range is the window: end nodes at 0 and 1 (the map is constant
+  // beyond its first and last control points, so they change nothing).
+  vtkNew<vtkColorTransferFunction> ctf;
+  vtkColorTransferFunction* map = this->GetColorMap();
+  const int n = map->GetSize();
+  for (int i = 0; i < n; ++i)
+  {
+    double node[6];
+    map->GetNodeValue(i, node);
+    if (i == 0 && node[0] > 0.0)
+    {
+      ctf->AddRGBPoint(window[0], node[1], node[2], node[3]);
+    }
+    ctf->AddRGBPoint(window[0] + node[0] * (window[1] - window[0]), node[1], node[2], node[3]);
+    if (i == n - 1 && node[0] < 1.0)
+    {
+      ctf->AddRGBPoint(window[1], node[1], node[2], node[3]);
+    }
+  }
+  if (n == 0)
+  {
+    ctf->AddRGBPoint(window[0], 0.0, 0.0, 0.0);
+    ctf->AddRGBPoint(window[1], 1.0, 1.0, 1.0);
+  }
+  property->SetColor(ctf);
+  // The opacity map on the window axis becomes the property's scalar opacity
+  // function in data units, which ScalarOpacityDOI reads (as ParaView's editor sets it).
+  vtkNew<vtkPiecewiseFunction> pwf;
+  vtkPiecewiseFunction* opacity = this->GetOpacityMap();
+  for (int i = 0; i < opacity->GetSize(); ++i)
+  {
+    double node[4];
+    opacity->GetNodeValue(i, node);
+    pwf->AddPoint(window[0] + node[0] * (window[1] - window[0]), node[1]);
+  }
+  property->SetScalarOpacity(pwf);
+}
+
 void vtkHybridVolumeScene::ApplyToRenderer(vtkRenderer* renderer, const double bounds[6])
 {
   renderer->SetBackground(this->Background);
@@ -515,8 +555,8 @@ double vtkHybridVolumeScene::DefaultUnitDistance(const double bounds[6], double 
   const double a = bounds[1] - bounds[0], b = bounds[3] - bounds[2], c = bounds[5] - bounds[4];
   const double faces = a * b + b * c + c * a;
   // A flat box (one side 0) has chords of length 0: its largest side instead.
-  const double chord = a > 0.0 && b > 0.0 && c > 0.0 ? 2.0 * a * b * c / faces
-                                                     : std::max({ a, b, c, 0.0 });
+  const double chord =
+    a > 0.0 && b > 0.0 && c > 0.0 ? 2.0 * a * b * c / faces : std::max({ a, b, c, 0.0 });
   const double u = chord * meanExtinction;
   return u > 0.0 && std::isfinite(u) ? u : 1.0;
 }
@@ -535,8 +575,8 @@ double vtkHybridVolumeScene::GetEffectiveUnitDistance(
   double range[2];
   hv::FiniteRange(scalars, component, range);
   hv::OpticalParameters optics;
-  optics.OpticalModel =
-    this->OpticalModel == ISO ? hv::OpticalParameters::Iso : hv::OpticalParameters::EmissionAbsorption;
+  optics.OpticalModel = this->OpticalModel == ISO ? hv::OpticalParameters::Iso
+                                                  : hv::OpticalParameters::EmissionAbsorption;
   optics.FocusOpacity = this->FocusOpacity;
   optics.UnitDistance = 1.0;
   double window[2];
@@ -615,9 +655,8 @@ bool vtkHybridVolumeScene::FillVolumeProperty(vtkVolumeProperty* property, const
   {
     const double s = range[0] + (range[1] - range[0]) * i / (samples - 1.0);
     const double x = (s - window[0]) / (window[1] - window[0]);
-    const double d = constantDOI ? 1.0
-                                 : (opacityDOI ? this->OpacityMap->GetValue(x)
-                                               : doi->EvaluateBrushes(s));
+    const double d =
+      constantDOI ? 1.0 : (opacityDOI ? this->OpacityMap->GetValue(x) : doi->EvaluateBrushes(s));
     const double v = std::min(1.0, std::max(0.0, x));
     double tf[3];
     this->ColorMap->GetColor(v, tf);

@@ -180,6 +180,14 @@ public:
   void GetViewCamera(const double bounds[6], vtkCamera* camera);
   /** The background and GetViewCamera on the renderer's active camera. */
   void ApplyToRenderer(vtkRenderer* renderer, const double bounds[6]);
+  /**
+   * The colour map and opacity map on the property for this window (data units): the
+   * colour transfer function's node range is the window, and the opacity map becomes
+   * the scalar opacity function (as ParaView's editor sets it, which
+   * vtkHybridVolumeMapper::ScalarOpacityDOI reads). The unit distance is the mapper's
+   * (vtkHybridVolumeMapper::ApplyScene).
+   */
+  void ApplyToProperty(vtkVolumeProperty* property, const double window[2]);
   ///@}
 
   /**

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 HybridVolume developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "hvBrickGeometry.h"
+#include "hvBrickSetArrays.h"
 #include "hvPolygonTriangulation.h"
 #include "hvVTKMesh.h"
 
@@ -53,7 +54,8 @@ namespace
 // corner holds three corners of its boundary face without sharing it, and taking it
 // for a neighbour would drop that boundary. Cells of other types (no face table)
 // are taken at GetCellNeighbors' word. Only reads the grid (parallel bricks).
-bool FaceHoldsPoints(vtkUnstructuredGrid* input, vtkIdType n, const vtkIdType ids[3], vtkIdList* scratch)
+bool FaceHoldsPoints(
+  vtkUnstructuredGrid* input, vtkIdType n, const vtkIdType ids[3], vtkIdList* scratch)
 {
   auto holds = [ids](const vtkIdType* loop, vtkIdType count)
   {
@@ -169,8 +171,7 @@ bool CentroidInBox(const BrickGeometry& b, const std::vector<float>& points, con
     return true;
   }
   const double* cb = b.CellBox;
-  const double slack =
-    1e-5 * glm::length(glm::dvec3(cb[1] - cb[0], cb[3] - cb[2], cb[5] - cb[4]));
+  const double slack = 1e-5 * glm::length(glm::dvec3(cb[1] - cb[0], cb[3] - cb[2], cb[5] - cb[4]));
   for (int k = 0; k < 3; ++k)
   {
     double c = 0.0;
@@ -212,9 +213,9 @@ void AddCaps(BrickGeometry& b)
   // depth peel for every time a ray leaves and re-enters the straddling cells.
   GPUMesh& m = b.Mesh;
   vtkFieldData* fd = b.Grid->GetFieldData();
-  vtkDataArray* capCell = fd->GetArray("hvCapCell");
-  vtkDataArray* capOffsets = fd->GetArray("hvCapOffsets");
-  vtkDataArray* capPoints = fd->GetArray("hvCapPoints");
+  vtkDataArray* capCell = fd->GetArray(hv::BrickArrays::CapCell);
+  vtkDataArray* capOffsets = fd->GetArray(hv::BrickArrays::CapOffsets);
+  vtkDataArray* capPoints = fd->GetArray(hv::BrickArrays::CapPoints);
   // Welding tolerance relative to the brick's size, but above the double rounding
   // of its coordinates (a brick far from the origin).
   const double size = std::max(b.Grid->GetLength(), m.MaxCellDiameter);
@@ -296,8 +297,8 @@ void AddCaps(BrickGeometry& b)
     glm::dvec3 centre(0.0);
     for (vtkIdType p = p0; p < p1; ++p)
     {
-      const glm::dvec3 x(
-        capPoints->GetComponent(p, 0), capPoints->GetComponent(p, 1), capPoints->GetComponent(p, 2));
+      const glm::dvec3 x(capPoints->GetComponent(p, 0), capPoints->GetComponent(p, 1),
+        capPoints->GetComponent(p, 2));
       centre += x / static_cast<double>(p1 - p0);
       ids.push_back(weld(x));
       corners.push_back(x);

@@ -1,9 +1,10 @@
 // SPDX-FileCopyrightText: 2026 HybridVolume developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "hvBrickUpload.h"
+#include "hvBrickSetArrays.h"
 
 #include "hvBrickResample.h" // ResampleResolution: the structured bricks' texture sizes
-#include "hvLinearFit.h"      // LinearFitDeviation: cells the walk samples linearly
+#include "hvLinearFit.h"     // LinearFitDeviation: cells the walk samples linearly
 #include "hvOpenGL.h"
 #include "hvVTKArrays.h"
 
@@ -89,7 +90,8 @@ int MarkLinearCells(const BrickGeometry& b, const FieldArrays& fields,
       continue; // a tetrahedron: no scheme samples anyway
     }
     const int npts = (b.Mesh.Cells[4 * static_cast<std::size_t>(c) + 3] >> 8) & 255;
-    const int* ids = &b.Mesh.CellPointIds[b.Mesh.Interior[4 * static_cast<std::size_t>(record) + 1]];
+    const int* ids =
+      &b.Mesh.CellPointIds[b.Mesh.Interior[4 * static_cast<std::size_t>(record) + 1]];
     corners.resize(npts);
     scalar.resize(npts);
     doi.resize(npts);
@@ -145,8 +147,7 @@ int BrickValues(const BrickGeometry& b, const FieldArrays& fields, int component
     if (pointValues)
     {
       (*pointValues)[2 * p] = v;
-      (*pointValues)[2 * p + 1] =
-        pointDOI ? ClampedDOI(pointDOI->GetComponent(ip, 0)) : 1.0f;
+      (*pointValues)[2 * p + 1] = pointDOI ? ClampedDOI(pointDOI->GetComponent(ip, 0)) : 1.0f;
     }
   }
   for (int c = 0; c < nc; ++c)
@@ -156,8 +157,7 @@ int BrickValues(const BrickGeometry& b, const FieldArrays& fields, int component
     if (cellValues)
     {
       (*cellValues)[4 * c] = v;
-      (*cellValues)[4 * c + 1] =
-        doiOnCells ? ClampedDOI(fields.DOI->GetComponent(ic, 0)) : 1.0f;
+      (*cellValues)[4 * c + 1] = doiOnCells ? ClampedDOI(fields.DOI->GetComponent(ic, 0)) : 1.0f;
       (*cellValues)[4 * c + 2] = b.Mesh.CellSizes[c];
     }
   }
@@ -166,14 +166,14 @@ int BrickValues(const BrickGeometry& b, const FieldArrays& fields, int component
     : 0;
 }
 
-
-
-bool UploadBrickVolume(const BrickGeometry& b, vtkImageData* image,
-  vtkOpenGLRenderWindow* window, BrickVolume& volume, std::string& error)
+bool UploadBrickVolume(const BrickGeometry& b, vtkImageData* image, vtkOpenGLRenderWindow* window,
+  BrickVolume& volume, std::string& error)
 {
-  vtkDataArray* s = image ? image->GetPointData()->GetArray("hvScalar") : nullptr;
-  vtkDataArray* d = image ? image->GetPointData()->GetArray("DOI") : nullptr;
-  vtkDataArray* m = image ? image->GetPointData()->GetArray("vtkValidPointMask") : nullptr;
+  vtkDataArray* s =
+    image ? image->GetPointData()->GetArray(hv::BrickArrays::RenderedScalar) : nullptr;
+  vtkDataArray* d = image ? image->GetPointData()->GetArray(hv::BrickArrays::DOI) : nullptr;
+  vtkDataArray* m =
+    image ? image->GetPointData()->GetArray(hv::BrickArrays::ValidPointMask) : nullptr;
   if (!s)
   {
     error = "could not be resampled";
@@ -251,10 +251,9 @@ bool UploadBrickVolume(const BrickGeometry& b, vtkImageData* image,
   return true;
 }
 
-
 bool UploadBrick(const BrickGeometry& g, BrickResources& r, BrickClass drawn,
-  BrickClass interactive, vtkOpenGLRenderWindow* window, const FieldArrays& fields,
-  int component, const BrickValuesKey& values, std::string& error)
+  BrickClass interactive, vtkOpenGLRenderWindow* window, const FieldArrays& fields, int component,
+  const BrickValuesKey& values, std::string& error)
 {
   if (drawn != BrickClass::Structured && interactive != BrickClass::Structured)
   {
@@ -275,7 +274,8 @@ bool UploadBrick(const BrickGeometry& g, BrickResources& r, BrickClass drawn,
       ok = r.Points.Upload(window, m.Points, 4, VTK_FLOAT, GL_RGBA32F);
       ok = ok && r.Triangles.Upload(window, m.Triangles, 4, VTK_INT, GL_RGBA32I);
       ok = ok && r.TriangleCells.Upload(window, m.TriangleCells, 2, VTK_INT, GL_RG32I);
-      ok = ok && r.UploadEntries(g, window, m.Points, m.Triangles, m.EntryTriangles(), m.EntryGroupEnd);
+      ok = ok &&
+        r.UploadEntries(g, window, m.Points, m.Triangles, m.EntryTriangles(), m.EntryGroupEnd);
     }
     else
     {

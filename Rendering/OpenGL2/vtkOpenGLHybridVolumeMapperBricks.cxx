@@ -3,8 +3,9 @@
 // vtkOpenGLHybridVolumeMapper, its bricks: the kD partition and the GPU meshes, the
 // fields a frame renders, the classification and on-demand resampling, the texture
 // budget's residency and the uploads. (The render itself: vtkOpenGLHybridVolumeMapper.cxx.)
-#include "vtkOpenGLHybridVolumeMapper.h"
+#include "hvBrickSetArrays.h"
 #include "vtkHybridVolumeRenderStatistics.h"
+#include "vtkOpenGLHybridVolumeMapper.h"
 #include "vtkOpenGLHybridVolumeMapperInternals.h"
 
 #include "hvBrickPasses.h"
@@ -14,11 +15,11 @@
 #include "hvCamera.h"
 #include "hvGPUBrick.h"
 #include "hvMagnify.h"
+#include "hvOpenGL.h"
 #include "hvOptics.h"
+#include "hvProgramCache.h"
 #include "hvQualityPresets.h"
 #include "hvRGBAImage.h"
-#include "hvOpenGL.h"
-#include "hvProgramCache.h"
 #include "hvResidencyManager.h"
 #include "hvVTKArrays.h"
 #include "vtkCamera.h"
@@ -56,7 +57,6 @@
 #include <sstream>
 #include <vector>
 
-
 bool vtkOpenGLHybridVolumeMapper::PrepareBricks(vtkUnstructuredGrid* input, bool interior)
 {
   vtkInternals& in = *this->Internals;
@@ -81,11 +81,11 @@ bool vtkOpenGLHybridVolumeMapper::PrepareBricks(vtkUnstructuredGrid* input, bool
       {
         brick->Grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
       }
-      brick->PointIds =
-        vtkIdTypeArray::SafeDownCast(brick->Grid->GetPointData()->GetArray("vtkOriginalPointIds"));
-      brick->CellIds =
-        vtkIdTypeArray::SafeDownCast(brick->Grid->GetCellData()->GetArray("vtkOriginalCellIds"));
-      vtkDataArray* box = brick->Grid->GetFieldData()->GetArray("hvBrickBounds");
+      brick->PointIds = vtkIdTypeArray::SafeDownCast(
+        brick->Grid->GetPointData()->GetArray(hv::BrickArrays::OriginalPointIds));
+      brick->CellIds = vtkIdTypeArray::SafeDownCast(
+        brick->Grid->GetCellData()->GetArray(hv::BrickArrays::OriginalCellIds));
+      vtkDataArray* box = brick->Grid->GetFieldData()->GetArray(hv::BrickArrays::BrickBounds);
       if (!box || box->GetNumberOfValues() < 6 ||
         (brick->Grid->GetNumberOfCells() > 0 && (!brick->PointIds || !brick->CellIds)))
       {
@@ -184,8 +184,8 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
       g->ShallowCopy(b.Grid);
       const vtkIdType np = g->GetNumberOfPoints();
       vtkNew<vtkFloatArray> s, d;
-      s->SetName("hvScalar");
-      d->SetName("hvDOI");
+      s->SetName(hv::BrickArrays::RenderedScalar);
+      d->SetName(hv::BrickArrays::RenderedDOI);
       s->SetNumberOfTuples(np);
       d->SetNumberOfTuples(np);
       for (vtkIdType i = 0; i < np; ++i)
@@ -199,8 +199,8 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
       parts->SetPartition(p, g);
     }
     in.Classifier->SetInputData(parts);
-    in.Classifier->SetScalarArrayName("hvScalar");
-    in.Classifier->SetDOIArrayName("hvDOI");
+    in.Classifier->SetScalarArrayName(hv::BrickArrays::RenderedScalar);
+    in.Classifier->SetDOIArrayName(hv::BrickArrays::RenderedDOI);
     in.Classifier->SetByteBudget(budget);
     in.Classifier->Update();
     resampleStart = vtkTimerLog::GetUniversalTime();
@@ -210,8 +210,8 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
     in.Resampler->SetInterpolationScheme(scheme == ISOPARAMETRIC
         ? vtkHybridVolumeBrickResampler::ISOPARAMETRIC
         : vtkHybridVolumeBrickResampler::MEAN_VALUE);
-    in.Resampler->SetScalarArrayName("hvScalar");
-    in.Resampler->SetDOIArrayName("hvDOI");
+    in.Resampler->SetScalarArrayName(hv::BrickArrays::RenderedScalar);
+    in.Resampler->SetDOIArrayName(hv::BrickArrays::RenderedDOI);
     in.Resampler->SetResolutionScale(this->ResampleResolutionScale);
     in.Resampler->OnDemandOn();
     in.Resampler->Update();
@@ -321,7 +321,8 @@ void vtkOpenGLHybridVolumeMapper::AssignResidency(const std::vector<char>& visib
                                            << " MiB): every brick is structured; lower "
                                               "ResampleResolutionScale to fit it");
   }
-  this->Stats().NumberOfEmptyBricks = this->Stats().NumberOfUnstructuredBricks = this->Stats().NumberOfStructuredBricks = 0;
+  this->Stats().NumberOfEmptyBricks = this->Stats().NumberOfUnstructuredBricks =
+    this->Stats().NumberOfStructuredBricks = 0;
   this->Stats().NumberOfResidentBricks = 0;
   for (std::size_t p = 0; p < in.Bricks.size(); ++p)
   {
@@ -667,4 +668,3 @@ bool vtkOpenGLHybridVolumeMapper::EnsureFields(
   fields.PointDOI = fields.DOIFunction || fields.BrushDOI ? nullptr : pointDOI.GetPointer();
   return true;
 }
-
