@@ -129,15 +129,14 @@ void PeelTargets::ClearExits()
 }
 
 bool CompositeImage(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
-  vtkTextureObject* image, const std::string& vs, const std::string& fs, const int viewport[4])
+  vtkTextureObject* image, ProgramCache& programs, const int viewport[4])
 {
   vtkOpenGLState* state = window->GetState();
   state->vtkglViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglEnable(GL_BLEND);
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  vtkShaderProgram* composite =
-    window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
+  vtkShaderProgram* composite = programs.Ready(window, ShaderVariant(), ShaderPass::Composite);
   if (!composite)
   {
     return false;

@@ -65,7 +65,6 @@ struct PassSources
 {
   ProgramCache* Programs = nullptr;
   ShaderVariant Scene;
-  std::string QuadVS; // hvQuadVS.glsl, for the composite and magnification passes
 };
 
 // The uniforms every brick of a frame shares.
@@ -89,7 +88,7 @@ struct FrameUniforms
  * framebuffer's viewport (x, y, w, h). False if the shader fails.
  */
 bool CompositeImage(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
-  vtkTextureObject* image, const std::string& vs, const std::string& fs, const int viewport[4]);
+  vtkTextureObject* image, ProgramCache& programs, const int viewport[4]);
 
 // A brick as a frame draws it: its geometry, what the GPU holds of it, and its class
 // in this frame (the frame's plan: a brick walked in still frames may be marched in

@@ -80,14 +80,14 @@ void Magnifier::Release(vtkWindow* window)
 }
 
 bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
-  const std::string& vs, const std::string& fs, const std::vector<const GPUBrick*>& bricks,
-  const glm::dvec3& eye, vtkMatrix4x4* wcdc, Counting counting, std::string& error)
+  ProgramCache& programs, const std::vector<const GPUBrick*>& bricks, const glm::dvec3& eye,
+  vtkMatrix4x4* wcdc, Counting counting, std::string& error)
 {
   vtkOpenGLState* state = window->GetState();
   vtkShaderProgram* program = nullptr;
   if (counting != Everywhere)
   {
-    program = window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
+    program = programs.Ready(window, ShaderVariant(), ShaderPass::Crossing);
     if (!program)
     {
       error = "the crossing shader did not compile";
@@ -126,7 +126,8 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
     {
       const BrickResources* br = &brick->GPU;
       const int first = which == Shared ? br->OwnBoundaryTriangleCount : 0;
-      const int count = (which == Own ? br->OwnBoundaryTriangleCount : br->BoundaryTriangleCount) - first;
+      const int count =
+        (which == Own ? br->OwnBoundaryTriangleCount : br->BoundaryTriangleCount) - first;
       if (!br->BoundaryCorners.Buffer || !br->Points.Texture || count <= 0)
       {
         continue;
@@ -213,11 +214,10 @@ bool Magnifier::CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArr
 }
 
 bool Magnifier::Magnify(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
-  const std::string& vs, const std::string& fs, vtkTextureObject* accumulation, int scale,
-  const BoundaryOptics& boundary, std::string& error)
+  ProgramCache& programs, vtkTextureObject* accumulation, int scale, const BoundaryOptics& boundary,
+  std::string& error)
 {
-  vtkShaderProgram* program =
-    window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
+  vtkShaderProgram* program = programs.Ready(window, ShaderVariant(), ShaderPass::Magnify);
   if (!program)
   {
     error = "the magnification shader did not compile";

@@ -32,6 +32,7 @@
 #define hvMagnify_h
 
 #include "hvGPUBrick.h"
+#include "hvProgramCache.h"
 
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkSmartPointer.h"
@@ -77,7 +78,7 @@ public:
    * prepared. False with `error` set if the shader fails.
    */
   bool CountCrossings(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
-    const std::string& vs, const std::string& fs, const std::vector<const GPUBrick*>& bricks,
+    ProgramCache& programs, const std::vector<const GPUBrick*>& bricks,
     const glm::dvec3& eye, vtkMatrix4x4* wcdc, Counting counting, std::string& error);
   /** The boundary samples as the walk composites them (optical-model.md). */
   struct BoundaryOptics
@@ -98,7 +99,7 @@ public:
    * the shader fails.
    */
   bool Magnify(vtkOpenGLRenderWindow* window, vtkOpenGLVertexArrayObject* vao,
-    const std::string& vs, const std::string& fs, vtkTextureObject* accumulation, int scale,
+    ProgramCache& programs, vtkTextureObject* accumulation, int scale,
     const BoundaryOptics& boundary, std::string& error);
 
   // The magnified image (float RGBA, premultiplied, w x h) and its framebuffer.

@@ -15,11 +15,15 @@
 
 #include "hvCellFS.h"
 #include "hvCellWalkFS.h"
+#include "hvCompositeFS.h"
+#include "hvCrossingFS.h"
+#include "hvCrossingVS.h"
 #include "hvEntryFS.h"
 #include "hvEntryVS.h"
 #include "hvExitFS.h"
 #include "hvFieldFS.h"
 #include "hvIsoparametricFS.h"
+#include "hvMagnifyFS.h"
 #include "hvMarchFS.h"
 #include "hvMeanValueFS.h"
 #include "hvOpticsFS.h"
@@ -76,7 +80,7 @@ ShaderVariant ShaderVariant::ForPass(ShaderPass p) const
   v.Pass = p;
   if (!ReadsScene(p))
   {
-    return v; // entry, exit and peel test: one program for every scene
+    return v; // entry, exit, peel test and the image passes: one program for every scene
   }
   v.Model = this->Model;
   v.Boundary = this->Boundary;
@@ -260,6 +264,16 @@ void ComposeSources(const ShaderVariant& v, std::string& vs, std::string& fs)
       break;
     case ShaderPass::Walk:
       fragment = hvWalkFS;
+      break;
+    case ShaderPass::Composite:
+      fragment = hvCompositeFS;
+      break;
+    case ShaderPass::Crossing:
+      vertex = hvCrossingVS;
+      fragment = hvCrossingFS;
+      break;
+    case ShaderPass::Magnify:
+      fragment = hvMagnifyFS;
       break;
     default:
       break;

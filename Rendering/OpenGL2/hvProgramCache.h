@@ -32,7 +32,11 @@ enum class ShaderPass : unsigned char
   March,       // hvMarchFS.glsl, HV_STRUCTURED 1: structured bricks' peels
   Empty,       // hvMarchFS.glsl, HV_STRUCTURED 2: empty bricks' peels
   BoxMarch,    // hvMarchFS.glsl, HV_STRUCTURED 1, HV_BOX_MARCH: structured, box to box
-  EmptyBox     // hvMarchFS.glsl, HV_STRUCTURED 2, HV_BOX_MARCH
+  EmptyBox,    // hvMarchFS.glsl, HV_STRUCTURED 2, HV_BOX_MARCH
+  // The frame's image passes (one program each, for every scene):
+  Composite, // hvQuadVS + hvCompositeFS: the accumulated image over the scene
+  Crossing,  // hvCrossingVS + hvCrossingFS: the interactive preset's boundary crossings
+  Magnify    // hvQuadVS + hvMagnifyFS: the interactive preset's magnification
 };
 
 // What selects a program: the pass and the code paths of the scene it draws (the

@@ -12,11 +12,11 @@
 #include "hvCamera.h"
 #include "hvGPUBrick.h"
 #include "hvMagnify.h"
+#include "hvOpenGL.h"
 #include "hvOptics.h"
+#include "hvProgramCache.h"
 #include "hvQualityPresets.h"
 #include "hvRGBAImage.h"
-#include "hvOpenGL.h"
-#include "hvProgramCache.h"
 #include "hvVTKArrays.h"
 
 #include "vtkCamera.h"
@@ -49,12 +49,6 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
-#include "hvCompositeFS.h"
-#include "hvCrossingFS.h"
-#include "hvCrossingVS.h"
-#include "hvMagnifyFS.h"
-#include "hvQuadVS.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -63,16 +57,8 @@
 
 vtkStandardNewMacro(vtkOpenGLHybridVolumeMapper);
 
-
 namespace
 {
-// The composite and magnification shaders, prepared as the brick passes' are
-// (hvProgramCache.h).
-std::string PrepareSource(const char* source)
-{
-  return hv::PrepareSource(source);
-}
-
 // The frame's programs: the variant of the paths the scene needs (optical model,
 // boundary mode, scheme, where the fields live, interior samples, the largest cell),
 // compiled per pass by the mapper's program cache.
@@ -90,7 +76,6 @@ hv::PassSources MakeSources(hv::ProgramCache& programs, int model, int boundary,
   v.Interior = interior;
   v.MaxPoints = maxCellPoints;
   v.MaxEdges = maxCellEdges;
-  sources.QuadVS = PrepareSource(hvQuadVS);
   return sources;
 }
 
@@ -115,7 +100,6 @@ void ReadImage(vtkFloatArray* rgba, int w, int h)
   glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, rgba->GetPointer(0));
 }
 }
-
 
 vtkOpenGLHybridVolumeMapper::vtkOpenGLHybridVolumeMapper()
   : Internals(new vtkInternals)
@@ -163,7 +147,6 @@ vtkImageData* vtkOpenGLHybridVolumeMapper::GetLastImage()
   return this->Internals->LastImage;
 }
 
-
 std::vector<int> vtkOpenGLHybridVolumeMapper::FrontToBackOrder(const double eye[3])
 {
   vtkInternals& in = *this->Internals;
@@ -206,7 +189,7 @@ hv::ProgressKey vtkOpenGLHybridVolumeMapper::ProgressKey(vtkMatrix4x4* wcdc, int
 // The interactive preset's image, magnified to full resolution (hvMagnify.h) among
 // the rays that meet the mesh: the resident bricks' triangles tell which.
 bool vtkOpenGLHybridVolumeMapper::Magnify(
-  vtkOpenGLRenderWindow* window, const std::string& quadVS, const double eye[3], vtkMatrix4x4* wcdc)
+  vtkOpenGLRenderWindow* window, const double eye[3], vtkMatrix4x4* wcdc)
 {
   vtkInternals& in = *this->Internals;
   std::vector<const Brick*> resident;
@@ -233,10 +216,10 @@ bool vtkOpenGLHybridVolumeMapper::Magnify(
     boundary.Color[k] = static_cast<float>(this->BoundaryColor[k]);
   }
   boundary.LastComposited = !this->InteractiveSinglePeel;
-  const bool ok = in.Magnifier.CountCrossings(window, in.Targets.VAO, PrepareSource(hvCrossingVS),
-                    PrepareSource(hvCrossingFS), resident, E, wcdc, counting, error) &&
-    in.Magnifier.Magnify(window, in.Targets.VAO, quadVS, PrepareSource(hvMagnifyFS),
-      in.Targets.AccumTexture, this->InteractiveSubsampling, boundary, error);
+  const bool ok = in.Magnifier.CountCrossings(
+                    window, in.Targets.VAO, in.Programs, resident, E, wcdc, counting, error) &&
+    in.Magnifier.Magnify(window, in.Targets.VAO, in.Programs, in.Targets.AccumTexture,
+      this->InteractiveSubsampling, boundary, error);
   if (!ok)
   {
     vtkErrorMacro(<< error);
@@ -320,9 +303,9 @@ bool vtkOpenGLHybridVolumeMapper::PrepareView(
     vtkWarningMacro("parallel projection is not supported; rendering as perspective");
   }
   const double aspect = static_cast<double>(f.Size[0]) / f.Size[1];
-  f.Pinhole = hv::MakePinholeCamera(camera->GetPosition(), camera->GetFocalPoint(),
-    camera->GetViewUp(), camera->GetViewAngle(), camera->GetUseHorizontalViewAngle(), f.Size[0],
-    f.Size[1]);
+  f.Pinhole =
+    hv::MakePinholeCamera(camera->GetPosition(), camera->GetFocalPoint(), camera->GetViewUp(),
+      camera->GetViewAngle(), camera->GetUseHorizontalViewAngle(), f.Size[0], f.Size[1]);
   std::copy(camera->GetPosition(), camera->GetPosition() + 3, f.Eye);
   f.WCDC = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
   this->FindEye(f.Eye);
@@ -366,9 +349,9 @@ bool vtkOpenGLHybridVolumeMapper::PrepareView(
   this->SetFrameUniforms(scalarWindow);
 
   // Programs: only the paths this scene needs (compiled once per variant, hv::ProgramCache).
-  f.Sources = MakeSources(in.Programs, this->OpticalModel, this->BoundaryMode, f.Scheme,
-    in.ScalarOnCells, in.DOIMode, in.MeshInterior && f.WantInterior && nonTetrahedra,
-    maxCellPoints, maxCellEdges);
+  f.Sources =
+    MakeSources(in.Programs, this->OpticalModel, this->BoundaryMode, f.Scheme, in.ScalarOnCells,
+      in.DOIMode, in.MeshInterior && f.WantInterior && nonTetrahedra, maxCellPoints, maxCellEdges);
   const int* rs = f.RaySize;
   if (!in.Targets.Ensure(window, rs[0], rs[1]) ||
     (f.Scale > 1 && !in.Magnifier.Ensure(window, f.Size[0], f.Size[1], rs[0], rs[1])))
@@ -410,8 +393,8 @@ void vtkOpenGLHybridVolumeMapper::SetFrameUniforms(const double scalarWindow[2])
   u.OpacityMapNodes = in.OpacityMapNodes;
   // Brushes on the rendered array (HV_DOI_MODE 4) on the window axis, as the shader's x.
   u.BrushCount = 0;
-  u.BrushAnd = this->DOIFilter &&
-    this->DOIFilter->GetCombineMode() == vtkHybridVolumeDOIFilter::COMBINE_AND;
+  u.BrushAnd =
+    this->DOIFilter && this->DOIFilter->GetCombineMode() == vtkHybridVolumeDOIFilter::COMBINE_AND;
   if (in.DOIMode == 4)
   {
     const double span = scalarWindow[1] - scalarWindow[0];
@@ -547,7 +530,8 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   timer->StartTimer();
   vtkInternals& in = *this->Internals;
   this->Stats().LastNumberOfPeels = 0;
-  this->Stats().LastPartitionSeconds = this->Stats().LastClassifySeconds = this->Stats().LastResampleSeconds = 0.0;
+  this->Stats().LastPartitionSeconds = this->Stats().LastClassifySeconds =
+    this->Stats().LastResampleSeconds = 0.0;
   this->Stats().LastOpenGLError = 0;
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren ? ren->GetRenderWindow() : nullptr);
   if (!window || !vol)
@@ -628,7 +612,7 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   targets.VAO->Release();
   if (!failed && f.Scale > 1)
   {
-    failed = !this->Magnify(window, f.Sources.QuadVS, f.Eye, f.WCDC);
+    failed = !this->Magnify(window, f.Eye, f.WCDC);
   }
   if (this->CaptureImage && !failed)
   {
@@ -640,9 +624,7 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // Composite the volume (premultiplied) over the framebuffer.
   const int viewport[4] = { f.Origin[0], f.Origin[1], w, h };
   vtkTextureObject* image = f.Scale > 1 ? in.Magnifier.Image : targets.AccumTexture;
-  if (!failed &&
-    !hv::CompositeImage(
-      window, targets.VAO, image, f.Sources.QuadVS, PrepareSource(hvCompositeFS), viewport))
+  if (!failed && !hv::CompositeImage(window, targets.VAO, image, in.Programs, viewport))
   {
     vtkErrorMacro("the composite shader did not compile");
   }

@@ -120,9 +120,8 @@ private:
   void PlanBricks(std::size_t firstBrick, bool progressive);
   bool DrawBricks(vtkOpenGLRenderWindow* window);
   /** The interactive preset's accumulation magnified to the frame (hvMagnify.h); the
-   *  shaders' sources prepared. False on error. */
-  bool Magnify(vtkOpenGLRenderWindow* window, const std::string& quadVS, const double eye[3],
-    vtkMatrix4x4* wcdc);
+   *  programs from the cache. False on error. */
+  bool Magnify(vtkOpenGLRenderWindow* window, const double eye[3], vtkMatrix4x4* wcdc);
   /** The texture memory manager: classes and residency of the bricks for this view. */
   void AssignResidency(const std::vector<char>& visible);
   /** The colour map for the shaders; `scalarWindow` gets the window. False on error. */

@@ -445,14 +445,21 @@ int TestOptics(vtkOpenGLRenderWindow* window, hvtest::Report& report)
       knotValues[i][c] = double(knots[4 * i + c]);
     }
   }
+  // (push_back, not insert of a list: GCC 12 warns falsely on the latter, -Wstringop-overflow)
   std::vector<float> colorMap, opacityMap;
   for (const auto& r : p.ColorMap)
   {
-    colorMap.insert(colorMap.end(), { float(r[0]), float(r[1]), float(r[2]), float(r[3]) });
+    for (int k = 0; k < 4; ++k)
+    {
+      colorMap.push_back(float(r[k]));
+    }
   }
   for (const auto& r : p.OpacityMap)
   {
-    opacityMap.insert(opacityMap.end(), { float(r[0]), float(r[1]), 0.0f, 0.0f });
+    opacityMap.push_back(float(r[0]));
+    opacityMap.push_back(float(r[1]));
+    opacityMap.push_back(0.0f);
+    opacityMap.push_back(0.0f);
   }
   Buffer knotBuffer, colorBuffer, opacityBuffer;
   if (!knotBuffer.Upload(window, knots, 4, VTK_FLOAT, GL_RGBA32F) ||

@@ -12,7 +12,8 @@ namespace
 // Programs are compiled once per pass and variant of the scene (hv::ProgramCache), not
 // per brick, peel or frame: many bricks walked and marched in several peels hold at
 // most one program per pass kind; another frame adds none; another optical model adds
-// a variant's programs, and going back to the first model adds none.
+// a variant's programs, and going back to the first model adds none; interactive
+// frames add their image passes once.
 void TestProgramsPerVariant()
 {
   vtkSmartPointer<vtkUnstructuredGrid> demo = ReadDemoMesh();
@@ -49,12 +50,18 @@ void TestProgramsPerVariant()
   mapper->SetOpticalModel(vtkHybridVolumeMapper::EMISSION_ABSORPTION);
   window->Render();
   const int back = stats->GetNumberOfPrograms();
+  mapper->SetQualityPreset(vtkHybridVolumeMapper::INTERACTIVE);
+  window->Render();
+  const int interactive = stats->GetNumberOfPrograms();
+  window->Render();
+  const int interactiveAgain = stats->GetNumberOfPrograms();
   std::printf("  programs: %d after a frame of %d bricks (%d walked, %d peels), %d after "
-              "another, %d with the iso model, %d back\n",
-    first, rendered, walked, peels, again, iso, back);
-  // Nine pass kinds (hv::ShaderPass): entry, ranked entry, exit, peel test, walk,
-  // march, empty, box march, empty box.
-  const int passKinds = 9;
+              "another, %d with the iso model, %d back, %d and %d in two interactive frames\n",
+    first, rendered, walked, peels, again, iso, back, interactive, interactiveAgain);
+  // Twelve pass kinds (hv::ShaderPass): entry, ranked entry, exit, peel test, walk,
+  // march, empty, box march, empty box, and the image passes composite, crossing and
+  // magnify (the last two in interactive frames only).
+  const int passKinds = 12;
   hvtest::Check(rendered > 4 && walked > 0 && walked < rendered && peels > rendered,
     "programs: the frame walks some bricks and marches others, in several peels");
   hvtest::Check(first > 0 && first <= passKinds,
@@ -63,8 +70,11 @@ void TestProgramsPerVariant()
   hvtest::Check(iso > first && iso <= first + passKinds,
     "programs: another optical model adds at most one program per pass kind");
   hvtest::Check(back == iso, "programs: back to the first model compiles nothing");
-  hvtest::Check(mapper->GetLastRenderStatistics()->GetLastOpenGLError() == 0,
-    "programs: no OpenGL error");
+  hvtest::Check(
+    interactive > back && interactive <= back + passKinds && interactiveAgain == interactive,
+    "programs: interactive frames add their passes once");
+  hvtest::Check(
+    mapper->GetLastRenderStatistics()->GetLastOpenGLError() == 0, "programs: no OpenGL error");
 }
 }
 
