@@ -59,21 +59,37 @@ void BrickVolume::Release(vtkWindow* window)
   this->Bytes = 0;
 }
 
-std::vector<TextureBuffer*> BrickResources::Buffers()
+namespace
 {
-  return { &this->Points, &this->PointValues, &this->Triangles, &this->TriangleCells, &this->Cells,
-    &this->CellValues, &this->Interior, &this->CellPoints, &this->CellPointIds, &this->CellEdges,
-    &this->Boundary };
+// The texture buffers, listed once for Buffers() and its const twin.
+constexpr TextureBuffer BrickResources::*AllBuffers[] = { &BrickResources::Points,
+  &BrickResources::PointValues, &BrickResources::Triangles, &BrickResources::TriangleCells,
+  &BrickResources::Cells, &BrickResources::CellValues, &BrickResources::Interior,
+  &BrickResources::CellPoints, &BrickResources::CellPointIds, &BrickResources::CellEdges,
+  &BrickResources::Boundary };
 }
 
-std::vector<const TextureBuffer*> BrickResources::Buffers() const
+std::array<TextureBuffer*, 11> BrickResources::Buffers()
 {
-  return { &this->Points, &this->PointValues, &this->Triangles, &this->TriangleCells, &this->Cells,
-    &this->CellValues, &this->Interior, &this->CellPoints, &this->CellPointIds, &this->CellEdges,
-    &this->Boundary };
+  std::array<TextureBuffer*, 11> buffers;
+  for (std::size_t i = 0; i < buffers.size(); ++i)
+  {
+    buffers[i] = &(this->*AllBuffers[i]);
+  }
+  return buffers;
 }
 
-std::vector<TextureBuffer*> BrickResources::CellSetBuffers()
+std::array<const TextureBuffer*, 11> BrickResources::Buffers() const
+{
+  std::array<const TextureBuffer*, 11> buffers;
+  for (std::size_t i = 0; i < buffers.size(); ++i)
+  {
+    buffers[i] = &(this->*AllBuffers[i]);
+  }
+  return buffers;
+}
+
+std::array<TextureBuffer*, 7> BrickResources::CellSetBuffers()
 {
   return { &this->Cells, &this->Interior, &this->CellPoints, &this->CellPointIds, &this->CellEdges,
     &this->PointValues, &this->CellValues };

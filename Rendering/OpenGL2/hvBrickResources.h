@@ -19,6 +19,7 @@
 #include "vtkTextureObject.h"
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -129,11 +130,11 @@ public:
   FieldsKey RangeKey;
   double ValueRange[2] = { 0.0, 0.0 };
 
-  /** The texture buffers, for binding and release. */
-  std::vector<TextureBuffer*> Buffers();
-  std::vector<const TextureBuffer*> Buffers() const;
+  /** The texture buffers, for binding and release (no allocation: per-frame use). */
+  std::array<TextureBuffer*, 11> Buffers();
+  std::array<const TextureBuffer*, 11> Buffers() const;
   /** The walk's cell sets and field values (what only an unstructured brick holds). */
-  std::vector<TextureBuffer*> CellSetBuffers();
+  std::array<TextureBuffer*, 7> CellSetBuffers();
   /** Bytes the allocations took: buffers, element buffers and 3D texture. */
   std::size_t Bytes() const;
   /** Whether it holds anything on the GPU. */

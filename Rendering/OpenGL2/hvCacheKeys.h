@@ -82,7 +82,7 @@ struct ResidencyKey
 };
 
 // A progressive render's view and scene: an unchanged key goes on where the last
-// render stopped.
+// render stopped. (The classes' key holds the fields'.)
 struct ProgressKey
 {
   std::array<double, 16> WorldToClip{};
@@ -90,13 +90,12 @@ struct ProgressKey
   int Preset = -1;
   vtkMTimeType MapperTime = 0, PropertyTime = 0, InputTime = 0;
   ClassKey Classes;
-  FieldsKey Fields;
 
   auto Tie() const
   {
     return std::tuple_cat(
       std::tie(WorldToClip, Size[0], Size[1], Preset, MapperTime, PropertyTime, InputTime),
-      Classes.Tie(), Fields.Tie());
+      Classes.Tie());
   }
 };
 

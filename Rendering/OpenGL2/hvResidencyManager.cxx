@@ -4,15 +4,23 @@
 
 namespace hv
 {
-void ResidencyManager::Reset(std::size_t bricks)
+void ResidencyManager::Reset(const Bricks& bricks)
 {
+  this->WalkBytes.clear();
+  this->ShellBytes.clear();
+  for (const auto& b : bricks)
+  {
+    this->WalkBytes.push_back(WalkFormBytes(b->Geometry->Mesh));
+    this->ShellBytes.push_back(ShellFormBytes(b->Geometry->Shell));
+  }
+  this->VolumeBytes.assign(bricks.size(), 0);
   this->Classification = BrickBudget();
   this->Budgeted = false;
   this->Budget = 0;
   this->Current = Residency();
-  this->Current.Class.assign(bricks, BrickClass::Unstructured);
+  this->Current.Class.assign(bricks.size(), BrickClass::Unstructured);
   this->Current.InteractiveClass = this->Current.Class;
-  this->Current.Resident.assign(bricks, 1);
+  this->Current.Resident.assign(bricks.size(), 1);
   this->Assigned = false;
 }
 
@@ -27,17 +35,16 @@ void ResidencyManager::SetClassification(const Bricks& bricks, BrickBudget budge
   bb.UnstructuredBytes.assign(nb, 0);
   for (std::size_t p = 0; p < nb; ++p)
   {
+    this->VolumeBytes[p] = 0;
     if (bb.BaseClass[p] != BrickClass::Empty)
     {
-      const BrickGeometry& g = *bricks[p]->Geometry;
-      bb.StructuredBytes[p] =
-        static_cast<long long>(ShellFormBytes(g.Shell) + VolumeBytes(g, resolutionScale));
-      bb.UnstructuredBytes[p] = static_cast<long long>(WalkFormBytes(g.Mesh));
+      this->VolumeBytes[p] = hv::VolumeBytes(*bricks[p]->Geometry, resolutionScale);
+      bb.StructuredBytes[p] = static_cast<long long>(this->ShellBytes[p] + this->VolumeBytes[p]);
+      bb.UnstructuredBytes[p] = static_cast<long long>(this->WalkBytes[p]);
     }
   }
   this->Budgeted = true;
   this->Budget = budgetBytes;
-  this->ResolutionScale = resolutionScale;
 }
 
 void ResidencyManager::ClearClassification(const Bricks& bricks, vtkWindow* window)
@@ -130,17 +137,16 @@ int ResidencyManager::EstimateMismatches(const Bricks& bricks) const
   int mismatches = 0;
   for (std::size_t p = 0; p < bricks.size(); ++p)
   {
-    const BrickGeometry& g = *bricks[p]->Geometry;
     const BrickResources& r = bricks[p]->GPU;
     if (!this->Resident(p) || r.Geometry == HeldGeometry::None)
     {
       continue;
     }
     std::size_t expected =
-      r.Geometry == HeldGeometry::WalkMesh ? WalkFormBytes(g.Mesh) : ShellFormBytes(g.Shell);
+      r.Geometry == HeldGeometry::WalkMesh ? this->WalkBytes[p] : this->ShellBytes[p];
     if (r.Volume.Texture)
     {
-      expected += VolumeBytes(g, this->ResolutionScale);
+      expected += this->VolumeBytes[p];
     }
     mismatches += r.Bytes() != expected ? 1 : 0;
   }

@@ -29,8 +29,9 @@ class ResidencyManager
 public:
   using Bricks = std::vector<std::unique_ptr<GPUBrick>>;
 
-  /** New bricks: every brick unstructured and resident, no budget. */
-  void Reset(std::size_t bricks);
+  /** New bricks: every brick unstructured and resident, no budget; the bytes of each
+   *  brick's walk mesh and boundary shell are estimated once (its geometry is fixed). */
+  void Reset(const Bricks& bricks);
   /**
    * A classification of `bricks`: their base classes (Empty or a candidate) in
    * budget.BaseClass and importance order in budget.ByImportance; the bytes of each
@@ -83,9 +84,11 @@ public:
 
 private:
   BrickBudget Classification;
+  // Per brick: the estimated bytes of its walk mesh, boundary shell and (classified)
+  // 3D texture, computed once per mesh and classification rather than per frame.
+  std::vector<std::size_t> WalkBytes, ShellBytes, VolumeBytes;
   bool Budgeted = false;
   long long Budget = 0;
-  double ResolutionScale = 1.0;
   Residency Current;
   ResidencyKey Key;
   bool Assigned = false;

@@ -168,7 +168,7 @@ std::vector<int> vtkOpenGLHybridVolumeMapper::FrontToBackOrder(const double eye[
 }
 
 hv::ProgressKey vtkOpenGLHybridVolumeMapper::ProgressKey(vtkMatrix4x4* wcdc, int rw, int rh,
-  int preset, vtkVolumeProperty* property, vtkUnstructuredGrid* input, const hv::FieldsKey& fields)
+  int preset, vtkVolumeProperty* property, vtkUnstructuredGrid* input)
 {
   hv::ProgressKey key;
   for (int k = 0; k < 16; ++k)
@@ -182,7 +182,6 @@ hv::ProgressKey vtkOpenGLHybridVolumeMapper::ProgressKey(vtkMatrix4x4* wcdc, int
   key.PropertyTime = property ? property->GetMTime() : 0;
   key.InputTime = input->GetMTime();
   key.Classes = this->Internals->ClassKey;
-  key.Fields = fields;
   return key;
 }
 
@@ -351,7 +350,7 @@ bool vtkOpenGLHybridVolumeMapper::PrepareView(
   // Programs: only the paths this scene needs (compiled once per variant, hv::ProgramCache).
   f.Sources =
     MakeSources(in.Programs, this->OpticalModel, this->BoundaryMode, f.Scheme, in.ScalarOnCells,
-      in.DOIMode, in.MeshInterior && f.WantInterior && nonTetrahedra, maxCellPoints, maxCellEdges);
+      static_cast<int>(in.DOIMode), in.MeshInterior && f.WantInterior && nonTetrahedra, maxCellPoints, maxCellEdges);
   const int* rs = f.RaySize;
   if (!in.Targets.Ensure(window, rs[0], rs[1]) ||
     (f.Scale > 1 && !in.Magnifier.Ensure(window, f.Size[0], f.Size[1], rs[0], rs[1])))
@@ -395,7 +394,7 @@ void vtkOpenGLHybridVolumeMapper::SetFrameUniforms(const double scalarWindow[2])
   u.BrushCount = 0;
   u.BrushAnd =
     this->DOIFilter && this->DOIFilter->GetCombineMode() == vtkHybridVolumeDOIFilter::COMBINE_AND;
-  if (in.DOIMode == 4)
+  if (in.DOIMode == hv::DOISource::Brushes)
   {
     const double span = scalarWindow[1] - scalarWindow[0];
     std::vector<hv::Brush> brushes;
@@ -589,7 +588,7 @@ void vtkOpenGLHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const int* rs = f.RaySize;
   const bool progressive = this->ProgressiveBricks > 0 && f.Preset != INTERACTIVE;
   const hv::ProgressKey progressKey = progressive
-    ? this->ProgressKey(f.WCDC, rs[0], rs[1], f.Preset, f.Property, input, f.FieldsKey)
+    ? this->ProgressKey(f.WCDC, rs[0], rs[1], f.Preset, f.Property, input)
     : hv::ProgressKey();
   const bool resume = progressive && !previousComplete && in.ProgressKey == progressKey;
   in.ProgressKey = progressKey;

@@ -107,9 +107,9 @@ private:
   /** The bricks front to back from the eye (the kD-tree's order). */
   std::vector<int> FrontToBackOrder(const double eye[3]);
   /** What a progressive render goes on with only if unchanged: the view, the target
-   *  size, the preset, the mapper, property and input, the classes and the fields. */
+   *  size, the preset, the mapper, property and input, the classes (with the fields). */
   hv::ProgressKey ProgressKey(vtkMatrix4x4* wcdc, int rw, int rh, int preset,
-    vtkVolumeProperty* property, vtkUnstructuredGrid* input, const hv::FieldsKey& fields);
+    vtkVolumeProperty* property, vtkUnstructuredGrid* input);
   /** TextureBytes and its parts for what the GPU holds, with rw x rh screen targets
    *  (and the magnification's w x h ones at scale > 1). */
   void CountTextureBytes(int w, int h, int rw, int rh, int scale);

@@ -152,7 +152,7 @@ bool vtkOpenGLHybridVolumeMapper::PrepareBricks(vtkUnstructuredGrid* input, bool
   {
     in.Bricks.push_back(std::make_unique<Brick>(std::move(g)));
   }
-  in.Residency.Reset(in.Bricks.size());
+  in.Residency.Reset(in.Bricks);
   const std::string warning = hv::MeshWarning(total);
   if (!warning.empty())
   {
@@ -401,9 +401,15 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
     in.ScalarRange[0] = in.ScalarRange[1] = 0.0;
   }
   in.ScalarOnCells = fields.ScalarsOnCells;
-  in.DOIMode = fields.DOIOnCells
-    ? 2
-    : (fields.DOIFunction ? 3 : (fields.BrushDOI ? 4 : ((fields.DOI || this->DOIFilter) ? 1 : 0)));
+  using hv::DOISource;
+  const DOISource doi = fields.DOIOnCells
+    ? DOISource::Cells
+    : (fields.DOIFunction
+          ? DOISource::OpacityMap
+          : (fields.BrushDOI ? DOISource::Brushes
+                             : ((fields.DOI || this->DOIFilter) ? DOISource::Points
+                                                                : DOISource::Constant)));
+  in.DOIMode = doi;
 
   return true;
 }
@@ -460,7 +466,7 @@ bool vtkOpenGLHybridVolumeMapper::UploadOpacityMap(
 {
   vtkInternals& in = *this->Internals;
   std::vector<float> nodes;
-  vtkPiecewiseFunction* pwf = in.DOIMode == 3 ? in.Frame.Fields.DOIFunction : nullptr;
+  vtkPiecewiseFunction* pwf = in.DOIMode == hv::DOISource::OpacityMap ? in.Frame.Fields.DOIFunction : nullptr;
   if (!pwf)
   {
     in.OpacityMapNodes = 0;

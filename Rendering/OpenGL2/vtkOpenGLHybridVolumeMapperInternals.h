@@ -15,6 +15,7 @@
 #include "hvCamera.h"
 #include "hvGPUBrick.h"
 #include "hvMagnify.h"
+#include "hvOptics.h"
 #include "hvProgramCache.h"
 #include "hvResidencyManager.h"
 
@@ -68,7 +69,7 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
   const void* MeshCells = nullptr;
   bool MeshInterior = false;
   bool ScalarOnCells = false;
-  int DOIMode = 0; // 0 constant 1, 1 points, 2 cells, 3 the scalar opacity function of s
+  hv::DOISource DOIMode = hv::DOISource::Constant; // where the samples' DOI comes from
   double ScalarRange[2] = { 0.0, 0.0 };
 
   vtkOpenGLRenderWindow* Window = nullptr; // the context the resources live in

@@ -93,6 +93,12 @@ void AddBox(vtkUnstructuredGrid* g, const double lo[3], const double hi[3], cons
   }
 }
 
+std::string MixedCubes(int i, int j, int k)
+{
+  const int c = (i + 2 * j + k) % 3;
+  return c == 0 ? "hex" : (c == 1 ? "tet" : "wedge");
+}
+
 vtkSmartPointer<vtkUnstructuredGrid> NewGrid()
 {
   auto g = vtkSmartPointer<vtkUnstructuredGrid>::New();

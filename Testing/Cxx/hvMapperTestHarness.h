@@ -56,6 +56,10 @@ using CubeKind = std::function<std::string(int, int, int)>;
 void AddBox(vtkUnstructuredGrid* g, const double lo[3], const double hi[3], const int n[3],
   const CubeKind& kind);
 
+/** Hexahedra, tetrahedra and wedges in turn ((i + 2j + k) mod 3): the mixed box of the
+ *  brick tests. */
+std::string MixedCubes(int i, int j, int k);
+
 /** An empty grid with double points. */
 vtkSmartPointer<vtkUnstructuredGrid> NewGrid();
 

@@ -18,12 +18,7 @@ void TestBrickSeams()
   auto g = NewGrid();
   const double lo[3] = { 0, 0, 0 }, hi[3] = { 2, 1.5, 1 };
   const int n[3] = { 8, 6, 4 };
-  AddBox(g, lo, hi, n,
-    [](int i, int j, int k) -> std::string
-    {
-      const int c = (i + 2 * j + k) % 3;
-      return c == 0 ? "hex" : (c == 1 ? "tet" : "wedge");
-    });
+  AddBox(g, lo, hi, n, MixedCubes);
   AddFields(g, 2.0);
   const double eye[3] = { -2.0, -2.6, 2.4 }, focal[3] = { 1.0, 0.75, 0.5 }, up[3] = { 0, 0, 1 };
   const std::string tf = TF(", \"doi\": \"doi\", \"unit_distance\": 0.4");

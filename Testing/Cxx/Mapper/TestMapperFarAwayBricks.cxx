@@ -16,12 +16,7 @@ void TestFarAwayBricks()
   auto g = NewGrid();
   const double lo[3] = { 1e6, 1e6, 1e6 }, hi[3] = { 1e6 + 2, 1e6 + 1.5, 1e6 + 1 };
   const int n[3] = { 8, 6, 4 };
-  AddBox(g, lo, hi, n,
-    [](int i, int j, int k) -> std::string
-    {
-      const int c = (i + 2 * j + k) % 3;
-      return c == 0 ? "hex" : (c == 1 ? "tet" : "wedge");
-    });
+  AddBox(g, lo, hi, n, MixedCubes);
   AddFields(g, 2.0);
   const double eye[3] = { 1e6 - 2.0, 1e6 - 2.6, 1e6 + 2.4 },
                focal[3] = { 1e6 + 1.0, 1e6 + 0.75, 1e6 + 0.5 }, up[3] = { 0, 0, 1 };
