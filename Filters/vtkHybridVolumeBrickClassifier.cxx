@@ -3,7 +3,9 @@
 #include "vtkHybridVolumeBrickClassifier.h"
 
 #include "hvBrickClassify.h"
+#include "hvBrickSet.h"
 #include "hvBrickSetArrays.h"
+#include "vtkHybridVolumeBrickPartition.h"
 #include "hvVTKArrays.h"
 
 #include "vtkDataArray.h"
@@ -21,6 +23,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -40,9 +43,7 @@ struct vtkHybridVolumeBrickClassifier::vtkInternals
     }
   };
   std::vector<Key> DOIKeys, ScalarKeys;
-  std::vector<hv::BrickStatistics> Stats;
-  std::vector<long long> Bytes;
-  std::vector<hv::BrickClass> Classes;
+  hv::BrickClassification Result;
 };
 
 vtkHybridVolumeBrickClassifier::vtkHybridVolumeBrickClassifier()
@@ -59,19 +60,19 @@ vtkHybridVolumeBrickClassifier::~vtkHybridVolumeBrickClassifier()
 
 int vtkHybridVolumeBrickClassifier::GetNumberOfBricks() const
 {
-  return static_cast<int>(this->Internals->Classes.size());
+  return static_cast<int>(this->Internals->Result.Classes.size());
 }
 int vtkHybridVolumeBrickClassifier::GetBrickClass(int b) const
 {
-  return b >= 0 && b < this->GetNumberOfBricks() ? static_cast<int>(this->Internals->Classes[b]) : -1;
+  return b >= 0 && b < this->GetNumberOfBricks() ? static_cast<int>(this->Internals->Result.Classes[b]) : -1;
 }
 double vtkHybridVolumeBrickClassifier::GetBrickImportance(int b) const
 {
-  return b >= 0 && b < this->GetNumberOfBricks() ? this->Internals->Stats[b].Importance() : 0.0;
+  return b >= 0 && b < this->GetNumberOfBricks() ? this->Internals->Result.Statistics[b].Importance() : 0.0;
 }
 vtkIdType vtkHybridVolumeBrickClassifier::GetBrickBytes(int b) const
 {
-  return b >= 0 && b < this->GetNumberOfBricks() ? this->Internals->Bytes[b] : 0;
+  return b >= 0 && b < this->GetNumberOfBricks() ? this->Internals->Result.Bytes[b] : 0;
 }
 
 namespace
@@ -109,16 +110,15 @@ int vtkHybridVolumeBrickClassifier::RequestData(
   }
   output->ShallowCopy(input);
   vtkInternals& in = *this->Internals;
-  const int nb = static_cast<int>(input->GetNumberOfPartitions());
+  hv::BrickSet set;
+  vtkHybridVolumeBrickPartition::GetBrickSet(input, set);
+  const int nb = set.NumberOfBricks();
   in.DOIKeys.resize(nb);
   in.ScalarKeys.resize(nb);
-  in.Stats.resize(nb);
-  in.Bytes.assign(nb, 0);
   this->NumberOfStatisticsUpdates = 0;
 
   std::vector<vtkDataArray*> doi(nb, nullptr), scalar(nb, nullptr);
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  long long cells = 0, bytesAll = 0;
   int missingDOI = 0, missingTopology = 0;
   for (int b = 0; b < nb; ++b)
   {
@@ -132,6 +132,7 @@ int vtkHybridVolumeBrickClassifier::RequestData(
     scalar[b] = this->ScalarArrayName && *this->ScalarArrayName ? pd->GetArray(this->ScalarArrayName)
                                                                 : pd->GetScalars();
     missingDOI += doi[b] ? 0 : 1;
+    missingTopology += set.Bricks[b].HasTopology ? 0 : 1;
     if (scalar[b] && scalar[b]->GetNumberOfTuples() > 0)
     {
       double r[2];
@@ -139,30 +140,6 @@ int vtkHybridVolumeBrickClassifier::RequestData(
       lo = std::min(lo, r[0]);
       hi = std::max(hi, r[1]);
     }
-    auto* topo =
-      vtkIdTypeArray::SafeDownCast(g->GetFieldData()->GetAbstractArray(names::BrickTopology));
-    hv::BrickTopology t;
-    if (topo && topo->GetNumberOfComponents() == 5)
-    {
-      t.cells = topo->GetValue(0);
-      t.points = topo->GetValue(1);
-      t.faces = topo->GetValue(2);
-      t.cellFaceRefs = topo->GetValue(3);
-      t.faceVertexSlots = topo->GetValue(4);
-    }
-    else
-    {
-      // Without the partition's counts: estimate as tetrahedra (4 faces per cell, half shared).
-      ++missingTopology;
-      t.cells = g->GetNumberOfCells();
-      t.points = g->GetNumberOfPoints();
-      t.faces = 2 * t.cells;
-      t.cellFaceRefs = 4 * t.cells;
-      t.faceVertexSlots = 4 * t.faces;
-    }
-    in.Bytes[b] = hv::UnstructuredBytes(t).Total();
-    cells += t.cells;
-    bytesAll += in.Bytes[b];
   }
   if (missingDOI > 0)
   {
@@ -179,48 +156,41 @@ int vtkHybridVolumeBrickClassifier::RequestData(
   {
     lo = hi = 0;
   }
-  this->BytesPerCell = cells > 0 ? static_cast<double>(bytesAll) / cells : 0.0;
 
   // Statistics, only where the arrays (or bins / range) changed.
-  const int bins = this->NumberOfBins;
+  hv::ClassifyOptions options;
+  options.Bins = this->NumberOfBins;
+  options.Budget = this->ByteBudget;
+  options.ScalarRange[0] = lo;
+  options.ScalarRange[1] = hi;
   std::vector<char> redoDOI(nb, 0), redoScalar(nb, 0);
   for (int b = 0; b < nb; ++b)
   {
-    vtkInternals::Key kd{ doi[b], doi[b] ? doi[b]->GetMTime() : 0, bins, 0, 1 };
-    vtkInternals::Key ks{ scalar[b], scalar[b] ? scalar[b]->GetMTime() : 0, bins, lo, hi };
-    redoDOI[b] = !(kd == in.DOIKeys[b]);
-    redoScalar[b] = !(ks == in.ScalarKeys[b]);
+    vtkInternals::Key kd{ doi[b], doi[b] ? doi[b]->GetMTime() : 0, options.Bins, 0, 1 };
+    vtkInternals::Key ks{ scalar[b], scalar[b] ? scalar[b]->GetMTime() : 0, options.Bins, lo, hi };
+    redoDOI[b] = !(kd == in.DOIKeys[b]) || b >= static_cast<int>(in.Result.Statistics.size());
+    redoScalar[b] = !(ks == in.ScalarKeys[b]) || b >= static_cast<int>(in.Result.Statistics.size());
     in.DOIKeys[b] = kd;
     in.ScalarKeys[b] = ks;
     this->NumberOfStatisticsUpdates += redoDOI[b] + redoScalar[b];
   }
-  vtkSMPTools::For(0, nb, 1, [&](vtkIdType begin, vtkIdType end) {
-    std::vector<double> v;
-    for (vtkIdType b = begin; b < end; ++b)
+  options.RedoDOI = &redoDOI;
+  options.RedoScalar = &redoScalar;
+  options.Parallel = [](long long n, const std::function<void(long long, long long)>& body)
+  { vtkSMPTools::For(0, static_cast<vtkIdType>(n), 1, [&](vtkIdType b, vtkIdType e) { body(b, e); }); };
+  auto reader = [](const std::vector<vtkDataArray*>& arrays) -> hv::BrickPointValues
+  {
+    return [&arrays](int b, std::vector<double>& v)
     {
-      hv::BrickStatistics& s = in.Stats[b];
-      if (redoDOI[b])
+      if (arrays[b])
       {
-        v.clear();
-        if (doi[b])
-        {
-          Values(doi[b], v);
-        }
-        hv::DOIStatistics(v.data(), v.size(), bins, s);
+        Values(arrays[b], v);
       }
-      if (redoScalar[b])
-      {
-        v.clear();
-        if (scalar[b])
-        {
-          Values(scalar[b], v);
-        }
-        s.scalarEntropy = hv::ScalarEntropy(v.data(), v.size(), lo, hi, bins);
-      }
-    }
-  });
-
-  this->UnstructuredBytes = hv::ChooseClasses(in.Stats, in.Bytes, this->ByteBudget, in.Classes);
+    };
+  };
+  hv::ClassifyBrickSet(set, reader(scalar), reader(doi), options, in.Result);
+  this->UnstructuredBytes = in.Result.UnstructuredBytes;
+  this->BytesPerCell = in.Result.BytesPerCell;
 
   auto cls = Named<vtkIntArray>(names::BrickClass, nb);
   auto imp = Named<vtkDoubleArray>(names::BrickImportance, nb);
@@ -231,18 +201,15 @@ int vtkHybridVolumeBrickClassifier::RequestData(
   auto bpc = Named<vtkDoubleArray>(names::BrickBytesPerCell, nb);
   for (int b = 0; b < nb; ++b)
   {
-    const hv::BrickStatistics& s = in.Stats[b];
-    cls->SetValue(b, static_cast<int>(in.Classes[b]));
+    const hv::BrickStatistics& s = in.Result.Statistics[b];
+    cls->SetValue(b, static_cast<int>(in.Result.Classes[b]));
     imp->SetValue(b, s.Importance());
     mean->SetValue(b, s.meanDOI);
     de->SetValue(b, s.doiEntropy);
     se->SetValue(b, s.scalarEntropy);
-    bytes->SetValue(b, in.Bytes[b]);
-    vtkDataObject* g = input->GetPartition(b);
-    const vtkIdType nc = g && vtkUnstructuredGrid::SafeDownCast(g)
-      ? vtkUnstructuredGrid::SafeDownCast(g)->GetNumberOfCells()
-      : 0;
-    bpc->SetValue(b, nc > 0 ? static_cast<double>(in.Bytes[b]) / nc : 0.0);
+    bytes->SetValue(b, in.Result.Bytes[b]);
+    const long long nc = set.Bricks[b].NumberOfCells;
+    bpc->SetValue(b, nc > 0 ? static_cast<double>(in.Result.Bytes[b]) / nc : 0.0);
   }
   vtkFieldData* fd = output->GetFieldData();
   for (vtkAbstractArray* a : { static_cast<vtkAbstractArray*>(cls), static_cast<vtkAbstractArray*>(imp),

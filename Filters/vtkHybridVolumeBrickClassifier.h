@@ -4,7 +4,10 @@
  * @class vtkHybridVolumeBrickClassifier
  * @brief Classifies the bricks of vtkHybridVolumeBrickPartition as empty,
  * unstructured (focus) or structured (context) by their importance under a byte
- * budget (Muigg et al. 2007, sections 3.3-3.4).
+ * budget (Muigg et al. 2007, sections 3.3-3.4). The work is hv::ClassifyBrickSet
+ * (Filters/Core/hvBrickSet.h) on the typed brick set of its input; this class is its
+ * VTK adaptor (it reads each brick's own arrays; the OpenGL mapper calls the core
+ * directly, on the input's fields).
  *
  * Per brick: importance = (mean DOI + normalized entropy of the DOI histogram +
  * normalized entropy of the scalar histogram) / 3, each term in [0,1] (histograms

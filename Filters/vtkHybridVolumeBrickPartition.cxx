@@ -6,6 +6,7 @@
 #include "vtkHybridVolumeBrickPartition.h"
 
 #include "hvBrickGrids.h"
+#include "hvBrickSet.h"
 #include "hvBrickSetArrays.h"
 #include "hvKdTree.h"
 #include "hvPartition.h"
@@ -28,6 +29,7 @@
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
@@ -369,14 +371,34 @@ int vtkHybridVolumeBrickPartition::Repartition(vtkUnstructuredGrid* input)
   return 1;
 }
 
-bool vtkHybridVolumeBrickPartition::GetKdTree(vtkPartitionedDataSet* bricks, hv::KdTree& tree)
+namespace
 {
-  tree = hv::KdTree();
-  if (!bricks)
+static_assert(sizeof(vtkIdType) == sizeof(long long), "the brick set views vtkIdType ids as long long");
+
+template <typename ArrayT, typename T>
+hv::ArrayView<T> ViewOf(vtkFieldData* fd, const char* name, int components)
+{
+  auto* a = ArrayT::SafeDownCast(fd->GetAbstractArray(name));
+  if (!a || a->GetNumberOfComponents() != components)
   {
-    return false;
+    return {};
   }
-  vtkFieldData* fd = bricks->GetFieldData();
+  return { reinterpret_cast<const T*>(a->GetPointer(0)), a->GetNumberOfValues() };
+}
+
+template <typename ArrayT, typename T>
+hv::ArrayView<T> ViewOf(vtkDataSetAttributes* attrs, const char* name)
+{
+  auto* a = ArrayT::SafeDownCast(attrs->GetAbstractArray(name));
+  if (!a || a->GetNumberOfComponents() != 1)
+  {
+    return {};
+  }
+  return { reinterpret_cast<const T*>(a->GetPointer(0)), a->GetNumberOfValues() };
+}
+
+bool ReadKdTree(vtkFieldData* fd, hv::KdTree& tree)
+{
   auto* axis = vtkIntArray::SafeDownCast(fd->GetAbstractArray(names::KdAxis));
   auto* split = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(names::KdSplit));
   auto* children = vtkIntArray::SafeDownCast(fd->GetAbstractArray(names::KdChildren));
@@ -396,6 +418,70 @@ bool vtkHybridVolumeBrickPartition::GetKdTree(vtkPartitionedDataSet* bricks, hv:
   tree = hv::KdTree::FromArrays(static_cast<size_t>(n), axis->GetPointer(0), split->GetPointer(0),
     children->GetPointer(0), brick->GetPointer(0), bounds->GetPointer(0));
   return tree.Validate();
+}
+}
+
+// The one reader of the names the partition writes (hvBrickSetArrays.h): every module
+// after it works on the typed set.
+void vtkHybridVolumeBrickPartition::GetBrickSet(vtkPartitionedDataSet* bricks, hv::BrickSet& set)
+{
+  set = hv::BrickSet();
+  if (!bricks)
+  {
+    return;
+  }
+  set.HasTree = ReadKdTree(bricks->GetFieldData(), set.Tree);
+  auto* stamp =
+    vtkIdTypeArray::SafeDownCast(bricks->GetFieldData()->GetAbstractArray(names::PartitionStamp));
+  set.Stamp = stamp && stamp->GetNumberOfValues() == 1 ? stamp->GetValue(0) : -1;
+  const unsigned int nb = bricks->GetNumberOfPartitions();
+  set.Bricks.resize(nb);
+  for (unsigned int b = 0; b < nb; ++b)
+  {
+    auto* g = vtkUnstructuredGrid::SafeDownCast(bricks->GetPartition(b));
+    if (!g)
+    {
+      continue;
+    }
+    hv::BrickSetEntry& e = set.Bricks[b];
+    e.NumberOfPoints = g->GetNumberOfPoints();
+    e.NumberOfCells = g->GetNumberOfCells();
+    vtkFieldData* fd = g->GetFieldData();
+    const hv::ArrayView<double> box = ViewOf<vtkDoubleArray, double>(fd, names::BrickBounds, 6);
+    e.HasBounds = box.Size == 6;
+    for (int k = 0; k < 3 && e.HasBounds; ++k)
+    {
+      e.Bounds.lo[k] = box[2 * k];
+      e.Bounds.hi[k] = box[2 * k + 1];
+    }
+    const hv::ArrayView<long long> topo =
+      ViewOf<vtkIdTypeArray, long long>(fd, names::BrickTopology, 5);
+    e.HasTopology = topo.Size == 5;
+    if (e.HasTopology)
+    {
+      e.Topology = { topo[0], topo[1], topo[2], topo[3], topo[4] };
+    }
+    e.InputPointIds = ViewOf<vtkIdTypeArray, long long>(g->GetPointData(), names::OriginalPointIds);
+    e.InputCellIds = ViewOf<vtkIdTypeArray, long long>(g->GetCellData(), names::OriginalCellIds);
+    if (e.InputPointIds.Size != e.NumberOfPoints)
+    {
+      e.InputPointIds = {};
+    }
+    if (e.InputCellIds.Size != e.NumberOfCells)
+    {
+      e.InputCellIds = {};
+    }
+    e.Caps.Cell = ViewOf<vtkIntArray, int>(fd, names::CapCell, 1);
+    e.Caps.Face = ViewOf<vtkUnsignedCharArray, unsigned char>(fd, names::CapFace, 1);
+    e.Caps.Offsets = ViewOf<vtkIntArray, int>(fd, names::CapOffsets, 1);
+    e.Caps.Points = ViewOf<vtkDoubleArray, double>(fd, names::CapPoints, 3);
+  }
+}
+
+bool vtkHybridVolumeBrickPartition::GetKdTree(vtkPartitionedDataSet* bricks, hv::KdTree& tree)
+{
+  tree = hv::KdTree();
+  return bricks && ReadKdTree(bricks->GetFieldData(), tree);
 }
 
 bool vtkHybridVolumeBrickPartition::GetFrontToBackOrder(

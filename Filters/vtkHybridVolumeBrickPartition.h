@@ -32,7 +32,8 @@
  * a leaf), `hvKdSplit`, `hvKdChildren` (2), `hvKdBrick` (-1 for inner nodes),
  * `hvKdBounds` (6), and `hvPartitionStamp` (incremented by every re-partition).
  * GetKdTree() rebuilds an hv::KdTree from it; GetFrontToBackOrder() gives the
- * compositing order for an eye point.
+ * compositing order for an eye point; GetBrickSet() reads the whole output as the
+ * typed hv::BrickSet that the classifier, the resampler and the mapper work on.
  *
  * Field-only updates: if the input's points and cells are unchanged (same objects
  * and modification times, or else the same contents by hash) and the limits are
@@ -63,6 +64,7 @@ class vtkUnstructuredGrid;
 namespace hv
 {
 class KdTree;
+struct BrickSet;
 }
 #endif
 
@@ -127,6 +129,13 @@ public:
 #ifndef __VTK_WRAP__
   /** The kD-tree stored in the field data of a partition output. */
   static bool GetKdTree(vtkPartitionedDataSet* bricks, hv::KdTree& tree);
+
+  /**
+   * The typed brick set of a partition output (hvBrickSet.h): the tree and each brick's
+   * region, topology, input ids and caps, as views of the output's arrays (valid while
+   * the output lives unchanged). Bricks of another origin get the entries they have.
+   */
+  static void GetBrickSet(vtkPartitionedDataSet* bricks, hv::BrickSet& set);
 #endif
 
 protected:

@@ -4,6 +4,7 @@
 
 #include "hvBrickClassify.h"
 #include "hvBrickResample.h"
+#include "hvBrickSet.h"
 #include "hvBrickSetArrays.h"
 #include "hvConvexClip.h"
 #include "hvInterpolation.h"
@@ -14,6 +15,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkHybridVolumeBrickPartition.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
@@ -45,7 +47,12 @@ struct ArrayKey
   const void* Array = nullptr;
   vtkMTimeType MTime = 0;
   std::string Name;
-  bool operator==(const ArrayKey& o) const { return Array == o.Array && MTime == o.MTime; }
+  int Component = -1;
+  const void* InputIds = nullptr; // the brick's ids the input's field is read through
+  bool operator==(const ArrayKey& o) const
+  {
+    return Array == o.Array && MTime == o.MTime && Component == o.Component && InputIds == o.InputIds;
+  }
 };
 
 struct GeometryKey
@@ -114,26 +121,52 @@ void GetCell(vtkUnstructuredGrid* g, vtkIdTypeArray* gids, vtkIdType c, vtkIdLis
   }
 }
 
-double ScalarValue(vtkDataArray* a, vtkIdType i)
+/// Where a channel's values come from: a brick's own point array, or an array of the
+/// partition's input read through the brick's input point ids.
+struct Channel
 {
-  if (a->GetNumberOfComponents() == 1)
+  vtkDataArray* Array = nullptr;
+  const long long* InputIds = nullptr; // null: the brick's own array
+  int Component = -1;                  // -1: the magnitude of a vector
+  bool IsDOI = false;
+  std::string Name;
+
+  double Value(vtkIdType local) const
   {
-    return a->GetComponent(i, 0);
+    const vtkIdType i = this->InputIds ? this->InputIds[local] : local;
+    double v = 0;
+    if (this->Component >= 0 || this->Array->GetNumberOfComponents() == 1)
+    {
+      v = this->Array->GetComponent(i, std::max(0, this->Component));
+    }
+    else
+    {
+      for (int c = 0; c < this->Array->GetNumberOfComponents(); ++c)
+      {
+        const double x = this->Array->GetComponent(i, c);
+        v += x * x;
+      }
+      v = std::sqrt(v);
+    }
+    if (this->InputIds)
+    {
+      // As the GPU's vertex set holds them: floats, the DOI clamped to [0, 1] as the
+      // optical model clamps it (NaN stays NaN).
+      v = static_cast<float>(this->IsDOI && !std::isnan(v) ? std::min(1.0, std::max(0.0, v)) : v);
+    }
+    return v;
   }
-  double s = 0;
-  for (int c = 0; c < a->GetNumberOfComponents(); ++c)
-  {
-    const double x = a->GetComponent(i, c);
-    s += x * x;
-  }
-  return std::sqrt(s);
-}
+};
 }
 
 struct vtkHybridVolumeBrickResampler::vtkInternals
 {
   vtkSmartPointer<vtkPartitionedDataSet> Input;
+  hv::BrickSet Set; // of Input
   std::vector<BrickCache> Cache;
+  // SetInputPointFields: fields of the partition's input.
+  vtkSmartPointer<vtkDataArray> InputScalar, InputDOI;
+  int InputScalarComponent = -1;
 };
 
 vtkHybridVolumeBrickResampler::vtkHybridVolumeBrickResampler()
@@ -146,6 +179,19 @@ vtkHybridVolumeBrickResampler::~vtkHybridVolumeBrickResampler()
 {
   this->SetScalarArrayName(nullptr);
   this->SetDOIArrayName(nullptr);
+}
+
+void vtkHybridVolumeBrickResampler::SetInputPointFields(
+  vtkDataArray* scalar, int component, vtkDataArray* doi)
+{
+  vtkInternals& in = *this->Internals;
+  if (in.InputScalar != scalar || in.InputDOI != doi || in.InputScalarComponent != component)
+  {
+    in.InputScalar = scalar;
+    in.InputDOI = scalar ? doi : nullptr;
+    in.InputScalarComponent = component;
+    this->Modified();
+  }
 }
 
 vtkImageData* vtkHybridVolumeBrickResampler::GetBrickImage(int b)
@@ -165,15 +211,41 @@ vtkImageData* vtkHybridVolumeBrickResampler::GetBrickImage(int b)
     in.Cache.resize(in.Input->GetNumberOfPartitions());
   }
   BrickCache& cache = in.Cache[b];
+  const hv::BrickSetEntry* entry =
+    b < in.Set.NumberOfBricks() ? &in.Set.Bricks[static_cast<std::size_t>(b)] : nullptr;
+  const long long* inputIds =
+    entry && !entry->InputPointIds.Empty() ? entry->InputPointIds.Data : nullptr;
   vtkPointData* pd = g->GetPointData();
-  vtkDataArray* scalar =
-    this->ScalarArrayName && *this->ScalarArrayName ? pd->GetArray(this->ScalarArrayName) : pd->GetScalars();
-  vtkDataArray* doi = this->DOIArrayName && *this->DOIArrayName ? pd->GetArray(this->DOIArrayName) : nullptr;
+  Channel scalar, doi;
+  doi.IsDOI = true;
+  doi.Name = hv::BrickArrays::DOI;
+  if (in.InputScalar)
+  {
+    if (!inputIds)
+    {
+      vtkErrorMacro("brick " << b << " has no " << hv::BrickArrays::OriginalPointIds
+                             << ": the input's point fields cannot be read at its points");
+      return nullptr;
+    }
+    scalar.Array = in.InputScalar;
+    scalar.Component = in.InputScalarComponent;
+    scalar.Name = hv::BrickArrays::RenderedScalar;
+    doi.Array = in.InputDOI;
+    scalar.InputIds = doi.InputIds = inputIds;
+  }
+  else
+  {
+    scalar.Array = this->ScalarArrayName && *this->ScalarArrayName
+      ? pd->GetArray(this->ScalarArrayName)
+      : pd->GetScalars();
+    scalar.Name = scalar.Array && scalar.Array->GetName() ? scalar.Array->GetName() : "";
+    doi.Array = this->DOIArrayName && *this->DOIArrayName ? pd->GetArray(this->DOIArrayName) : nullptr;
+  }
   const GeometryKey gk{ g, g->GetPoints() ? g->GetPoints()->GetMTime() : 0,
     g->GetCells() ? g->GetCells()->GetMTime() : 0, this->Mode, this->InterpolationScheme, this->ResolutionScale };
-  const ArrayKey sk{ scalar, scalar ? scalar->GetMTime() : 0,
-    scalar && scalar->GetName() ? scalar->GetName() : "" };
-  const ArrayKey dk{ doi, doi ? doi->GetMTime() : 0, hv::BrickArrays::DOI };
+  const ArrayKey sk{ scalar.Array, scalar.Array ? scalar.Array->GetMTime() : 0, scalar.Name,
+    scalar.Component, scalar.InputIds };
+  const ArrayKey dk{ doi.Array, doi.Array ? doi.Array->GetMTime() : 0, doi.Name, -1, doi.InputIds };
   const bool redoGeometry = !cache.Image || !(cache.Geometry == gk);
   const bool redoScalar = redoGeometry || !(cache.Scalar == sk);
   const bool redoDOI = redoGeometry || !(cache.DOI == dk);
@@ -187,13 +259,12 @@ vtkImageData* vtkHybridVolumeBrickResampler::GetBrickImage(int b)
 
   // Grid over the brick's region.
   double bounds[6];
-  auto* bb =
-    vtkDoubleArray::SafeDownCast(g->GetFieldData()->GetAbstractArray(hv::BrickArrays::BrickBounds));
-  if (bb && bb->GetNumberOfValues() == 6)
+  if (entry && entry->HasBounds)
   {
-    for (int k = 0; k < 6; ++k)
+    for (int a = 0; a < 3; ++a)
     {
-      bounds[k] = bb->GetValue(k);
+      bounds[2 * a] = entry->Bounds.lo[a];
+      bounds[2 * a + 1] = entry->Bounds.hi[a];
     }
   }
   else
@@ -289,7 +360,7 @@ vtkImageData* vtkHybridVolumeBrickResampler::GetBrickImage(int b)
   }
 
   // Channels to (re)compute.
-  std::vector<vtkDataArray*> sources;
+  std::vector<Channel> sources;
   std::vector<vtkSmartPointer<vtkFloatArray>> targets;
   if (redoScalar)
   {
@@ -297,7 +368,7 @@ vtkImageData* vtkHybridVolumeBrickResampler::GetBrickImage(int b)
     {
       cache.Image->GetPointData()->RemoveArray(cache.Scalar.Name.c_str());
     }
-    if (scalar)
+    if (scalar.Array)
     {
       sources.push_back(scalar);
     }
@@ -306,17 +377,17 @@ vtkImageData* vtkHybridVolumeBrickResampler::GetBrickImage(int b)
   if (redoDOI)
   {
     cache.Image->GetPointData()->RemoveArray(hv::BrickArrays::DOI);
-    if (doi)
+    if (doi.Array)
     {
       sources.push_back(doi);
     }
     cache.DOI = dk;
   }
   const int nch = static_cast<int>(sources.size());
-  for (vtkDataArray* src : sources)
+  for (const Channel& src : sources)
   {
     auto t = vtkSmartPointer<vtkFloatArray>::New();
-    t->SetName(src == doi ? hv::BrickArrays::DOI : src->GetName());
+    t->SetName(src.Name.c_str());
     t->SetNumberOfTuples(nvox);
     t->Fill(0.0f);
     targets.push_back(t);
@@ -351,7 +422,7 @@ vtkImageData* vtkHybridVolumeBrickResampler::GetBrickImage(int b)
           cen += q;
           for (int ch = 0; ch < nch; ++ch)
           {
-            val[ch] += ScalarValue(sources[ch], ids[j]);
+            val[ch] += sources[ch].Value(ids[j]);
           }
         }
         cen /= static_cast<double>(n);
@@ -470,7 +541,7 @@ vtkImageData* vtkHybridVolumeBrickResampler::GetBrickImage(int b)
         {
           for (int j = 0; j < n; ++j)
           {
-            f[ch * n + j] = ScalarValue(sources[ch], d.local[j]);
+            f[ch * n + j] = sources[ch].Value(d.local[j]);
           }
         }
         for (vtkIdType q = start[c]; q < start[c + 1]; ++q)
@@ -497,9 +568,9 @@ vtkImageData* vtkHybridVolumeBrickResampler::GetBrickImage(int b)
   {
     cache.Image->GetPointData()->AddArray(t);
   }
-  if (scalar && scalar->GetName())
+  if (scalar.Array && !scalar.Name.empty())
   {
-    cache.Image->GetPointData()->SetActiveScalars(scalar->GetName());
+    cache.Image->GetPointData()->SetActiveScalars(scalar.Name.c_str());
   }
   return cache.Image;
 }
@@ -517,6 +588,7 @@ int vtkHybridVolumeBrickResampler::RequestData(
   // Keep our own shallow copy: GetBrickImage may run after the pipeline pass.
   in.Input = vtkSmartPointer<vtkPartitionedDataSet>::New();
   in.Input->ShallowCopy(input);
+  vtkHybridVolumeBrickPartition::GetBrickSet(in.Input, in.Set);
   const int nb = static_cast<int>(input->GetNumberOfPartitions());
   in.Cache.resize(nb);
   this->NumberOfChannelUpdates = 0;

@@ -39,6 +39,7 @@
 
 #include <memory> // for std::unique_ptr
 
+class vtkDataArray;
 class vtkImageData;
 
 class HYBRIDVOLUMEFILTERS_EXPORT vtkHybridVolumeBrickResampler : public vtkPartitionedDataSetAlgorithm
@@ -105,6 +106,17 @@ public:
   vtkGetMacro(OnDemand, bool);
   vtkBooleanMacro(OnDemand, bool);
   ///@}
+
+  /**
+   * Resample fields of the partition's input instead of the bricks' own arrays: read
+   * at each brick point through its vtkOriginalPointIds, so nothing is copied into the
+   * bricks (the OpenGL mapper's way). The scalar channel is then named hvScalar
+   * (hv::BrickArrays::RenderedScalar) and reads `component` of the scalar (-1: the
+   * magnitude of a vector); the DOI channel (none without doi) is clamped to [0, 1];
+   * both are rounded to float first, as the GPU holds them. nullptr scalar: back to
+   * ScalarArrayName / DOIArrayName. The arrays must outlive the resampler's use.
+   */
+  void SetInputPointFields(vtkDataArray* scalar, int component, vtkDataArray* doi);
 
   /**
    * The image of brick b of the last input, resampled now if it is not cached (or

@@ -5,13 +5,15 @@
 # adapt it; its tests (Testing/Numerics, Testing/Bricks) link it alone.
 #  - numerics: interpolation (mean value, isoparametric), clipping, kD split, brushes;
 #  - the brick partition's steps (hvPartition: classify cells, kD tree, gather a brick,
-#    caps, topology) and the names of the brick set's arrays (hvBrickSetArrays.h);
+#    caps, topology), the typed brick set the modules pass on and its classification
+#    (hvBrickSet), and the names of the brick set's VTK arrays (hvBrickSetArrays.h);
 #  - the reference renderer's ray walk and optical model (hvRayMesh, hvRayCaster,
 #    hvOptics), the camera model and the quality presets both renderers share;
 #  - the brick meshes as the shaders read them (hvGPUMesh) and the texture budget's
 #    rule (hvBrickBudget).
 set(hv_core_sources
   hvBrickBudget.cxx
+  hvBrickSet.cxx
   hvGPUMesh.cxx
   hvPartition.cxx
   hvPartitionBrick.cxx

@@ -5,7 +5,9 @@
  * @brief The names of the arrays a brick set carries from module to module: what
  * vtkHybridVolumeBrickPartition writes, vtkHybridVolumeBrickClassifier and
  * vtkHybridVolumeBrickResampler add, and the renderers read. Spelled once here, so
- * that a writer and its readers cannot drift apart. Plain C++ (no VTK).
+ * that a writer and its readers cannot drift apart; the partition's are read in one
+ * place, vtkHybridVolumeBrickPartition::GetBrickSet, into the typed hv::BrickSet
+ * (hvBrickSet.h) that the modules after it work on. Plain C++ (no VTK).
  *
  * Layouts and meanings are documented where the arrays are written
  * (vtkHybridVolumeBrickPartition.h, vtkHybridVolumeBrickClassifier.h,
@@ -58,11 +60,9 @@ constexpr const char* DOI = "DOI";
 // (vtkProbeFilter's name for the same mask).
 constexpr const char* ValidPointMask = "vtkValidPointMask";
 
-// Point data the OpenGL mapper gives its bricks for the classifier and the resampler:
-// the rendered scalar and the DOI as one float each (the resampled images carry the
-// scalar under this name too).
+// The scalar channel of an image resampled from the input's fields
+// (vtkHybridVolumeBrickResampler::SetInputPointFields, the OpenGL mapper's way).
 constexpr const char* RenderedScalar = "hvScalar";
-constexpr const char* RenderedDOI = "hvDOI";
 }
 }
 

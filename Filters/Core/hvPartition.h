@@ -21,6 +21,7 @@
 
 #include "hvBrickClassify.h"
 #include "hvKdTree.h"
+#include "hvParallel.h"
 
 #include <array>
 #include <cstdint>
@@ -68,11 +69,6 @@ struct MeshArrays
     return this->faces + this->faceLocations[c];
   }
 };
-
-/// Runs body(begin, end) over the chunks of [0, n), possibly in parallel (the VTK
-/// adaptor passes vtkSMPTools); an empty function runs it in one call.
-using ParallelFor =
-  std::function<void(long long n, const std::function<void(long long, long long)>& body)>;
 
 /// The linear 3D cell types a brick holds (they are never tetrahedralized).
 bool IsBrickable(int vtkCellType);

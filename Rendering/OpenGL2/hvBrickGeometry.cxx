@@ -208,14 +208,11 @@ void AddCaps(BrickGeometry& b)
 {
   // Rays enter the brick where it meets the mesh: through mesh boundary triangles
   // inside the box, and through the caps, the polygons where straddling cells meet
-  // the box faces (vtkHybridVolumeBrickPartition's hvCap* arrays). Entering only at
+  // the box faces (the partition's caps, hvBrickSet.h). Entering only at
   // the boundary of the brick's cells (outside the box, a jagged surface) costs a
   // depth peel for every time a ray leaves and re-enters the straddling cells.
   GPUMesh& m = b.Mesh;
-  vtkFieldData* fd = b.Grid->GetFieldData();
-  vtkDataArray* capCell = fd->GetArray(hv::BrickArrays::CapCell);
-  vtkDataArray* capOffsets = fd->GetArray(hv::BrickArrays::CapOffsets);
-  vtkDataArray* capPoints = fd->GetArray(hv::BrickArrays::CapPoints);
+  const hv::BrickCapsView& caps = b.Caps;
   // Welding tolerance relative to the brick's size, but above the double rounding
   // of its coordinates (a brick far from the origin).
   const double size = std::max(b.Grid->GetLength(), m.MaxCellDiameter);
@@ -226,7 +223,7 @@ void AddCaps(BrickGeometry& b)
   std::vector<int>& boundary = m.Entries;
   boundary = m.Boundary;
   std::fill(m.EntryGroupEnd, m.EntryGroupEnd + 7, static_cast<int>(boundary.size()));
-  if (!capCell || !capOffsets || !capPoints || capOffsets->GetNumberOfTuples() < 1)
+  if (caps.NumberOfPolygons() == 0)
   {
     return;
   }
@@ -281,24 +278,23 @@ void AddCaps(BrickGeometry& b)
   std::vector<int> faceCaps[6];
   std::vector<glm::dvec3> corners;
   std::vector<std::array<int, 3>> fan;
-  const vtkIdType polygons = capCell->GetNumberOfTuples();
-  for (vtkIdType q = 0; q < polygons && q + 1 < capOffsets->GetNumberOfTuples(); ++q)
+  const long long polygons = caps.NumberOfPolygons();
+  const long long capPoints = caps.Points.Size / 3;
+  for (long long q = 0; q < polygons; ++q)
   {
-    const vtkIdType cell = static_cast<vtkIdType>(capCell->GetComponent(q, 0));
-    const vtkIdType p0 = static_cast<vtkIdType>(capOffsets->GetComponent(q, 0));
-    const vtkIdType p1 = static_cast<vtkIdType>(capOffsets->GetComponent(q + 1, 0));
-    if (cell < 0 || cell >= static_cast<vtkIdType>(compact.size()) || compact[cell] < 0 ||
-      p1 - p0 < 3 || p1 > capPoints->GetNumberOfTuples())
+    const long long cell = caps.Cell[q];
+    const long long p0 = caps.Offsets[q], p1 = caps.Offsets[q + 1];
+    if (cell < 0 || cell >= static_cast<long long>(compact.size()) || compact[cell] < 0 ||
+      p1 - p0 < 3 || p1 > capPoints)
     {
       continue; // a skipped cell, or a degenerate polygon
     }
     std::vector<int> ids;
     corners.clear();
     glm::dvec3 centre(0.0);
-    for (vtkIdType p = p0; p < p1; ++p)
+    for (long long p = p0; p < p1; ++p)
     {
-      const glm::dvec3 x(capPoints->GetComponent(p, 0), capPoints->GetComponent(p, 1),
-        capPoints->GetComponent(p, 2));
+      const glm::dvec3 x(caps.Points[3 * p], caps.Points[3 * p + 1], caps.Points[3 * p + 2]);
       centre += x / static_cast<double>(p1 - p0);
       ids.push_back(weld(x));
       corners.push_back(x);

@@ -9,6 +9,7 @@
 #ifndef hvBrickGeometry_h
 #define hvBrickGeometry_h
 
+#include "hvBrickSet.h"
 #include "hvGPUMesh.h"
 
 #include "vtkIdTypeArray.h"
@@ -32,6 +33,9 @@ struct BrickGeometry
   // The partition's box of the brick (hvBrickBounds, the kD root's faces included):
   // what the resampler samples for its structured form.
   double PartitionBox[6] = { 0, 0, 0, 0, 0, 0 };
+  // The partition's caps of its straddling cells (views of the partition's output,
+  // which the mapper holds while the brick lives).
+  hv::BrickCapsView Caps;
   // A kD brick's box cut to its cells' bounds (the kD root's faces lie at +-1e299),
   // and how it meets the mesh boundary (hv::BoxMeetsBoundary): when Inside, rays
   // cross the brick's part of the mesh from CellBox face to CellBox face.
@@ -63,7 +67,7 @@ bool BuildBrickGeometry(BrickGeometry& g, vtkUnstructuredGrid* input, bool inter
 /**
  * A kD brick's entries (called by BuildBrickGeometry): to its Boundary (the boundary
  * triangles of its cells: mesh boundary and cut faces) it adds the caps of the
- * partition (hvCap* field data; neighbour -4, corners welded, points appended after
+ * partition (g.Caps; neighbour -4, corners welded, points appended after
  * the grid's). The entry pass ranks the triangles inside the box first
  * (hvEntryFS.glsl); the others catch the rays that miss every cap.
  */

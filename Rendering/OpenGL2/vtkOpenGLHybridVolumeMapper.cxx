@@ -24,7 +24,6 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
-#include "vtkHybridVolumeBrickClassifier.h"
 #include "vtkHybridVolumeBrickPartition.h"
 #include "vtkHybridVolumeBrickResampler.h"
 #include "vtkHybridVolumeDOIFilter.h"
@@ -151,14 +150,9 @@ std::vector<int> vtkOpenGLHybridVolumeMapper::FrontToBackOrder(const double eye[
 {
   vtkInternals& in = *this->Internals;
   std::vector<int> order;
-  if (in.Bricks.size() > 1 && in.Parts)
+  if (in.Bricks.size() > 1 && in.Set.HasTree)
   {
-    vtkNew<vtkIdList> ids;
-    vtkHybridVolumeBrickPartition::GetFrontToBackOrder(in.Parts, eye, ids);
-    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
-    {
-      order.push_back(static_cast<int>(ids->GetId(i)));
-    }
+    order = in.Set.Tree.FrontToBack(eye);
   }
   else
   {

@@ -9,6 +9,7 @@
 #include "vtkOpenGLHybridVolumeMapperInternals.h"
 
 #include "hvBrickPasses.h"
+#include "hvBrickSet.h"
 #include "hvBrickUpload.h"
 #include "hvBrickView.h"
 #include "hvBrush.h"
@@ -27,7 +28,6 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
-#include "vtkHybridVolumeBrickClassifier.h"
 #include "vtkHybridVolumeBrickPartition.h"
 #include "vtkHybridVolumeBrickResampler.h"
 #include "vtkHybridVolumeDOIFilter.h"
@@ -61,6 +61,7 @@ bool vtkOpenGLHybridVolumeMapper::PrepareBricks(vtkUnstructuredGrid* input, bool
 {
   vtkInternals& in = *this->Internals;
   in.Parts = nullptr;
+  in.Set = hv::BrickSet();
   in.MaxCellDiameter = 0.0;
   double root[6];
   input->GetBounds(root);
@@ -73,8 +74,10 @@ bool vtkOpenGLHybridVolumeMapper::PrepareBricks(vtkUnstructuredGrid* input, bool
     in.Partition->SetComputeCaps(true); // the brick entries (hvGPUBrick.h AddCaps)
     in.Partition->Update();
     in.Parts = in.Partition->GetOutput();
-    for (unsigned int p = 0; p < in.Parts->GetNumberOfPartitions(); ++p)
+    vtkHybridVolumeBrickPartition::GetBrickSet(in.Parts, in.Set);
+    for (int p = 0; p < in.Set.NumberOfBricks(); ++p)
     {
+      const hv::BrickSetEntry& entry = in.Set.Bricks[p];
       auto brick = std::make_unique<hv::BrickGeometry>();
       brick->Grid = vtkUnstructuredGrid::SafeDownCast(in.Parts->GetPartition(p));
       if (!brick->Grid)
@@ -85,9 +88,8 @@ bool vtkOpenGLHybridVolumeMapper::PrepareBricks(vtkUnstructuredGrid* input, bool
         brick->Grid->GetPointData()->GetArray(hv::BrickArrays::OriginalPointIds));
       brick->CellIds = vtkIdTypeArray::SafeDownCast(
         brick->Grid->GetCellData()->GetArray(hv::BrickArrays::OriginalCellIds));
-      vtkDataArray* box = brick->Grid->GetFieldData()->GetArray(hv::BrickArrays::BrickBounds);
-      if (!box || box->GetNumberOfValues() < 6 ||
-        (brick->Grid->GetNumberOfCells() > 0 && (!brick->PointIds || !brick->CellIds)))
+      if (!entry.HasBounds ||
+        (entry.NumberOfCells > 0 && (entry.InputPointIds.Empty() || entry.InputCellIds.Empty())))
       {
         vtkErrorMacro("brick " << p << " of the partition lacks its bounds or original ids");
         return false;
@@ -97,11 +99,11 @@ bool vtkOpenGLHybridVolumeMapper::PrepareBricks(vtkUnstructuredGrid* input, bool
       {
         // Faces on the grid's bounds are not shared with another brick: unbounded, so
         // boundary samples there are never clipped away.
-        const double v =
-          box->GetComponent(k / box->GetNumberOfComponents(), k % box->GetNumberOfComponents());
+        const double v = k % 2 ? entry.Bounds.hi[k / 2] : entry.Bounds.lo[k / 2];
         brick->Box[k] = v == root[k] ? (k % 2 ? VTK_DOUBLE_MAX : -VTK_DOUBLE_MAX) : v;
         brick->PartitionBox[k] = v;
       }
+      brick->Caps = entry.Caps;
       geometry.push_back(std::move(brick));
     }
     input->BuildLinks(); // for the cut faces below
@@ -174,46 +176,56 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
   }
   else
   {
-    // The bricks with the two point fields the classifier and resampler read.
-    vtkNew<vtkPartitionedDataSet> parts;
-    parts->SetNumberOfPartitions(nb);
-    for (int p = 0; p < nb; ++p)
+    // The classes from the input's fields read through each brick's input point ids
+    // (hvBrickSet.h), as floats like the GPU's vertex set holds them; nothing is copied
+    // into the bricks.
+    const hv::BrickSet& set = in.Set;
+    const int component = this->ScalarComponent;
+    const hv::BrickPointValues scalarValues = [&](int b, std::vector<double>& v)
     {
-      const hv::BrickGeometry& b = *in.Bricks[p]->Geometry;
-      auto g = vtkSmartPointer<vtkUnstructuredGrid>::New();
-      g->ShallowCopy(b.Grid);
-      const vtkIdType np = g->GetNumberOfPoints();
-      vtkNew<vtkFloatArray> s, d;
-      s->SetName(hv::BrickArrays::RenderedScalar);
-      d->SetName(hv::BrickArrays::RenderedDOI);
-      s->SetNumberOfTuples(np);
-      d->SetNumberOfTuples(np);
-      for (vtkIdType i = 0; i < np; ++i)
+      const hv::ArrayView<long long>& ids = set.Bricks[b].InputPointIds;
+      v.resize(static_cast<std::size_t>(ids.Size));
+      for (long long i = 0; i < ids.Size; ++i)
       {
-        const vtkIdType ip = b.InputPoint(i);
-        s->SetValue(i, static_cast<float>(hv::TupleValue(scalars, ip, this->ScalarComponent)));
-        d->SetValue(i, pointDOI ? hv::ClampedDOI(pointDOI->GetComponent(ip, 0)) : 1.0f);
+        v[i] = static_cast<float>(hv::TupleValue(scalars, ids[i], component));
       }
-      g->GetPointData()->AddArray(s);
-      g->GetPointData()->AddArray(d);
-      parts->SetPartition(p, g);
+    };
+    const hv::BrickPointValues doiValues = [&](int b, std::vector<double>& v)
+    {
+      const hv::ArrayView<long long>& ids = set.Bricks[b].InputPointIds;
+      v.resize(static_cast<std::size_t>(ids.Size));
+      for (long long i = 0; i < ids.Size; ++i)
+      {
+        v[i] = pointDOI ? hv::ClampedDOI(pointDOI->GetComponent(ids[i], 0)) : 1.0f;
+      }
+    };
+    const hv::ParallelFor parallel =
+      [](long long n, const std::function<void(long long, long long)>& body)
+    {
+      vtkSMPTools::For(
+        0, static_cast<vtkIdType>(n), 1, [&](vtkIdType b, vtkIdType e) { body(b, e); });
+    };
+    hv::ClassifyOptions options;
+    options.Budget = budget;
+    options.Parallel = parallel;
+    hv::BrickFieldRange(nb, scalarValues, options.ScalarRange, parallel);
+    if (!(options.ScalarRange[0] <= options.ScalarRange[1]))
+    {
+      options.ScalarRange[0] = options.ScalarRange[1] = 0.0;
     }
-    in.Classifier->SetInputData(parts);
-    in.Classifier->SetScalarArrayName(hv::BrickArrays::RenderedScalar);
-    in.Classifier->SetDOIArrayName(hv::BrickArrays::RenderedDOI);
-    in.Classifier->SetByteBudget(budget);
-    in.Classifier->Update();
+    hv::BrickClassification classes;
+    hv::ClassifyBrickSet(set, scalarValues, doiValues, options, classes);
     resampleStart = vtkTimerLog::GetUniversalTime();
     this->Stats().LastClassifySeconds = resampleStart - classifyStart;
-    in.Resampler->SetInputConnection(in.Classifier->GetOutputPort());
+    in.Resampler->SetInputData(in.Parts);
+    in.Resampler->SetInputPointFields(scalars, component, pointDOI);
     in.Resampler->SetMode(vtkHybridVolumeBrickResampler::EXACT);
     in.Resampler->SetInterpolationScheme(scheme == ISOPARAMETRIC
         ? vtkHybridVolumeBrickResampler::ISOPARAMETRIC
         : vtkHybridVolumeBrickResampler::MEAN_VALUE);
-    in.Resampler->SetScalarArrayName(hv::BrickArrays::RenderedScalar);
-    in.Resampler->SetDOIArrayName(hv::BrickArrays::RenderedDOI);
     in.Resampler->SetResolutionScale(this->ResampleResolutionScale);
     in.Resampler->OnDemandOn();
+    in.Resampler->Modified(); // a new partition output may be the same object
     in.Resampler->Update();
     // The budget covers every texture the bricks hold (AssignResidency, per view:
     // hvBrickBudget.h). Each visible non-empty brick holds at least its structured
@@ -223,21 +235,8 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
     // the structured bricks out: it decides which bricks are empty, the budget the
     // rest.)
     hv::BrickBudget bb;
-    bb.BaseClass.assign(nb, hv::BrickClass::Unstructured);
-    for (int p = 0; p < nb; ++p)
-    {
-      if (p < in.Classifier->GetNumberOfBricks())
-      {
-        bb.BaseClass[p] = static_cast<hv::BrickClass>(in.Classifier->GetBrickClass(p));
-      }
-      if (bb.BaseClass[p] != hv::BrickClass::Empty)
-      {
-        bb.ByImportance.push_back(p);
-      }
-    }
-    std::stable_sort(bb.ByImportance.begin(), bb.ByImportance.end(),
-      [&](int x, int y)
-      { return in.Classifier->GetBrickImportance(x) > in.Classifier->GetBrickImportance(y); });
+    bb.BaseClass = classes.Classes;
+    bb.ByImportance = classes.ByImportance;
     in.Residency.SetClassification(
       in.Bricks, std::move(bb), budget, this->ResampleResolutionScale, in.Window);
   }

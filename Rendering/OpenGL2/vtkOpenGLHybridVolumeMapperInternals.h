@@ -19,7 +19,7 @@
 #include "hvProgramCache.h"
 #include "hvResidencyManager.h"
 
-#include "vtkHybridVolumeBrickClassifier.h"
+#include "hvBrickSet.h"
 #include "vtkHybridVolumeBrickPartition.h"
 #include "vtkHybridVolumeBrickResampler.h"
 #include "vtkImageData.h"
@@ -41,9 +41,10 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
   std::vector<std::unique_ptr<Brick>> Bricks;
   vtkNew<vtkHybridVolumeBrickPartition> Partition;
   vtkSmartPointer<vtkPartitionedDataSet> Parts;
-  // Classification of the bricks and resampling of the structured ones, redone when
-  // the fields, the budget or the resolution change (ClassKey).
-  vtkNew<vtkHybridVolumeBrickClassifier> Classifier;
+  hv::BrickSet Set; // the typed view of Parts (hvBrickSet.h), valid while Parts lives
+  // The resampling of the structured bricks, from the input's fields (the classes come
+  // from ClassifyBrickSet); redone when the fields, the budget or the resolution change
+  // (ClassKey).
   vtkNew<vtkHybridVolumeBrickResampler> Resampler;
   hv::ClassKey ClassKey;
   // The DOI filter's point DOI and the fields it was computed for.

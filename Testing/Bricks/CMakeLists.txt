@@ -12,6 +12,13 @@ add_executable(TestBrickBudget TestBrickBudget.cxx)
 target_link_libraries(TestBrickBudget PRIVATE HybridVolumeCore)
 target_compile_options(TestBrickBudget PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})
 add_test(NAME bricks.TestBrickBudget COMMAND TestBrickBudget)
+# So is the typed brick set's classification.
+add_executable(TestBrickSet TestBrickSet.cxx)
+target_link_libraries(TestBrickSet PRIVATE HybridVolumeCore)
+target_compile_options(TestBrickSet PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})
+find_package(Threads REQUIRED)
+target_link_libraries(TestBrickSet PRIVATE Threads::Threads)
+add_test(NAME bricks.TestBrickSet COMMAND TestBrickSet)
 
 foreach (test IN LISTS brick_tests)
   add_executable(${test} ${test}.cxx)

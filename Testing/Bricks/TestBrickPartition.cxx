@@ -6,6 +6,7 @@
 // ids, the kD-tree's front-to-back order, determinism, field-only updates, edge
 // cases (1 cell, identical centroids, >64K cells at one spot, 2D/1D cells,
 // quadratic cells).
+#include "hvBrickSet.h"
 #include "hvBrickSetArrays.h"
 #include "hvBrickTestMeshes.h"
 #include "hvBrickTestUtil.h"
@@ -221,6 +222,44 @@ void CheckPartition(const std::string& name, vtkUnstructuredGrid* input, vtkPart
   }
   Expect(violations == 0, name + ": front-to-back order from 20 eyes is a visibility order (" +
       std::to_string(violations) + " violations)");
+
+  // The typed brick set views the same output: counts, regions, topology, ids and
+  // caps of every brick, and the same compositing order.
+  hv::BrickSet set;
+  vtkHybridVolumeBrickPartition::GetBrickSet(out, set);
+  int setMismatches = set.NumberOfBricks() == nb && set.HasTree ? 0 : 1;
+  for (int b = 0; b < std::min(nb, set.NumberOfBricks()); ++b)
+  {
+    auto* brick = vtkUnstructuredGrid::SafeDownCast(out->GetPartition(b));
+    const hv::BrickSetEntry& e = set.Bricks[b];
+    auto* pids = vtkIdTypeArray::SafeDownCast(
+      brick->GetPointData()->GetAbstractArray(hv::BrickArrays::OriginalPointIds));
+    auto* capCell = vtkIntArray::SafeDownCast(
+      brick->GetFieldData()->GetAbstractArray(hv::BrickArrays::CapCell));
+    auto* topo = vtkIdTypeArray::SafeDownCast(
+      brick->GetFieldData()->GetAbstractArray(hv::BrickArrays::BrickTopology));
+    const hv::Box box = hvtest::BrickBox(brick);
+    bool same = e.NumberOfPoints == brick->GetNumberOfPoints() &&
+      e.NumberOfCells == brick->GetNumberOfCells() && e.HasBounds && e.HasTopology && pids &&
+      e.InputPointIds.Size == pids->GetNumberOfValues() && capCell &&
+      e.Caps.NumberOfPolygons() == capCell->GetNumberOfValues() && topo &&
+      e.Topology.faces == topo->GetValue(2) && e.Topology.faceVertexSlots == topo->GetValue(4);
+    for (int a = 0; a < 3; ++a)
+      same = same && e.Bounds.lo[a] == box.lo[a] && e.Bounds.hi[a] == box.hi[a];
+    for (vtkIdType p = 0; same && p < pids->GetNumberOfValues(); ++p)
+      same = e.InputPointIds[p] == pids->GetValue(p);
+    setMismatches += same ? 0 : 1;
+  }
+  const double eye[3] = { 7.5, -3.25, 2.0 };
+  vtkNew<vtkIdList> order;
+  vtkHybridVolumeBrickPartition::GetFrontToBackOrder(out, eye, order);
+  const std::vector<int> setOrder = set.Tree.FrontToBack(eye);
+  bool sameOrder = static_cast<vtkIdType>(setOrder.size()) == order->GetNumberOfIds();
+  for (std::size_t i = 0; sameOrder && i < setOrder.size(); ++i)
+    sameOrder = setOrder[i] == order->GetId(static_cast<vtkIdType>(i));
+  Expect(setMismatches == 0 && sameOrder,
+    name + ": the typed brick set matches the output's arrays brick by brick (" +
+      std::to_string(setMismatches) + " bricks differ) and orders the bricks alike");
 }
 
 // Content signature of a partition output (bricks' cell ids, points and caps).

@@ -1,0 +1,21 @@
+// SPDX-FileCopyrightText: 2026 HybridVolume developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file hvParallel.h
+ * @brief The core's one hook for threads: the VTK adaptors pass vtkSMPTools in, so
+ * that the core stays free of VTK and runs serially in its own tests.
+ */
+#ifndef hvParallel_h
+#define hvParallel_h
+
+#include <functional>
+
+namespace hv
+{
+/// Runs body(begin, end) over the chunks of [0, n), possibly in parallel (the VTK
+/// adaptor passes vtkSMPTools); an empty function runs it in one call.
+using ParallelFor =
+  std::function<void(long long n, const std::function<void(long long, long long)>& body)>;
+}
+
+#endif
