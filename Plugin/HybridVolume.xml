@@ -251,6 +251,15 @@
           resampled 3D texture; the most interesting bricks are raycast cell by cell while
           their cell data fits. 0: every brick resampled (structured).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="StructuredErrorTolerance" command="SetStructuredErrorTolerance"
+        default_values="0.05" number_of_elements="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Still renders raycast a brick cell by cell only where its resampled
+          texture would show: bricks whose texture differs from the field at their points by
+          at most this (root mean square of the colour and opacity differences where either
+          is visible) stay resampled however much budget is left. 0: every brick the budget
+          fits is raycast cell by cell.</Documentation>
+      </DoubleVectorProperty>
     </RepresentationProxy>
 
     <Extension name="UnstructuredGridRepresentation">
@@ -280,6 +289,7 @@
             <Property name="LinearCellTolerance"/>
             <Property name="MaxCellsPerBrick"/>
             <Property name="TextureBudget"/>
+            <Property name="StructuredErrorTolerance"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                 property="Representation" value="Hybrid Volume"/>

@@ -314,6 +314,7 @@ void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxCellsPerBrick: " << this->MaxCellsPerBrick << "\n";
   os << indent << "TextureBudget: " << this->TextureBudget << "\n";
   os << indent << "ResampleResolutionScale: " << this->ResampleResolutionScale << "\n";
+  os << indent << "StructuredErrorTolerance: " << this->StructuredErrorTolerance << "\n";
   os << indent << "Bricks (empty, unstructured, structured): " << this->Stats().NumberOfEmptyBricks
      << ", " << this->Stats().NumberOfUnstructuredBricks << ", "
      << this->Stats().NumberOfStructuredBricks << "\n";

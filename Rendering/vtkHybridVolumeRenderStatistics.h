@@ -41,6 +41,8 @@ struct RenderStatistics
   int NumberOfUnstructuredBricks = 0;
   int NumberOfStructuredBricks = 0;
   int NumberOfResampledBricks = 0;
+  int NumberOfAccurateStructuredBricks = 0;
+  double MaxStructuredError = 0.0;
   int NumberOfResidentBricks = 0;
   int NumberOfEvictedBricks = 0;
   vtkIdType UnstructuredTextureBytes = 0;
@@ -112,6 +114,16 @@ public:
    * resampling and no texture.
    */
   int GetNumberOfResampledBricks() const { return this->Values.NumberOfResampledBricks; }
+  /**
+   * StructuredErrorTolerance in the last frame: the visible bricks kept structured
+   * because their structured form is within the tolerance of their walk, and the
+   * largest structured-form error of the visible checked bricks (hvStructuredForm.h).
+   */
+  int GetNumberOfAccurateStructuredBricks() const
+  {
+    return this->Values.NumberOfAccurateStructuredBricks;
+  }
+  double GetMaxStructuredError() const { return this->Values.MaxStructuredError; }
   /**
    * The texture memory manager: bricks the GPU holds for the last view (those in the
    * view frustum), and how many times a brick was evicted (its textures released)

@@ -6,9 +6,11 @@
 
 namespace hv
 {
-Residency AssignResidency(
-  const BrickBudget& bricks, const std::vector<char>& visible, long long budget, double interactiveShare)
+Residency AssignResidency(const BrickBudget& bricks, const std::vector<char>& visible,
+  long long budget, double interactiveShare, const std::vector<char>& promotable)
 {
+  auto mayPromote = [&](int p)
+  { return promotable.empty() || (static_cast<std::size_t>(p) < promotable.size() && promotable[p]); };
   const std::size_t n = bricks.BaseClass.size();
   Residency r;
   r.Class.assign(n, hv::BrickClass::Empty);
@@ -33,7 +35,8 @@ Residency AssignResidency(
   for (int p : bricks.ByImportance)
   {
     const long long extra = bricks.UnstructuredBytes[p] - bricks.StructuredBytes[p];
-    if (r.Resident[p] && used <= interactiveBudget && extra <= interactiveBudget - used)
+    if (r.Resident[p] && mayPromote(p) && used <= interactiveBudget &&
+      extra <= interactiveBudget - used)
     {
       r.Class[p] = r.InteractiveClass[p] = hv::BrickClass::Unstructured;
       used += extra;
@@ -42,7 +45,8 @@ Residency AssignResidency(
   for (int p : bricks.ByImportance)
   {
     const long long extra = bricks.UnstructuredBytes[p];
-    if (r.Resident[p] && r.Class[p] == hv::BrickClass::Structured && used <= budget && extra <= budget - used)
+    if (r.Resident[p] && mayPromote(p) && r.Class[p] == hv::BrickClass::Structured &&
+      used <= budget && extra <= budget - used)
     {
       r.Class[p] = hv::BrickClass::Unstructured; // and InteractiveClass 2: both forms
       used += extra;

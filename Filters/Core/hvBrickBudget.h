@@ -50,9 +50,11 @@ struct Residency
  * its cell-by-cell bytes less its structured ones); then the still frames' others,
  * while they fit the budget, each adding its whole cell-by-cell bytes (it keeps its
  * structured form for interactive frames). interactiveShare 1: both presets alike.
+ * promotable (per brick; empty: all): a brick marked 0 stays structured however much
+ * room is left (its structured form is known to be as good as its walk).
  */
 Residency AssignResidency(const BrickBudget& bricks, const std::vector<char>& visible,
-  long long budget, double interactiveShare = 1.0);
+  long long budget, double interactiveShare = 1.0, const std::vector<char>& promotable = {});
 }
 
 #endif

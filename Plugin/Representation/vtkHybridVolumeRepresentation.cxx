@@ -266,6 +266,11 @@ void vtkHybridVolumeRepresentation::SetTextureBudgetMiB(double mib)
   this->Mapper->SetTextureBudget(static_cast<vtkIdType>(std::max(0.0, mib) * 1024.0 * 1024.0));
 }
 
+void vtkHybridVolumeRepresentation::SetStructuredErrorTolerance(double tolerance)
+{
+  this->Mapper->SetStructuredErrorTolerance(tolerance);
+}
+
 void vtkHybridVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

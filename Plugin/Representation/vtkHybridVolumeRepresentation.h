@@ -66,6 +66,7 @@ public:
   void SetMaxCellsPerBrick(int cells);
   /** Texture memory budget in MiB (the mapper takes bytes). */
   void SetTextureBudgetMiB(double mib);
+  void SetStructuredErrorTolerance(double tolerance);
   ///@}
 
   ///@{

@@ -22,7 +22,8 @@ set(private_sources
   hvMagnify.cxx
   hvProgramCache.cxx
   hvResidencyManager.cxx
-  vtkOpenGLHybridVolumeMapperBricks.cxx)
+  vtkOpenGLHybridVolumeMapperBricks.cxx
+  vtkOpenGLHybridVolumeMapperChecks.cxx)
 set(private_headers
   hvBrickGeometry.h
   hvBrickPasses.h

@@ -166,8 +166,14 @@ int BrickValues(const BrickGeometry& b, const FieldArrays& fields, int component
     : 0;
 }
 
-bool UploadBrickVolume(const BrickGeometry& b, vtkImageData* image, vtkOpenGLRenderWindow* window,
-  BrickVolume& volume, std::string& error)
+namespace
+{
+// The texels of a structured brick's texture from its resampled image (world frame):
+// RGBA16 (unsigned normalized): scalar over the brick's finite range, DOI clamped to
+// [0,1] as the optical model clamps it, each premultiplied by the validity mask, which
+// filters alongside: half of float RGBA, and the scalar to 1/65535 of the brick's range.
+bool VolumeTexelsOf(vtkImageData* image, std::vector<unsigned short>& voxels, VolumeTexels& v,
+  double& lo, double& span, std::string& error)
 {
   vtkDataArray* s =
     image ? image->GetPointData()->GetArray(hv::BrickArrays::RenderedScalar) : nullptr;
@@ -179,48 +185,104 @@ bool UploadBrickVolume(const BrickGeometry& b, vtkImageData* image, vtkOpenGLRen
     error = "could not be resampled";
     return false;
   }
-  int dims[3];
-  double origin[3], spacing[3];
-  image->GetDimensions(dims);
-  image->GetOrigin(origin);
-  image->GetSpacing(spacing);
-  // RGBA16 (unsigned normalized): scalar over the brick's finite range, DOI clamped
-  // to [0,1] as the optical model clamps it, each premultiplied by the validity
-  // mask, which filters alongside: half of float RGBA, and the scalar to 1/65535 of
-  // the brick's range.
+  image->GetDimensions(v.Dims);
+  image->GetOrigin(v.Origin);
+  image->GetSpacing(v.Spacing);
   const vtkIdType n = image->GetNumberOfPoints();
-  double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX;
-  auto valid = [&](vtkIdType i, double v)
-  { return !(m && !(m->GetComponent(i, 0) > 0.5)) && !std::isnan(v) && !std::isinf(v); };
+  lo = VTK_DOUBLE_MAX;
+  double hi = -VTK_DOUBLE_MAX;
+  auto valid = [&](vtkIdType i, double x)
+  { return !(m && !(m->GetComponent(i, 0) > 0.5)) && !std::isnan(x) && !std::isinf(x); };
   for (vtkIdType i = 0; i < n; ++i)
   {
-    const double v = s->GetComponent(i, 0);
-    if (valid(i, v))
+    const double x = s->GetComponent(i, 0);
+    if (valid(i, x))
     {
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
     }
   }
   if (!(hi >= lo))
   {
     lo = hi = 0.0;
   }
-  const double span = hi > lo ? hi - lo : 1.0;
-  std::vector<unsigned short> voxels(4 * static_cast<std::size_t>(n), 0);
+  span = hi > lo ? hi - lo : 1.0;
+  voxels.assign(4 * static_cast<std::size_t>(n), 0);
   auto unorm = [](double x)
   { return static_cast<unsigned short>(std::lround(std::min(1.0, std::max(0.0, x)) * 65535.0)); };
   for (vtkIdType i = 0; i < n; ++i)
   {
-    const double v = s->GetComponent(i, 0);
-    if (!valid(i, v))
+    const double x = s->GetComponent(i, 0);
+    if (!valid(i, x))
     {
       continue; // outside the mesh: no value, weight 0
     }
     const double doi = d ? d->GetComponent(i, 0) : 1.0;
-    voxels[4 * i] = unorm((v - lo) / span);
+    voxels[4 * i] = unorm((x - lo) / span);
     voxels[4 * i + 1] = unorm(std::isnan(doi) ? 0.0 : doi);
     voxels[4 * i + 2] = 65535;
   }
+  v.Texels = voxels.data();
+  return true;
+}
+}
+
+bool CheckStructuredForm(const BrickGeometry& g, vtkImageData* image, const FieldArrays& fields,
+  int component, std::vector<FormCheck>& checks, std::string& error)
+{
+  checks.clear();
+  std::vector<unsigned short> voxels;
+  VolumeTexels v;
+  double lo = 0, span = 1;
+  if (!VolumeTexelsOf(image, voxels, v, lo, span, error))
+  {
+    return false;
+  }
+  const vtkIdType np = g.Grid->GetNumberOfPoints();
+  const float nan = std::nanf("");
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    double x[3];
+    g.Grid->GetPoint(i, x);
+    bool inBox = true;
+    for (int a = 0; a < 3; ++a)
+    {
+      inBox = inBox && x[a] >= g.PartitionBox[2 * a] && x[a] <= g.PartitionBox[2 * a + 1];
+    }
+    if (!inBox)
+    {
+      continue; // the brick's texture covers only its box
+    }
+    const vtkIdType ip = g.InputPoint(i);
+    FormCheck c{ static_cast<float>(TupleValue(fields.Scalars, ip, component)), nan, nan, nan };
+    if (fields.PointDOI)
+    {
+      c.DOI = ClampedDOI(fields.PointDOI->GetComponent(ip, 0));
+    }
+    double scalar, doi;
+    if (SampleVolume(v, x, scalar, doi))
+    {
+      c.TextureScalar = static_cast<float>(lo + span * scalar);
+      c.TextureDOI = fields.PointDOI ? static_cast<float>(doi) : nan;
+    }
+    checks.push_back(c);
+  }
+  return true;
+}
+
+bool UploadBrickVolume(const BrickGeometry& b, vtkImageData* image, vtkOpenGLRenderWindow* window,
+  BrickVolume& volume, std::string& error)
+{
+  std::vector<unsigned short> voxels;
+  VolumeTexels texels;
+  double lo = 0, span = 1;
+  if (!VolumeTexelsOf(image, voxels, texels, lo, span, error))
+  {
+    return false;
+  }
+  const int* dims = texels.Dims;
+  const double* origin = texels.Origin;
+  const double* spacing = texels.Spacing;
   auto t = vtkSmartPointer<vtkTextureObject>::New();
   t->SetContext(window);
   t->SetInternalFormat(GL_RGBA16);

@@ -12,6 +12,7 @@
 #include "hvBrickGeometry.h"
 #include "hvBrickResources.h"
 #include "hvCacheKeys.h"
+#include "hvStructuredForm.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -45,6 +46,25 @@ struct FieldArrays
   bool BrushDOI;
 };
 
+/** Where the samples' DOI comes from for these fields (HV_DOI_MODE); pointDOIFilter:
+ *  a DOI filter computes a point DOI where no array gives one. */
+inline DOISource DOISourceOf(const FieldArrays& fields, bool pointDOIFilter)
+{
+  if (fields.DOIOnCells)
+  {
+    return DOISource::Cells;
+  }
+  if (fields.DOIFunction)
+  {
+    return DOISource::OpacityMap;
+  }
+  if (fields.BrushDOI)
+  {
+    return DOISource::Brushes;
+  }
+  return fields.DOI || pointDOIFilter ? DOISource::Points : DOISource::Constant;
+}
+
 /** A DOI value as optical-model.md defines it: the data are clamped to [0,1] (before
  *  any interpolation); NaN stays NaN (transparent). */
 inline float ClampedDOI(double d)
@@ -76,6 +96,15 @@ int BrickValues(const BrickGeometry& b, const FieldArrays& fields, int component
  *  RGBA16 3D texture in `volume`, in g's local frame; false with error set on failure. */
 bool UploadBrickVolume(const BrickGeometry& g, vtkImageData* image,
   vtkOpenGLRenderWindow* window, BrickVolume& volume, std::string& error);
+
+/**
+ * The checks of a structured brick's form (hvStructuredForm.h): at each of g's points
+ * inside its partition box, the field (the DOI where it is a point array) and what
+ * the texture UploadBrickVolume makes of `image` gives there. False with error set
+ * when the image cannot make a texture.
+ */
+bool CheckStructuredForm(const BrickGeometry& g, vtkImageData* image, const FieldArrays& fields,
+  int component, std::vector<FormCheck>& checks, std::string& error);
 
 /**
  * What a resident brick of class `drawn` (and `interactive` in interactive frames)

@@ -74,10 +74,12 @@ struct ResidencyKey
   ClassKey Classes;
   int EyeBrick = -1;
   double InteractiveShare = -1.0;
+  std::vector<char> Promotable; // hv::AssignResidency's (empty: every brick)
 
   auto Tie() const
   {
-    return std::tuple_cat(std::tie(Visible), Classes.Tie(), std::tie(EyeBrick, InteractiveShare));
+    return std::tuple_cat(
+      std::tie(Visible), Classes.Tie(), std::tie(EyeBrick, InteractiveShare, Promotable));
   }
 };
 

@@ -10,6 +10,7 @@
 
 #include "hvBrickGeometry.h"
 #include "hvBrickResources.h"
+#include "hvStructuredForm.h"
 
 #include <memory>
 
@@ -23,6 +24,15 @@ struct GPUBrick
   }
   const std::unique_ptr<const BrickGeometry> Geometry;
   BrickResources GPU;
+  // How far its structured form is from its walk (hvStructuredForm.h): the checks at
+  // its points, made once per classification (they outlive the 3D texture), and their
+  // error under the frame's optics (-1: not evaluated for them).
+  struct StructuredCheck
+  {
+    bool Made = false;
+    std::vector<FormCheck> Checks;
+    double Error = -1;
+  } Check;
 };
 }
 

@@ -71,7 +71,8 @@ bool ResidencyManager::Assign(const ResidencyKey& key)
   if (this->Budgeted)
   {
     this->Current =
-      AssignResidency(this->Classification, key.Visible, this->Budget, key.InteractiveShare);
+      AssignResidency(
+        this->Classification, key.Visible, this->Budget, key.InteractiveShare, key.Promotable);
   }
   else
   {

@@ -55,6 +55,9 @@ public:
   long long StructuredBytesNeeded() const { return this->Current.StructuredBytes; }
   long long BudgetBytes() const { return this->Budget; }
 
+  /** Whether a classification applies, and brick p's class in it (Empty or not). */
+  bool Classified() const { return this->Budgeted; }
+  BrickClass BaseClass(std::size_t p) const { return this->Classification.BaseClass[p]; }
   BrickClass Class(std::size_t p) const { return this->Current.Class[p]; }
   BrickClass InteractiveClass(std::size_t p) const { return this->Current.InteractiveClass[p]; }
   bool Resident(std::size_t p) const { return this->Current.Resident[p] != 0; }

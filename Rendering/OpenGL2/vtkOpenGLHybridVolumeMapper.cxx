@@ -311,7 +311,12 @@ bool vtkOpenGLHybridVolumeMapper::PrepareView(
     const hv::BrickGeometry& b = *in.Bricks[p]->Geometry;
     visible[p] = !b.Mesh.Boundary.empty() && !hv::OutsideFrustum(b, f.WCDC);
   }
-  this->AssignResidency(visible);
+  std::vector<char> promotable;
+  if (!this->PromotableBricks(visible, vol->GetProperty(), promotable))
+  {
+    return false;
+  }
+  this->AssignResidency(visible, promotable);
   const double uploadStart = vtkTimerLog::GetUniversalTime();
   if (!this->UploadBricks(window, f.FieldsKey))
   {

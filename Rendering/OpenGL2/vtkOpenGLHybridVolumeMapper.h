@@ -122,8 +122,14 @@ private:
   /** The interactive preset's accumulation magnified to the frame (hvMagnify.h); the
    *  programs from the cache. False on error. */
   bool Magnify(vtkOpenGLRenderWindow* window, const double eye[3], vtkMatrix4x4* wcdc);
-  /** The texture memory manager: classes and residency of the bricks for this view. */
-  void AssignResidency(const std::vector<char>& visible);
+  /** The texture memory manager: classes and residency of the bricks for this view
+   *  (promotable: hv::AssignResidency's). */
+  void AssignResidency(const std::vector<char>& visible, const std::vector<char>& promotable);
+  /** StructuredErrorTolerance: the bricks whose structured form is not known to be
+   *  within it (empty: no check applies). Still frames check the visible bricks first.
+   *  False on error. */
+  bool PromotableBricks(const std::vector<char>& visible, vtkVolumeProperty* property,
+    std::vector<char>& promotable);
   /** The colour map for the shaders; `scalarWindow` gets the window. False on error. */
   bool UploadColorMap(
     vtkOpenGLRenderWindow* window, vtkVolumeProperty* property, double scalarWindow[2]);

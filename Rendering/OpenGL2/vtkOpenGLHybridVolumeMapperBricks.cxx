@@ -241,6 +241,10 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
       in.Bricks, std::move(bb), budget, this->ResampleResolutionScale, in.Window);
   }
   this->Stats().NumberOfResampledBricks = 0;
+  for (auto& b : in.Bricks)
+  {
+    b->Check = hv::GPUBrick::StructuredCheck(); // the resampling changed
+  }
   // Structured bricks are resampled when first drawn (UploadBrickVolume).
   this->Stats().LastResampleSeconds = vtkTimerLog::GetUniversalTime() - resampleStart;
   return true;
@@ -297,11 +301,13 @@ void vtkOpenGLHybridVolumeMapper::CountTextureBytes(int w, int h, int rw, int rh
 // The texture memory manager: which bricks the GPU holds for this view, in which
 // form (hvBrickBudget.h), reassigned when the visible bricks or the classification
 // change. Without classification every visible brick is cell by cell.
-void vtkOpenGLHybridVolumeMapper::AssignResidency(const std::vector<char>& visible)
+void vtkOpenGLHybridVolumeMapper::AssignResidency(
+  const std::vector<char>& visible, const std::vector<char>& promotable)
 {
   vtkInternals& in = *this->Internals;
   hv::ResidencyKey key;
   key.Visible = visible;
+  key.Promotable = promotable;
   key.Classes = in.ClassKey;
   key.EyeBrick = in.EyeBrick;
   key.InteractiveShare = this->InteractiveUnstructuredShare;
@@ -400,15 +406,7 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
     in.ScalarRange[0] = in.ScalarRange[1] = 0.0;
   }
   in.ScalarOnCells = fields.ScalarsOnCells;
-  using hv::DOISource;
-  const DOISource doi = fields.DOIOnCells
-    ? DOISource::Cells
-    : (fields.DOIFunction
-          ? DOISource::OpacityMap
-          : (fields.BrushDOI ? DOISource::Brushes
-                             : ((fields.DOI || this->DOIFilter) ? DOISource::Points
-                                                                : DOISource::Constant)));
-  in.DOIMode = doi;
+  in.DOIMode = hv::DOISourceOf(fields, this->DOIFilter != nullptr);
 
   return true;
 }

@@ -28,6 +28,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkSmartPointer.h"
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -53,6 +54,8 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
   // The texture memory manager: the budget, each brick's class and residency for the
   // view, and every upload and eviction (hvResidencyManager.h).
   hv::ResidencyManager Residency;
+  // The optics the bricks' structured-form errors were evaluated for (PromotableBricks).
+  std::array<double, 8> OpticsKey{};
   // An eye inside the mesh: the brick and cell around it (-1: none), found for the
   // eye position EyeAt of mesh build EyeBuild.
   int EyeBrick = -1, EyeBuild = -1;

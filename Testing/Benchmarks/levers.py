@@ -57,13 +57,15 @@ def main():
         for setting in parts[1:]:
             name, value = setting.split("=")
             getattr(gl.mapper, "Set" + name)(float(value) if "." in value or "e" in value else int(value))
-        gl.render()
+        first = gl.render()
         times = [gl.render() for _ in range(2)]
         rgba = vtk_to_numpy(gl.image().GetPointData().GetScalars()).reshape(size, size, 4).astype(float)
         st = gl.mapper.GetLastRenderStatistics()
-        print("  %-55s %.3f s  RMSE %.2f  walked %d of %d bricks, %d linear cells" % (
-            variant, statistics.median(times), rmse(bench._composite(rgba, background)),
-            st.GetLastNumberOfWalkedBricks(), st.GetLastNumberOfBricks(), st.GetNumberOfLinearCells()), flush=True)
+        print("  %-55s %.3f s (first %.3f s)  RMSE %.2f  walked %d of %d bricks, %d linear cells, "
+              "%d accurate structured (max error %.3g)" % (
+                  variant, statistics.median(times), first, rmse(bench._composite(rgba, background)),
+                  st.GetLastNumberOfWalkedBricks(), st.GetLastNumberOfBricks(), st.GetNumberOfLinearCells(),
+                  st.GetNumberOfAccurateStructuredBricks(), st.GetMaxStructuredError()), flush=True)
     return 0
 
 

@@ -19,6 +19,11 @@ target_compile_options(TestBrickSet PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})
 find_package(Threads REQUIRED)
 target_link_libraries(TestBrickSet PRIVATE Threads::Threads)
 add_test(NAME bricks.TestBrickSet COMMAND TestBrickSet)
+# And the structured-form check.
+add_executable(TestStructuredForm TestStructuredForm.cxx)
+target_link_libraries(TestStructuredForm PRIVATE HybridVolumeCore)
+target_compile_options(TestStructuredForm PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})
+add_test(NAME bricks.TestStructuredForm COMMAND TestStructuredForm)
 
 foreach (test IN LISTS brick_tests)
   add_executable(${test} ${test}.cxx)

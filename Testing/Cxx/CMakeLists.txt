@@ -47,6 +47,7 @@ set(mapper_tests
   FieldOnlyUpdates
   BrickSeams
   StructuredBricks
+  StructuredErrors
   InteractiveStructured
   LinearCells
   OnDemandResampling

@@ -216,6 +216,10 @@ bool RenderBoth(vtkDataSet* grid, const char* array, const std::string& tf, cons
   {
     mapper->SetMaxCellsPerBrick(cellsPerBrick);
   }
+  // The image tests hold the walk and the budget's classes to the reference; the
+  // structured-form check (which keeps accurate bricks structured) is
+  // TestMapperStructuredErrors's, which sets it.
+  mapper->SetStructuredErrorTolerance(0.0);
   if (settings)
   {
     settings(mapper);
@@ -244,6 +248,8 @@ bool RenderBoth(vtkDataSet* grid, const char* array, const std::string& tf, cons
   out.Empty = mapper->GetLastRenderStatistics()->GetNumberOfEmptyBricks();
   out.Unstructured = mapper->GetLastRenderStatistics()->GetNumberOfUnstructuredBricks();
   out.Structured = mapper->GetLastRenderStatistics()->GetNumberOfStructuredBricks();
+  out.Accurate = mapper->GetLastRenderStatistics()->GetNumberOfAccurateStructuredBricks();
+  out.MaxStructuredError = mapper->GetLastRenderStatistics()->GetMaxStructuredError();
   out.UnstructuredBytes = mapper->GetLastRenderStatistics()->GetUnstructuredTextureBytes();
   out.StructuredBytes = mapper->GetLastRenderStatistics()->GetStructuredTextureBytes();
   out.GLError = mapper->GetLastRenderStatistics()->GetLastOpenGLError();
@@ -359,6 +365,7 @@ bool KeptMapper::Setup(vtkUnstructuredGrid* grid, const std::string& tf, const s
   this->Mapper->SetInputData(grid);
   this->Mapper->SetScalarArrayName("Temperature");
   this->Mapper->SetMaxCellsPerBrick(4000);
+  this->Mapper->SetStructuredErrorTolerance(0.0); // as RenderBoth
   this->Mapper->CaptureImageOn();
   this->Volume->SetMapper(this->Mapper);
   this->Volume->SetProperty(this->Property);

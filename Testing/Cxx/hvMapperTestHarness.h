@@ -88,6 +88,8 @@ struct Images
   int Preset = -1;
   int Bricks = 0, RenderedBricks = 0, BoxMarched = 0, Resampled = 0;
   int Empty = 0, Unstructured = 0, Structured = 0;
+  int Accurate = 0;            // structured because within StructuredErrorTolerance
+  double MaxStructuredError = 0;
   long long UnstructuredBytes = 0, StructuredBytes = 0;
   long long LinearCells = 0;
   unsigned int GLError = 0;
@@ -111,8 +113,10 @@ std::vector<float> ReferenceImage(
 
 // Renders the scene (`tf`, `cam`: JSON) with a new mapper in a new Size x Size window,
 // then with the reference renderer, into `out`. cellsPerBrick < 0 keeps the mapper's
-// default; `settings` (if any) is applied to the mapper before the render. False if
-// the scene does not parse or apply.
+// default; `settings` (if any) is applied to the mapper before the render. The mapper's
+// StructuredErrorTolerance is 0 unless `settings` sets it (the walk and the budget's
+// classes are what the image tests hold to the reference). False if the scene does not
+// parse or apply.
 bool RenderBoth(vtkDataSet* grid, const char* array, const std::string& tf, const std::string& cam,
   int scheme, Images& out, int preset = vtkHybridVolumeMapper::STILL, vtkIdType cellsPerBrick = -1,
   const MapperSettings& settings = nullptr);

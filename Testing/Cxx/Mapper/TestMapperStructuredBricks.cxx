@@ -158,6 +158,7 @@ void TestStructuredBricks()
     mapper->SetScalarArrayName("s");
     mapper->SetMaxCellsPerBrick(40);
     mapper->CaptureImageOn();
+    mapper->SetStructuredErrorTolerance(0.0); // the budget's classes alone, as RenderBoth
     vtkNew<vtkVolumeProperty> property;
     vtkNew<vtkVolume> volume;
     volume->SetMapper(mapper);

@@ -86,6 +86,9 @@ def _check_numbers(args):
     budget = getattr(args, "budget", None)
     if budget is not None and not (math.isfinite(budget) and 0 <= budget * 1024 * 1024 <= ID_MAX):
         raise UserError("--budget must be a finite number of MiB of at least 0, got %s" % args.budget)
+    tolerance = getattr(args, "structured_tolerance", None)
+    if tolerance is not None and not (math.isfinite(tolerance) and 0 <= tolerance <= 1):
+        raise UserError("--structured-tolerance must be a number in [0, 1], got %s" % tolerance)
     if getattr(args, "time", None) is not None and not math.isfinite(args.time):
         raise UserError("--time must be a finite number, got %s" % args.time)
 
@@ -194,7 +197,8 @@ def _render_opengl(args, grid, scene, t_read):
         raise NoOpenGL(reason)
     budget = None if args.budget is None else int(args.budget * 1024 * 1024)
     gl = GLRenderer(grid, args.array, scene, args.quality, args.scheme, args.bricks, budget,
-                    component=args.component)
+                    component=args.component,
+                    structured_tolerance=getattr(args, "structured_tolerance", None))
     ok, message = gl.supported()
     if not ok:
         raise NoOpenGL(message)
@@ -247,6 +251,9 @@ def _render_opengl(args, grid, scene, t_read):
                    # Cells of the walked bricks without scheme samples (LinearCellTolerance).
                    "linear_cells": st.GetNumberOfLinearCells(),
                    "resampled": st.GetNumberOfResampledBricks(),
+                   # Kept structured: their texture within StructuredErrorTolerance of the walk.
+                   "accurate_structured": st.GetNumberOfAccurateStructuredBricks(),
+                   "max_structured_error": st.GetMaxStructuredError(),
                    # The texture memory manager: bricks in view on the GPU, evictions so far.
                    "resident": st.GetNumberOfResidentBricks(), "evicted": st.GetNumberOfEvictedBricks()},
         # Brick textures (what the budget bounds); the screen targets and colour map apart.
@@ -367,6 +374,10 @@ def build_parser():
     r.add_argument("--budget", type=float, metavar="MIB",
                    help="OpenGL backend: texture budget in MiB for all brick textures (default 128); "
                         "the least important bricks are resampled to 3D textures, the rest raycast cell by cell")
+    r.add_argument("--structured-tolerance", type=float, metavar="E",
+                   help="OpenGL backend: still renders raycast a brick cell by cell only where its "
+                        "resampled texture differs from the field by more than E (colour and opacity, "
+                        "RMS where visible; default 0.05; 0: every brick the budget fits)")
     r.add_argument("--progressive", type=int, metavar="N",
                    help="OpenGL backend, not interactive: also render progressively, N bricks per "
                         "render, writing each partial image as OUTPUT.partNN.png")

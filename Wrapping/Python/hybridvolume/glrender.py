@@ -46,7 +46,7 @@ class GLRenderer:
     """An off-screen window with one vtkVolume drawn by vtkHybridVolumeMapper."""
 
     def __init__(self, grid, array, scene, quality="still", scheme="mvc", cells_per_brick=None,
-                 budget_bytes=None, component=-1):
+                 budget_bytes=None, component=-1, structured_tolerance=None):
         from vtkmodules.vtkRenderingCore import vtkRenderer, vtkVolume, vtkVolumeProperty
         import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
         from . import vtkHybridVolumeMapper
@@ -84,6 +84,8 @@ class GLRenderer:
             self.mapper.SetMaxCellsPerBrick(int(cells_per_brick))
         if budget_bytes is not None:
             self.mapper.SetTextureBudget(int(budget_bytes))
+        if structured_tolerance is not None:
+            self.mapper.SetStructuredErrorTolerance(float(structured_tolerance))
         self.property = vtkVolumeProperty()
         self.volume = vtkVolume()
         self.volume.SetMapper(self.mapper)
