@@ -57,6 +57,15 @@ int main()
   Expect(r.Class == Classes({ 1, 0, 2, 1 }),
     "budget 90 (exactly two promotions): bricks 3 and 0 are promoted, in importance order");
 
+  // Brick 3's structured form is as good as its walk: it stays structured, and the
+  // room goes to the next brick in importance order (0).
+  r = hv::AssignResidency(b, all, 30 + 60, 1.0, { 1, 1, 1, 0 });
+  Expect(r.Class == Classes({ 1, 0, 1, 2 }),
+    "budget 90, brick 3 not promotable: bricks 0 and 2 are promoted instead");
+  r = hv::AssignResidency(b, all, 1000, 1.0, { 0, 0, 0, 0 });
+  Expect(r.Class == Classes({ 2, 0, 2, 2 }) && r.InteractiveClass == r.Class,
+    "no brick promotable: every brick structured in both presets whatever the budget");
+
   r = hv::AssignResidency(b, { 0, 1, 1, 0 }, 30 + 30);
   Expect(r.Resident == std::vector<char>({ 0, 1, 1, 0 }), "out of view: not resident");
   Expect(r.StructuredBytes == 10 && r.Class == Classes({ 2, 0, 1, 2 }),
