@@ -273,7 +273,10 @@ public:
    * until points or cells change); each brick is rendered with its own local origin
    * and buffers, clipped to its box, front to back, entered at its caps (the exact
    * sections of its straddling cells with the box). Default 65536, the paper's brick
-   * size; 0 renders the grid as one brick, always cell by cell (no texture budget).
+   * size; a grid of more than half of it is split in two at least (bricks of at most
+   * max(MaxCellsPerBrick / 2, half the grid)), so that the texture budget and
+   * StructuredErrorTolerance apply to it. 0 renders the grid as one brick, always cell
+   * by cell (no texture budget).
    */
   vtkSetClampMacro(MaxCellsPerBrick, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(MaxCellsPerBrick, vtkIdType);
@@ -320,8 +323,8 @@ public:
    * the transfer function applied), as a root mean square over the points where
    * either form is visible (Filters/Core/hvStructuredForm.h). A brick whose difference
    * is at most StructuredErrorTolerance stays structured however much budget is left;
-   * the others are promoted as TextureBudget allows. Interactive frames use the
-   * differences the still frames found. Default 0.05 (measured on meshes of other
+   * the others are promoted as TextureBudget allows. Interactive frames check at most
+   * InteractiveResampleLimit more bricks each and use what was found. Default 0.05 (measured on meshes of other
    * generators: smooth scenes 0.012-0.045, their structured images within 0.15/255 of
    * the walked ones; steep layers 0.036-0.40, 0.36/255 to 4.7/255). 0:
    * no check, every brick the budget fits is walked (the paper's rule alone). Not used

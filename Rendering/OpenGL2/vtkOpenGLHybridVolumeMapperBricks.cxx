@@ -67,10 +67,17 @@ bool vtkOpenGLHybridVolumeMapper::PrepareBricks(vtkUnstructuredGrid* input, bool
   input->GetBounds(root);
   // Built here, then frozen: a brick's geometry never changes after (hvBrickGeometry.h).
   std::vector<std::unique_ptr<hv::BrickGeometry>> geometry;
-  if (this->MaxCellsPerBrick > 0 && input->GetNumberOfCells() > this->MaxCellsPerBrick)
+  // A grid of more than half a brick is split in two at least, so that its classes (and
+  // the structured-form check) apply to it too: a single brick is always walked. Bricks
+  // of grids above MaxCellsPerBrick are as before.
+  const vtkIdType cells = input->GetNumberOfCells();
+  const vtkIdType perBrick = cells > this->MaxCellsPerBrick
+    ? this->MaxCellsPerBrick
+    : std::max<vtkIdType>(this->MaxCellsPerBrick / 2, (cells + 1) / 2);
+  if (this->MaxCellsPerBrick > 0 && cells > this->MaxCellsPerBrick / 2 && cells > 1)
   {
     in.Partition->SetInputData(input);
-    in.Partition->SetMaxCellsPerBrick(this->MaxCellsPerBrick);
+    in.Partition->SetMaxCellsPerBrick(perBrick);
     in.Partition->SetComputeCaps(true); // the brick entries (hvGPUBrick.h AddCaps)
     in.Partition->Update();
     in.Parts = in.Partition->GetOutput();

@@ -96,15 +96,20 @@ bool vtkOpenGLHybridVolumeMapper::PromotableBricks(
   }
   // Still frames check the bricks in view (resampled once per classification: the
   // structured form every visible brick holds under the budget); interactive frames
-  // use what still frames found.
+  // check at most InteractiveResampleLimit more each and use what was found.
   const double start = vtkTimerLog::GetUniversalTime();
   const std::size_t nb = in.Bricks.size();
-  for (std::size_t p = 0; p < nb && f.Preset != INTERACTIVE; ++p)
+  int checks = 0;
+  for (std::size_t p = 0; p < nb; ++p)
   {
     hv::GPUBrick& b = *in.Bricks[p];
     if (!visible[p] || r.BaseClass(p) == hv::BrickClass::Empty || b.Check.Made)
     {
       continue;
+    }
+    if (f.Preset == INTERACTIVE && checks++ >= this->InteractiveResampleLimit)
+    {
+      break;
     }
     std::string error;
     if (!hv::CheckStructuredForm(*b.Geometry, in.Resampler->GetBrickImage(static_cast<int>(p)),
