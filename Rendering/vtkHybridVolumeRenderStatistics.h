@@ -43,6 +43,7 @@ struct RenderStatistics
   int NumberOfResampledBricks = 0;
   int NumberOfAccurateStructuredBricks = 0;
   double MaxStructuredError = 0.0;
+  double StructuredSceneError = 0.0;
   int NumberOfResidentBricks = 0;
   int NumberOfEvictedBricks = 0;
   vtkIdType UnstructuredTextureBytes = 0;
@@ -116,14 +117,17 @@ public:
   int GetNumberOfResampledBricks() const { return this->Values.NumberOfResampledBricks; }
   /**
    * StructuredErrorTolerance in the last frame: the visible bricks kept structured
-   * because their structured form is within the tolerance of their walk, and the
-   * largest structured-form error of the visible checked bricks (hvStructuredForm.h).
+   * because their structured forms are within the tolerance of their walk, the largest
+   * structured-form error of one visible checked brick, and the error the bricks kept
+   * structured leave over the scene (their RMS; at most the tolerance;
+   * hvStructuredForm.h).
    */
   int GetNumberOfAccurateStructuredBricks() const
   {
     return this->Values.NumberOfAccurateStructuredBricks;
   }
   double GetMaxStructuredError() const { return this->Values.MaxStructuredError; }
+  double GetStructuredSceneError() const { return this->Values.StructuredSceneError; }
   /**
    * The texture memory manager: bricks the GPU holds for the last view (those in the
    * view frustum), and how many times a brick was evicted (its textures released)

@@ -141,6 +141,7 @@ struct FormError
   double RMS = 0;
   double Max = 0; ///< the worst check
   long long Visible = 0;
+  double SquaredSum() const { return this->RMS * this->RMS * static_cast<double>(this->Visible); }
 };
 
 /// The structured form's error over the checks (0 without visible checks).
@@ -162,6 +163,38 @@ inline FormError StructuredFormError(
   }
   e.RMS = e.Visible > 0 ? std::sqrt(sum / static_cast<double>(e.Visible)) : 0.0;
   return e;
+}
+
+/**
+ * Which of the checked bricks to walk: those whose structured form's error is above
+ * `tolerance`. Per brick, not over the scene: the scene's RMS is a weighted mean of the
+ * bricks' (never above the largest), and walking only until it is within the tolerance
+ * left visible errors where a feature is thinner than the cells (a tanh layer of a sixth
+ * of a cell: image RMSE 0.021 against 0.0015 per brick, TestMapperStructuredErrors);
+ * smaller bricks make this rule walk more, never less. `checked[b]` 0: not known, not
+ * walked here (the budget decides). Returns per brick 1 to walk; `remaining` gets the RMS
+ * over the visible checks of the checked bricks left structured.
+ */
+inline std::vector<char> BricksToWalk(const std::vector<FormError>& errors,
+  const std::vector<char>& checked, double tolerance, double& remaining)
+{
+  std::vector<char> walk(errors.size(), 0);
+  double sum = 0, count = 0;
+  for (std::size_t b = 0; b < errors.size(); ++b)
+  {
+    if (b >= checked.size() || !checked[b])
+    {
+      continue;
+    }
+    walk[b] = errors[b].RMS > tolerance ? 1 : 0;
+    if (!walk[b])
+    {
+      sum += errors[b].SquaredSum();
+      count += static_cast<double>(errors[b].Visible);
+    }
+  }
+  remaining = count > 0 ? std::sqrt(sum / count) : 0.0;
+  return walk;
 }
 }
 

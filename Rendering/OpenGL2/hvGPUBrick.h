@@ -26,12 +26,13 @@ struct GPUBrick
   BrickResources GPU;
   // How far its structured form is from its walk (hvStructuredForm.h): the checks at
   // its points, made once per classification (they outlive the 3D texture), and their
-  // error under the frame's optics (-1: not evaluated for them).
+  // error under the frame's optics (Evaluated: for the optics of in.OpticsKey).
   struct StructuredCheck
   {
     bool Made = false;
     std::vector<FormCheck> Checks;
-    double Error = -1;
+    bool Evaluated = false;
+    FormError Error;
   } Check;
 };
 }

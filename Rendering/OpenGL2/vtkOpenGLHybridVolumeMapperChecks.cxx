@@ -88,6 +88,7 @@ bool vtkOpenGLHybridVolumeMapper::PromotableBricks(
   promotable.clear();
   this->Stats().NumberOfAccurateStructuredBricks = 0;
   this->Stats().MaxStructuredError = 0.0;
+  this->Stats().StructuredSceneError = 0.0;
   hv::ResidencyManager& r = in.Residency;
   const bool checked = f.Preset == STILL || f.Preset == CUSTOM || f.Preset == INTERACTIVE;
   if (!(this->StructuredErrorTolerance > 0) || !r.Classified() || !checked)
@@ -119,7 +120,7 @@ bool vtkOpenGLHybridVolumeMapper::PromotableBricks(
       return false;
     }
     b.Check.Made = true;
-    b.Check.Error = -1;
+    b.Check.Evaluated = false;
   }
 
   // The errors under this frame's optics, evaluated again when they change.
@@ -154,28 +155,44 @@ bool vtkOpenGLHybridVolumeMapper::PromotableBricks(
     in.OpticsKey = opticsKey;
     for (auto& b : in.Bricks)
     {
-      b->Check.Error = -1;
+      b->Check.Evaluated = false;
     }
   }
-  promotable.assign(nb, 1);
+  // The visible checked bricks whose structured forms are off by more than the
+  // tolerance are the budget's to walk (hv::BricksToWalk); the others stay structured.
+  std::vector<hv::FormError> errors(nb);
+  std::vector<char> checkedInView(nb, 0);
   for (std::size_t p = 0; p < nb; ++p)
   {
     hv::GPUBrick::StructuredCheck& c = in.Bricks[p]->Check;
     if (!c.Made)
     {
-      continue; // not known: the budget decides
+      continue;
     }
-    if (c.Error < 0)
+    if (!c.Evaluated)
     {
-      const hv::FormError e = hv::StructuredFormError(c.Checks, std::cref(optics));
-      c.Error = e.RMS;
+      c.Error = hv::StructuredFormError(c.Checks, std::cref(optics));
+      c.Evaluated = true;
     }
+    errors[p] = c.Error;
+    checkedInView[p] = visible[p];
     if (visible[p])
     {
-      this->Stats().MaxStructuredError = std::max(this->Stats().MaxStructuredError, c.Error);
+      this->Stats().MaxStructuredError = std::max(this->Stats().MaxStructuredError, c.Error.RMS);
     }
-    promotable[p] = c.Error > this->StructuredErrorTolerance ? 1 : 0;
-    this->Stats().NumberOfAccurateStructuredBricks += visible[p] && !promotable[p] ? 1 : 0;
+  }
+  double remaining = 0;
+  const std::vector<char> walk =
+    hv::BricksToWalk(errors, checkedInView, this->StructuredErrorTolerance, remaining);
+  this->Stats().StructuredSceneError = remaining;
+  promotable.assign(nb, 1);
+  for (std::size_t p = 0; p < nb; ++p)
+  {
+    if (checkedInView[p] && !walk[p])
+    {
+      promotable[p] = 0;
+      ++this->Stats().NumberOfAccurateStructuredBricks;
+    }
   }
   this->Stats().LastResampleSeconds += vtkTimerLog::GetUniversalTime() - start;
   return true;

@@ -62,10 +62,11 @@ def main():
         rgba = vtk_to_numpy(gl.image().GetPointData().GetScalars()).reshape(size, size, 4).astype(float)
         st = gl.mapper.GetLastRenderStatistics()
         print("  %-55s %.3f s (first %.3f s)  RMSE %.2f  walked %d of %d bricks, %d linear cells, "
-              "%d accurate structured (max error %.3g)" % (
+              "%d accurate structured (max error %.3g, scene %.3g)" % (
                   variant, statistics.median(times), first, rmse(bench._composite(rgba, background)),
                   st.GetLastNumberOfWalkedBricks(), st.GetLastNumberOfBricks(), st.GetNumberOfLinearCells(),
-                  st.GetNumberOfAccurateStructuredBricks(), st.GetMaxStructuredError()), flush=True)
+                  st.GetNumberOfAccurateStructuredBricks(), st.GetMaxStructuredError(),
+                  st.GetStructuredSceneError()), flush=True)
     return 0
 
 

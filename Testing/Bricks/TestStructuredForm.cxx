@@ -135,6 +135,31 @@ int main()
     Expect(std::fabs(e.Max - 0.8) < 1e-6,
       "a point the texture misses counts its opacity; a NaN field point counts nothing");
   }
+  {
+    // Bricks of RMS 0.2, 0.3, 0, 0.1 over 100 visible checks each, and an unchecked
+    // brick of a large error.
+    std::vector<hv::FormError> errors(5);
+    const double rms[5] = { 0.2, 0.3, 0.0, 0.1, 0.9 };
+    for (int b = 0; b < 5; ++b)
+    {
+      errors[b].RMS = rms[b];
+      errors[b].Visible = 100;
+    }
+    const std::vector<char> checked = { 1, 1, 1, 1, 0 };
+    double remaining = 0;
+    std::vector<char> walk = hv::BricksToWalk(errors, checked, 0.15, remaining);
+    // Left structured: bricks 2 and 3, sqrt((0 + 1) / 200).
+    Expect(walk == std::vector<char>({ 1, 1, 0, 0, 0 }) &&
+        std::fabs(remaining - std::sqrt(1.0 / 200)) < 1e-12,
+      "the bricks above the tolerance are walked; the rest's RMS over the scene");
+    walk = hv::BricksToWalk(errors, checked, 0.3, remaining);
+    Expect(walk == std::vector<char>({ 0, 0, 0, 0, 0 }) &&
+        std::fabs(remaining - std::sqrt(14.0 / 400)) < 1e-12,
+      "none above the tolerance: nothing walked (unchecked bricks are the budget's)");
+    walk = hv::BricksToWalk(errors, checked, 0.0, remaining);
+    Expect(walk == std::vector<char>({ 1, 1, 0, 1, 0 }) && remaining == 0,
+      "tolerance 0: every checked brick with an error is walked");
+  }
   std::printf("%d failure(s)\n", failures);
   return failures == 0 ? 0 : 1;
 }

@@ -250,6 +250,7 @@ bool RenderBoth(vtkDataSet* grid, const char* array, const std::string& tf, cons
   out.Structured = mapper->GetLastRenderStatistics()->GetNumberOfStructuredBricks();
   out.Accurate = mapper->GetLastRenderStatistics()->GetNumberOfAccurateStructuredBricks();
   out.MaxStructuredError = mapper->GetLastRenderStatistics()->GetMaxStructuredError();
+  out.StructuredSceneError = mapper->GetLastRenderStatistics()->GetStructuredSceneError();
   out.UnstructuredBytes = mapper->GetLastRenderStatistics()->GetUnstructuredTextureBytes();
   out.StructuredBytes = mapper->GetLastRenderStatistics()->GetStructuredTextureBytes();
   out.GLError = mapper->GetLastRenderStatistics()->GetLastOpenGLError();

@@ -89,7 +89,7 @@ struct Images
   int Bricks = 0, RenderedBricks = 0, BoxMarched = 0, Resampled = 0;
   int Empty = 0, Unstructured = 0, Structured = 0;
   int Accurate = 0;            // structured because within StructuredErrorTolerance
-  double MaxStructuredError = 0;
+  double MaxStructuredError = 0, StructuredSceneError = 0;
   long long UnstructuredBytes = 0, StructuredBytes = 0;
   long long LinearCells = 0;
   unsigned int GLError = 0;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 using namespace hvtest;
 
@@ -49,11 +50,22 @@ std::string BrushOn(const char* array, double low, double high, double smooth)
   return TF(buf);
 }
 
+double RMSE(const std::vector<float>& a, const std::vector<float>& b)
+{
+  double sum = 0;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+  {
+    sum += (a[i] - b[i]) * (a[i] - b[i]);
+  }
+  return a.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(a.size()));
+}
+
 void Print(const char* what, const Images& im)
 {
   std::printf("  %s: %d empty, %d unstructured, %d structured (%d within the tolerance), "
-              "largest structured error %.4f\n",
-    what, im.Empty, im.Unstructured, im.Structured, im.Accurate, im.MaxStructuredError);
+              "largest brick error %.4f, over the scene %.4f\n",
+    what, im.Empty, im.Unstructured, im.Structured, im.Accurate, im.MaxStructuredError,
+    im.StructuredSceneError);
 }
 
 // StructuredErrorTolerance: still frames walk a brick only where its structured form
@@ -88,8 +100,8 @@ void TestStructuredErrors()
   hvtest::Check(walked.Structured == 0 && walked.Unstructured > 1 && walked.Accurate == 0,
     "structured errors: without the check the budget walks every non-empty brick");
   hvtest::Check(checked.Unstructured == 0 && checked.Structured == walked.Unstructured &&
-      checked.Accurate == checked.Structured && checked.MaxStructuredError > 0 &&
-      checked.MaxStructuredError <= tolerance,
+      checked.Accurate == checked.Structured && checked.StructuredSceneError > 0 &&
+      checked.StructuredSceneError <= tolerance,
     "structured errors: a smooth field keeps every brick structured, each within the "
     "tolerance");
   Compare("structured errors: smooth, checked bricks vs the reference", checked, StructuredBound,
@@ -99,11 +111,9 @@ void TestStructuredErrors()
   // crosses are not empty, and their textures smear it.
   const std::string steep = BrushOn("layer", 0.35, 0.65, 0.1);
   Images layerChecked, layerStructured;
-  const MapperSettings allStructured = [tolerance](vtkHybridVolumeMapper* m)
-  {
-    m->SetTextureBudget(0);
-    m->SetStructuredErrorTolerance(tolerance);
-  };
+  // Tolerance 1: every brick structured, and the error they would leave over the scene.
+  const MapperSettings allStructured = [](vtkHybridVolumeMapper* m)
+  { m->SetStructuredErrorTolerance(1.0); };
   if (!RenderBoth(bar, "layer", steep, cam, vtkHybridVolumeMapper::MEAN_VALUE, layerChecked,
         vtkHybridVolumeMapper::STILL, cellsPerBrick, check) ||
     !RenderBoth(bar, "layer", steep, cam, vtkHybridVolumeMapper::MEAN_VALUE, layerStructured,
@@ -112,25 +122,26 @@ void TestStructuredErrors()
     return;
   }
   Print("steep layer, default tolerance", layerChecked);
-  Print("steep layer, budget 0", layerStructured);
-  // The bricks the layer's brush only touches with its tails stay structured; exactly
-  // those whose textures are off by more than the tolerance are walked.
-  const int offBricks = layerStructured.Structured - layerStructured.Accurate;
-  hvtest::Check(offBricks > 0 && layerChecked.Unstructured == offBricks &&
-      layerChecked.Accurate == layerStructured.Accurate &&
-      layerStructured.MaxStructuredError > tolerance,
-    "structured errors: the bricks whose textures miss the steep layer (" +
-      std::to_string(offBricks) + ") are walked, the others stay structured");
-  // The walked image is the walk's (within 1/255 of the reference, as every walked
-  // scene); the all-structured one is not, which is why the check walks them.
+  Print("steep layer, tolerance 1", layerStructured);
+  // The bricks whose textures are off by more than the tolerance are walked: some of
+  // the layer's bricks (its brush's tails leave others within it).
+  hvtest::Check(layerStructured.Unstructured == 0 &&
+      layerStructured.MaxStructuredError > tolerance && layerChecked.Unstructured > 0 &&
+      layerChecked.Unstructured + layerChecked.Accurate == layerStructured.Structured &&
+      layerChecked.StructuredSceneError <= tolerance,
+    "structured errors: the layer's bricks whose textures are off by more than the "
+    "tolerance are walked, the others stay structured");
+  // What the walked bricks buy: the image is within the walk's bound of the reference
+  // (measured 0.0015 float RMSE), and far closer to it than with every brick structured.
   Compare("structured errors: steep layer, checked bricks vs the reference", layerChecked,
     1.0 / 255.0, 2.0 / 255.0);
-  const double structuredError = MaxDifference(layerStructured.Mapper, layerStructured.Reference);
-  const double checkedError = MaxDifference(layerChecked.Mapper, layerChecked.Reference);
-  std::printf("  steep layer: max difference to the reference %.4f walked, %.4f structured\n",
+  const double structuredError = RMSE(layerStructured.Mapper, layerStructured.Reference);
+  const double checkedError = RMSE(layerChecked.Mapper, layerChecked.Reference);
+  std::printf("  steep layer: RMSE to the reference %.5f checked, %.5f all structured\n",
     checkedError, structuredError);
-  hvtest::Check(structuredError > 4.0 * checkedError,
-    "structured errors: the structured form of the layer's bricks would show");
+  hvtest::Check(checkedError < 0.25 * structuredError,
+    "structured errors: walking the layer's worst bricks brings the image closer to the "
+    "reference");
 }
 }
 
