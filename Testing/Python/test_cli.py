@@ -74,6 +74,10 @@ errors = [
     ("budget inf", ["render", mesh, "--array", "Temperature", "--backend", "opengl", "--budget", "inf", "-o", png], "--budget"),
     ("budget too large", ["render", mesh, "--array", "Temperature", "--backend", "opengl", "--budget", "1e30", "-o", png], "--budget"),
     ("negative budget", ["render", mesh, "--array", "Temperature", "--backend", "opengl", "--budget", "-1", "-o", png], "--budget"),
+    ("structured tolerance nan", ["render", mesh, "--array", "Temperature", "--backend", "opengl",
+                                  "--structured-tolerance", "nan", "-o", png], "--structured-tolerance"),
+    ("structured tolerance above 1", ["render", mesh, "--array", "Temperature", "--backend", "opengl",
+                                      "--structured-tolerance", "2", "-o", png], "--structured-tolerance"),
     ("negative bricks", ["render", mesh, "--array", "Temperature", "--backend", "opengl", "--bricks", "-5", "-o", png], "--bricks"),
     ("too many bricks", ["render", mesh, "--array", "Temperature", "--backend", "opengl", "--bricks", "1" + "0" * 25, "-o", png],
      "--bricks"),
@@ -175,6 +179,18 @@ if c1 == 0 and c2 == 0:
     b = st.get("bricks", {})
     check(b.get("resident", 0) >= 1 and b.get("evicted", -1) == 0,
           "stats: the bricks in view are resident, none evicted in one view (%s)" % b)
+# --structured-tolerance reaches the mapper: 0 walks every brick the budget fits, 1 none.
+tol_stats = {}
+for tol in ("0", "1"):
+    path = os.path.join(tmp, "tol%s.json" % tol)
+    c, _, e = run("render", mesh, "--array", "Temperature", "--backend", "opengl", "--bricks", "4000",
+                  "--structured-tolerance", tol, "-o", os.path.join(tmp, "tol%s.png" % tol), "--stats", path,
+                  *scene_args)
+    tol_stats[tol] = json.load(open(path))["bricks"] if c == 0 else {}
+b0, b1 = tol_stats["0"], tol_stats["1"]
+check(b0.get("walked", 0) > 0 and b0.get("accurate_structured", -1) == 0 and b1.get("walked", -1) == 0 and
+      b1.get("accurate_structured", 0) == b1.get("resident", -1) - b1.get("empty", 0),
+      "--structured-tolerance 0 walks the bricks, 1 keeps every brick in view structured (%s / %s)" % (b0, b1))
 # Progressive rendering: partial images of 2 bricks each, the last one the full image.
 prog_png = os.path.join(tmp, "prog.png")
 prog_stats, single_stats = os.path.join(tmp, "prog.json"), os.path.join(tmp, "single.json")
