@@ -18,6 +18,7 @@ hybridvolume_python_test(python.readme_examples "${HYBRIDVOLUME_PYTHON}" test_re
 hybridvolume_python_test(python.demo "${HYBRIDVOLUME_PYTHON}" test_demo.py)
 hybridvolume_python_test(python.brick_variants "${HYBRIDVOLUME_PYTHON}" test_brick_variants.py)
 hybridvolume_python_test(python.cell_shapes "${HYBRIDVOLUME_PYTHON}" test_cell_shapes.py)
+hybridvolume_python_test(python.polyhedra_walk "${HYBRIDVOLUME_PYTHON}" test_polyhedra_walk.py)
 hybridvolume_python_test(python.default_look "${HYBRIDVOLUME_PYTHON}" test_default_look.py)
 hybridvolume_python_test(python.doi_functions "${HYBRIDVOLUME_PYTHON}" test_doi_functions.py)
 hybridvolume_python_test(python.camera_model "${HYBRIDVOLUME_PYTHON}" test_camera_model.py)

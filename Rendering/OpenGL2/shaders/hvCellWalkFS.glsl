@@ -6,13 +6,13 @@
 // rasterizer gave its pixel to a boundary triangle it misses.
 
 // The exit of the ray from `cell`, entered through triangle `tri` at tIn (from
-// `fromCell`, -1 none): the nearest face triangle the ray leaves through, by the
-// sign of its hit test, at or after tIn; failing that, the nearest such hit behind
-// tIn, and failing that, the nearest leaving plane (hvRayCaster.cxx). Returns the
-// exit triangle, -1 if the walk is lost, and its corners and neighbour (exit4, as
-// in_triangles holds them: the walk reads them once).
-int FindExit(int tri, int cell, int fromCell, ivec4 header, float tIn, out float tOut,
-  out vec3 bOut, out ivec4 exit4)
+// `fromCell`, -1 none, entered at fromIn): the nearest face triangle the ray leaves
+// through, by the sign of its hit test, at or after tIn; failing that, the nearest
+// such hit behind tIn, and failing that, the nearest leaving plane (hvRayCaster.cxx).
+// Returns the exit triangle, -1 if the walk is lost, and its corners and neighbour
+// (exit4, as in_triangles holds them: the walk reads them once).
+int FindExit(int tri, int cell, int fromCell, float fromIn, ivec4 header, float tIn,
+  out float tOut, out vec3 bOut, out ivec4 exit4)
 {
   float tolerance = 1e-5 * texelFetch(in_cellValues, cell).z;
   int exitTri = -1;
@@ -30,6 +30,16 @@ int FindExit(int tri, int cell, int fromCell, ivec4 header, float tIn, out float
   float behindT = -1e30;
   vec3 behindB = vec3(0.0);
   ivec4 behind4 = ivec4(0);
+  // The ray came from fromCell without going any length in it: through an edge or a
+  // corner the two cells share, where round-off may let each one's faces send the
+  // ray back into the other at tIn, again and again. Back it goes then only if it
+  // does not go on in this cell, i.e. it enters this cell again (enterT) before it
+  // leaves it some other way.
+  bool bounced = fromCell >= 0 && tIn - fromIn <= tolerance;
+  int backTri = -1;
+  float backT = 1e30, enterT = 1e30;
+  vec3 backB = vec3(0.0);
+  ivec4 back4 = ivec4(0);
   for (int t = header.x; t < header.x + header.y; ++t)
   {
     if (t == tri)
@@ -42,6 +52,10 @@ int FindExit(int tri, int cell, int fromCell, ivec4 header, float tIn, out float
     bool hit = IntersectCorners(t4, T, B, det);
     if (!(det < 0.0))
     {
+      if (bounced && hit && det > 0.0 && T > tIn + tolerance)
+      {
+        enterT = min(enterT, T);
+      }
       continue; // only faces the ray leaves through
     }
     if (!(T >= tIn - tolerance))
@@ -57,7 +71,18 @@ int FindExit(int tri, int cell, int fromCell, ivec4 header, float tIn, out float
       }
       continue;
     }
-    if (hit && T < bestT)
+    if (hit && bounced && T <= tIn + tolerance && t4.w >= 0 &&
+      texelFetch(in_triangleCell, t4.w).x == fromCell)
+    {
+      if (T < backT)
+      {
+        backTri = t;
+        backT = T;
+        backB = B;
+        back4 = t4;
+      }
+    }
+    else if (hit && T < bestT)
     {
       bestT = T;
       bestB = B;
@@ -71,6 +96,13 @@ int FindExit(int tri, int cell, int fromCell, ivec4 header, float tIn, out float
       nearB = B;
       near4 = t4;
     }
+  }
+  if (backTri >= 0 && (exitTri < 0 || enterT < bestT))
+  {
+    exitTri = backTri;
+    bestT = backT;
+    bestB = backB;
+    best4 = back4;
   }
   if (exitTri < 0 && behindTri >= 0)
   {

@@ -5,7 +5,8 @@
 // HybridVolume entry pass, fragment shader: keeps the boundary triangles the ray of
 // this pixel enters through (outward normal against the ray) that lie behind the
 // exit of the previous depth peel; the depth test then keeps the nearest one, whose
-// index the walk pass reads.
+// index the walk pass reads. Where the previous walk handed its ray on (hvRayFS.glsl
+// ResumeCode), every fragment gives the face it goes on from instead.
 // The triangle of this fragment: primitive gl_PrimitiveID of a draw that starts at
 // entry in_firstEntry of the brick's entry list.
 uniform isamplerBuffer in_boundary;
@@ -27,6 +28,17 @@ void main()
   if (tExit >= 3.0e38)
   {
     discard;
+  }
+  if (IsResumeCode(previous.y))
+  {
+    // The previous walk stopped inside the cells (out of loop trips): the ray goes on
+    // from the face it reached, whichever triangle this fragment is (from an eye
+    // outside the brick's cells, the ray entered them through one of these).
+    fragOutput0 = ResumedTriangle(previous.y);
+#if HV_RANK_BY_BOX
+    gl_FragDepth = 0.0;
+#endif
+    return;
   }
   ip_triangle = texelFetch(in_boundary, gl_PrimitiveID + in_firstEntry).x;
   vec3 dir = PixelRay();

@@ -69,6 +69,23 @@ float PeelExit(float tEntry, float tExit)
   return max(tExit, tEntry + 2e-5 * abs(tEntry));
 }
 
+// A walk that ran out of loop trips (hvWalkFS.glsl LoopsSpent) hands its ray on to
+// the next peel: the second entry of its exit record is then ResumeCode(the face to
+// go on from) instead of its entry triangle (>= -1), and the next entry pass gives
+// the pixel that face.
+int ResumeCode(int tri)
+{
+  return -2 - tri;
+}
+bool IsResumeCode(int code)
+{
+  return code < -1;
+}
+int ResumedTriangle(int code)
+{
+  return -2 - code;
+}
+
 // The parameter where the ray along dir meets the plane of triangle tri, and nd, the
 // dot of the triangle's (outward) normal with dir: < 0 where the ray enters.
 float PlaneT(int tri, vec3 dir, out float nd)

@@ -47,6 +47,30 @@ bool GroupReady(bool pending)
 #endif
 }
 
+// Mesa's llvmpipe counts the loop trips of a shader invocation (its SIMD group) in
+// all loops together and, after 65535 (LP_MAX_TGSI_LOOP_ITERATIONS), ends every loop
+// after its first trip: a walk through many cells of many faces (each mean value
+// sample loops over the cell's points, edges and triangles) would then leave cells
+// by the wrong faces. The walk loop ends too then, so each of its iterations may
+// keep the face where the ray entered its cell; a walk that ends that way, or finds
+// the trips spent where it ends, hands the ray on to the next peel from that face
+// (hvEntryFS.glsl), with a new count. Whether the trips are spent: two trips of a
+// loop the compiler cannot unroll (in_maxSteps >= 16; trips is no induction
+// variable) make one then.
+bool LoopsSpent()
+{
+  int trips = 0;
+  for (int i = 0; i < in_maxSteps; ++i)
+  {
+    trips += in_maxSteps > 0 ? 1 : 0;
+    if (trips >= 2)
+    {
+      break;
+    }
+  }
+  return trips < 2;
+}
+
 uniform int in_insideMesh; // the brick lies inside the mesh (hv::BoxContact::Inside)
 // The eye lies in the brick's cells (in_eyeCellCount > 0): in the brick's first peel
 // every ray starts in the cell around the eye that it leaves the eye into (several
@@ -70,7 +94,7 @@ int EyeStart(out int cell, out float tIn, out vec3 bIn)
     ivec4 exit4;
     int tri = FindEntry(c, header, 0.0, tC, bC);
     if (tri < 0 || tC > 1e-5 * texelFetch(in_cellValues, c).z ||
-      FindExit(tri, c, -1, header, tC, tO, bO, exit4) < 0 || !(tO > 0.0))
+      FindExit(tri, c, -1, 0.0, header, tC, tO, bO, exit4) < 0 || !(tO > 0.0))
     {
       continue;
     }
@@ -196,38 +220,62 @@ void main()
   ivec4 exit4 = ivec4(0);
   int steps = 0;
   int fromCell = -1;
+  float cellIn = tIn, fromIn = 0.0; // where the ray entered cell and fromCell
   float ll = in_ll;
+  // Where the next peel goes on if this one runs out of loop trips: the face by which
+  // the ray entered the current cell, at resumeT, with the colour up to there; in the
+  // first cell, this peel's start (a lane may wait there for samples while the others
+  // of its group spend the trips).
+  int resumeTri = fromEye ? tri : entry;
+  float resumeT = tEntry;
+  vec4 resumeAcc = vec4(0.0);
+  // done: the walk ended itself (else llvmpipe's bound ended this loop, or its own).
+  bool spent = false, done = false, stepped = false;
   for (int it = 0; it < 4 * in_maxSteps; ++it)
   {
+    // Here no loop has been cut short yet (llvmpipe would have ended this one): the
+    // cell just entered is where the next peel may go on.
+    if (stepped)
+    {
+      resumeTri = tri;
+      resumeT = tIn;
+      resumeAcc = g_acc;
+      stepped = false;
+    }
     if (Opaque() || steps >= in_maxSteps)
     {
+      done = true;
       break;
     }
+    bool stop = false;
     if (!pending)
     {
       if (!haveExit)
       {
         header = texelFetch(in_cells, cell);
         vec3 bOut;
-        exitTri = FindExit(tri, cell, fromCell, header, tIn, tOut, bOut, exit4);
-        if (exitTri < 0)
+        exitTri = FindExit(tri, cell, fromCell, fromIn, header, tIn, tOut, bOut, exit4);
+        if (exitTri >= 0)
         {
-          break; // lost: end this peel here
-        }
-        vOut = FaceValuesAt(exit4, cell, bOut);
-        haveExit = true;
+          vOut = FaceValuesAt(exit4, cell, bOut);
+          haveExit = true;
 #if HV_INTERIOR
-        k = floor(tIn / ll) + 1.0;
-        // No scheme samples where the point fields are linear (the linear samples
-        // are the scheme's there: hvLinearFit.h).
-        interior = header.z >= 0 && k * ll < tOut && texelFetch(in_cellValues, cell).w < 0.5;
-        if (interior)
-        {
-          LoadCell(header); // once per cell, not per sample
-        }
+          k = floor(tIn / ll) + 1.0;
+          // No scheme samples where the point fields are linear (the linear samples
+          // are the scheme's there: hvLinearFit.h).
+          interior = header.z >= 0 && k * ll < tOut && texelFetch(in_cellValues, cell).w < 0.5;
+          if (interior)
+          {
+            LoadCell(header); // once per cell, not per sample
+          }
 #endif
+        }
       }
-      if (interior && k * ll < tOut)
+      if (!haveExit)
+      {
+        stop = true; // lost: end this peel here
+      }
+      else if (interior && k * ll < tOut)
       {
         pending = true;
       }
@@ -240,9 +288,9 @@ void main()
         if (tOut >= g_tb1)
         {
           beyond = true; // past the box (which the ray never re-enters): done here
-          break;
+          stop = true;
         }
-        if (neighbour < 0)
+        else if (neighbour < 0)
         {
           if (neighbour == HV_NEIGHBOUR_MESH_BOUNDARY && !Opaque() && InBox(tOut))
           {
@@ -255,16 +303,29 @@ void main()
           // mesh again.
           beyond = tOut >= g_tb0 && (neighbour == HV_NEIGHBOUR_BRICK_CUT ||
                       (neighbour == HV_NEIGHBOUR_MESH_BOUNDARY && in_insideMesh != 0));
-          break;
+          stop = true;
         }
-        tri = neighbour;
-        fromCell = cell;
-        cell = texelFetch(in_triangleCell, tri).x;
-        tIn = tOut;
-        vIn = vOut;
-        haveExit = false;
-        interior = false;
+        else
+        {
+          tri = neighbour;
+          fromCell = cell;
+          cell = texelFetch(in_triangleCell, tri).x;
+          fromIn = cellIn;
+          cellIn = tOut;
+          tIn = tOut;
+          vIn = vOut;
+          haveExit = false;
+          interior = false;
+          stepped = true;
+        }
       }
+    }
+    // Where the walk ends, it is right only if no loop of this iteration was cut short.
+    if (stop)
+    {
+      spent = LoopsSpent();
+      done = true;
+      break;
     }
 #if HV_INTERIOR
     if (GroupReady(pending))
@@ -278,6 +339,14 @@ void main()
       pending = false;
     }
 #endif
+  }
+  if (spent || !done)
+  {
+    // Drop what the current cell added (its loops may have been cut short): the next
+    // peel walks on from the cell's entry with a new count of trips.
+    fragOutput0 = resumeAcc;
+    fragOutput1 = ivec2(floatBitsToInt(resumeT), ResumeCode(resumeTri));
+    return;
   }
   fragOutput0 = g_acc;
   fragOutput1 = ivec2(floatBitsToInt(Opaque() || beyond ? 3.0e38 : PeelExit(tEntry, exitT)), entry);
