@@ -375,22 +375,12 @@ namespace
 {
 static_assert(sizeof(vtkIdType) == sizeof(long long), "the brick set views vtkIdType ids as long long");
 
+// (Field data, point data or cell data: vtkDataSetAttributes is a vtkFieldData.)
 template <typename ArrayT, typename T>
-hv::ArrayView<T> ViewOf(vtkFieldData* fd, const char* name, int components)
+hv::ArrayView<T> ViewOf(vtkFieldData* fd, const char* name, int components = 1)
 {
   auto* a = ArrayT::SafeDownCast(fd->GetAbstractArray(name));
   if (!a || a->GetNumberOfComponents() != components)
-  {
-    return {};
-  }
-  return { reinterpret_cast<const T*>(a->GetPointer(0)), a->GetNumberOfValues() };
-}
-
-template <typename ArrayT, typename T>
-hv::ArrayView<T> ViewOf(vtkDataSetAttributes* attrs, const char* name)
-{
-  auto* a = ArrayT::SafeDownCast(attrs->GetAbstractArray(name));
-  if (!a || a->GetNumberOfComponents() != 1)
   {
     return {};
   }

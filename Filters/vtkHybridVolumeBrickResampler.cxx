@@ -8,6 +8,7 @@
 #include "hvBrickSetArrays.h"
 #include "hvConvexClip.h"
 #include "hvInterpolation.h"
+#include "hvVTKArrays.h"
 
 #include "vtkCellArray.h"
 #include "vtkCharArray.h"
@@ -86,7 +87,7 @@ struct CellData
   std::vector<std::vector<int>> faces;
 };
 
-void GetCell(vtkUnstructuredGrid* g, vtkIdTypeArray* gids, vtkIdType c, vtkIdList* tmp, CellData& d)
+void GetCell(vtkUnstructuredGrid* g, const long long* gids, vtkIdType c, vtkIdList* tmp, CellData& d)
 {
   d.type = g->GetCellType(c);
   vtkIdType n;
@@ -100,7 +101,7 @@ void GetCell(vtkUnstructuredGrid* g, vtkIdTypeArray* gids, vtkIdType c, vtkIdLis
     double p[3];
     g->GetPoint(ids[j], p);
     d.pts[j] = glm::dvec3(p[0], p[1], p[2]);
-    d.gids[j] = gids ? gids->GetValue(ids[j]) : ids[j];
+    d.gids[j] = gids ? gids[ids[j]] : ids[j];
   }
   d.faces.clear();
   if (d.type == VTK_POLYHEDRON)
@@ -134,20 +135,7 @@ struct Channel
   double Value(vtkIdType local) const
   {
     const vtkIdType i = this->InputIds ? this->InputIds[local] : local;
-    double v = 0;
-    if (this->Component >= 0 || this->Array->GetNumberOfComponents() == 1)
-    {
-      v = this->Array->GetComponent(i, std::max(0, this->Component));
-    }
-    else
-    {
-      for (int c = 0; c < this->Array->GetNumberOfComponents(); ++c)
-      {
-        const double x = this->Array->GetComponent(i, c);
-        v += x * x;
-      }
-      v = std::sqrt(v);
-    }
+    double v = hv::TupleValue(this->Array, i, this->Component);
     if (this->InputIds)
     {
       // As the GPU's vertex set holds them: floats, the DOI clamped to [0, 1] as the
@@ -253,8 +241,7 @@ vtkImageData* vtkHybridVolumeBrickResampler::GetBrickImage(int b)
   {
     return cache.Image;
   }
-  auto* gids =
-    vtkIdTypeArray::SafeDownCast(pd->GetAbstractArray(hv::BrickArrays::OriginalPointIds));
+  const long long* gids = inputIds; // the diagonal rule decides by the input's ids
   const vtkIdType nc = g->GetNumberOfCells();
 
   // Grid over the brick's region.

@@ -9,22 +9,6 @@
 
 namespace hv
 {
-namespace
-{
-void RunParallel(const ParallelFor& parallelFor, long long n,
-  const std::function<void(long long, long long)>& body)
-{
-  if (parallelFor)
-  {
-    parallelFor(n, body);
-  }
-  else
-  {
-    body(0, n);
-  }
-}
-}
-
 long long UnstructuredBrickBytes(const BrickSetEntry& brick)
 {
   BrickTopology t = brick.Topology;

@@ -16,6 +16,20 @@ namespace hv
 /// adaptor passes vtkSMPTools); an empty function runs it in one call.
 using ParallelFor =
   std::function<void(long long n, const std::function<void(long long, long long)>& body)>;
+
+/// body over [0, n) through parallelFor, or in one call without one.
+inline void RunParallel(
+  const ParallelFor& parallelFor, long long n, const std::function<void(long long, long long)>& body)
+{
+  if (parallelFor)
+  {
+    parallelFor(n, body);
+  }
+  else
+  {
+    body(0, n);
+  }
+}
 }
 
 #endif

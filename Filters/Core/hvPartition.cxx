@@ -76,15 +76,7 @@ std::vector<float> CellCentroids(
       }
     }
   };
-  const long long n = static_cast<long long>(volumeCells.size());
-  if (parallelFor)
-  {
-    parallelFor(n, body);
-  }
-  else
-  {
-    body(0, n);
-  }
+  RunParallel(parallelFor, static_cast<long long>(volumeCells.size()), body);
   return centroids;
 }
 

@@ -413,7 +413,6 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
     in.ScalarRange[0] = in.ScalarRange[1] = 0.0;
   }
   in.ScalarOnCells = fields.ScalarsOnCells;
-  in.DOIMode = hv::DOISourceOf(fields, this->DOIFilter != nullptr);
 
   return true;
 }
@@ -676,5 +675,8 @@ bool vtkOpenGLHybridVolumeMapper::EnsureFields(
   }
   in.ClassKey = classKey;
   fields.PointDOI = fields.DOIFunction || fields.BrushDOI ? nullptr : pointDOI.GetPointer();
+  // Where the samples' DOI comes from this frame (the structured-form check, the
+  // uniforms and the opacity map read it).
+  in.DOIMode = hv::DOISourceOf(fields, this->DOIFilter != nullptr);
   return true;
 }

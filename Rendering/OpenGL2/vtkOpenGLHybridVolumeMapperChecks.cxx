@@ -135,8 +135,7 @@ bool vtkOpenGLHybridVolumeMapper::PromotableBricks(
   }
   optics.Iso = this->OpticalModel == ISO;
   optics.ContextLuminance = this->ContextLuminance;
-  // (The frame's DOI source: in.DOIMode is set by the uploads, after this.)
-  optics.DOIMode = hv::DOISourceOf(f.Fields, this->DOIFilter != nullptr);
+  optics.DOIMode = in.DOIMode;
   optics.DOIFunction = f.Fields.DOIFunction;
   if (optics.DOIMode == hv::DOISource::Brushes && this->DOIFilter)
   {
