@@ -1,7 +1,12 @@
 # SPDX-FileCopyrightText: 2026 HybridVolume developers
 # SPDX-License-Identifier: BSD-3-Clause
-# Headless rendering needs an X server (Debian's VTK is X11 only): the entry script
-# `./hv test` starts Xvfb and exports DISPLAY before running ctest.
+# Tests render through EGL where DISPLAY is unset (HybridVolume::RenderingEGL; the
+# entry script runs the suite so) and through X where it is set.
+if (HYBRIDVOLUME_EGL_WINDOW)
+  set(HYBRIDVOLUME_WINDOW_MODULES HybridVolume::RenderingEGL)
+else ()
+  set(HYBRIDVOLUME_WINDOW_MODULES)
+endif ()
 set(HYBRIDVOLUME_TEST_ENV
   "PYTHONPATH=${HYBRIDVOLUME_PYTHON_DIR}"
   "VTK_SMP_BACKEND_IN_USE=STDThread"

@@ -15,7 +15,10 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODVolume.h"
+#include "vtkPVProcessWindow.h"
 #include "vtkPVRenderView.h"
+#include "vtkProcessModule.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolumeProperty.h"
@@ -94,6 +97,42 @@ int vtkHybridVolumeRepresentation::RequestData(
   return this->Superclass::RequestData(request, inputVector, outputVector);
 }
 
+namespace
+{
+// Whether the view draws through HybridVolume's EGL window (pvpython) or into the
+// context of a process window that is one (pvbatch).
+bool DrawsThroughEGL(vtkRenderWindow* window)
+{
+  if (!window)
+  {
+    return false;
+  }
+  if (window->IsA("vtkHybridVolumeEGLRenderWindow"))
+  {
+    return true;
+  }
+  vtkRenderWindow* process =
+    window->IsA("vtkGenericOpenGLRenderWindow") ? vtkPVProcessWindow::GetRenderWindow() : nullptr;
+  return process && process->IsA("vtkHybridVolumeEGLRenderWindow");
+}
+}
+
+bool vtkHybridVolumeRepresentation::NeedsDistributedRendering()
+{
+  // ParaView 5.11 judges whether a view can render where its data is by opening an X
+  // display (vtkPVRenderingCapabilitiesInformation); through the EGL window there is
+  // none, and the view, told that this representation needs distributed rendering,
+  // would report on every frame that it is unavailable. In one process there is
+  // nothing to distribute: the request is left out there. Across ranks it stays, and
+  // so does ParaView's report (the ranks would composite nothing).
+  auto* view = vtkPVRenderView::SafeDownCast(this->GetView());
+  auto* pm = vtkProcessModule::GetProcessModule();
+  const bool oneProcess = pm && pm->GetNumberOfLocalPartitions() <= 1 &&
+    pm->GetProcessType() != vtkProcessModule::PROCESS_SERVER;
+  return !(view && !view->GetRemoteRenderingAvailable() && oneProcess &&
+    DrawsThroughEGL(view->GetRenderWindow()));
+}
+
 int vtkHybridVolumeRepresentation::ProcessViewRequest(
   vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
 {
@@ -108,11 +147,17 @@ int vtkHybridVolumeRepresentation::ProcessViewRequest(
     vtkPVRenderView::SetGeometryBounds(inInfo, this, this->DataBounds);
     vtkPVRenderView::SetOrderedCompositingConfiguration(
       inInfo, this, vtkPVRenderView::USE_BOUNDS_FOR_REDISTRIBUTION);
-    vtkPVRenderView::SetRequiresDistributedRendering(inInfo, this, true);
+    if (this->NeedsDistributedRendering())
+    {
+      vtkPVRenderView::SetRequiresDistributedRendering(inInfo, this, true);
+    }
   }
   else if (request_type == vtkPVView::REQUEST_UPDATE_LOD())
   {
-    vtkPVRenderView::SetRequiresDistributedRenderingLOD(inInfo, this, true);
+    if (this->NeedsDistributedRendering())
+    {
+      vtkPVRenderView::SetRequiresDistributedRenderingLOD(inInfo, this, true);
+    }
   }
   else if (request_type == vtkPVView::REQUEST_RENDER())
   {
@@ -137,8 +182,8 @@ void vtkHybridVolumeRepresentation::UpdateMapperParameters()
     vtkDataArray* scalars = this->Mapper->FindScalarArray(input);
     std::ostringstream key;
     key << input << ':' << (input ? input->GetMTime() : 0) << ':' << scalars << ':'
-        << (scalars ? scalars->GetMTime() : 0) << ':' << this->Mapper->GetScalarComponent()
-        << ':' << (this->Mapper->GetDOIArrayName() ? this->Mapper->GetDOIArrayName() : "");
+        << (scalars ? scalars->GetMTime() : 0) << ':' << this->Mapper->GetScalarComponent() << ':'
+        << (this->Mapper->GetDOIArrayName() ? this->Mapper->GetDOIArrayName() : "");
     if (key.str() != this->AutoUnitDistanceKey)
     {
       this->AutoUnitDistanceKey = key.str();

@@ -103,6 +103,10 @@ protected:
   double AutoUnitDistance = 1.0;   // the automatic one, kept while AutoUnitDistanceKey holds
   std::string AutoUnitDistanceKey; // what it was computed for
 
+  // Whether to ask the view for distributed rendering (not in one process that
+  // renders through the EGL window: see the definition).
+  bool NeedsDistributedRendering();
+
 private:
   vtkHybridVolumeRepresentation(const vtkHybridVolumeRepresentation&) = delete;
   void operator=(const vtkHybridVolumeRepresentation&) = delete;

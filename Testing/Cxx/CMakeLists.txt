@@ -8,7 +8,7 @@ set(cxx_tests
 
 foreach (test IN LISTS cxx_tests)
   add_executable(${test} ${test}.cxx)
-  target_link_libraries(${test} PRIVATE HybridVolume::Filters HybridVolume::Rendering
+  target_link_libraries(${test} PRIVATE ${HYBRIDVOLUME_WINDOW_MODULES} HybridVolume::Filters HybridVolume::Rendering
     HybridVolume::RenderingOpenGL2
     VTK::CommonCore VTK::CommonDataModel VTK::RenderingOpenGL2 VTK::IOXML VTK::IOImage
     HybridVolumeCore OpenEXR::OpenEXR)
@@ -16,7 +16,8 @@ foreach (test IN LISTS cxx_tests)
   # Factory overrides (VTK's and vtkOpenGLHybridVolumeMapper) must be registered in a
   # plain executable.
   vtk_module_autoinit(TARGETS ${test}
-    MODULES VTK::RenderingOpenGL2 HybridVolume::Rendering HybridVolume::RenderingOpenGL2)
+    MODULES VTK::RenderingOpenGL2 HybridVolume::Rendering HybridVolume::RenderingOpenGL2
+    ${HYBRIDVOLUME_WINDOW_MODULES})
   add_test(NAME cxx.${test} COMMAND ${HYBRIDVOLUME_TEST_LAUNCHER} $<TARGET_FILE:${test}>)
   set_tests_properties(cxx.${test} PROPERTIES ENVIRONMENT "${HYBRIDVOLUME_TEST_ENV}" TIMEOUT 600)
 endforeach ()
@@ -27,7 +28,7 @@ endforeach ()
 find_package(X11 REQUIRED)
 add_library(hvMapperTestHarness STATIC hvMapperTestHarness.cxx)
 target_include_directories(hvMapperTestHarness PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hvMapperTestHarness PUBLIC HybridVolume::Rendering
+target_link_libraries(hvMapperTestHarness PUBLIC ${HYBRIDVOLUME_WINDOW_MODULES} HybridVolume::Rendering
   HybridVolume::RenderingOpenGL2
   VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::IOXML
   X11::X11)
@@ -68,7 +69,8 @@ foreach (scenario IN LISTS mapper_tests)
   # Factory overrides (VTK's and vtkOpenGLHybridVolumeMapper) must be registered in a
   # plain executable.
   vtk_module_autoinit(TARGETS ${test}
-    MODULES VTK::RenderingOpenGL2 HybridVolume::Rendering HybridVolume::RenderingOpenGL2)
+    MODULES VTK::RenderingOpenGL2 HybridVolume::Rendering HybridVolume::RenderingOpenGL2
+    ${HYBRIDVOLUME_WINDOW_MODULES})
   add_test(NAME cxx.Mapper.${scenario}
     COMMAND ${HYBRIDVOLUME_TEST_LAUNCHER} $<TARGET_FILE:${test}>)
   # The longest (AxisAlignedLattice, Warped, Demo) take about 11 s on llvmpipe, alone on
@@ -88,7 +90,8 @@ target_link_libraries(TestShaderKernels PRIVATE hvMapperTestHarness hvNumericsTe
   HybridVolumeCore OpenGL::GL)
 target_compile_options(TestShaderKernels PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS TestShaderKernels
-  MODULES VTK::RenderingOpenGL2 HybridVolume::Rendering HybridVolume::RenderingOpenGL2)
+  MODULES VTK::RenderingOpenGL2 HybridVolume::Rendering HybridVolume::RenderingOpenGL2
+  ${HYBRIDVOLUME_WINDOW_MODULES})
 add_test(NAME cxx.ShaderKernels
   COMMAND ${HYBRIDVOLUME_TEST_LAUNCHER} $<TARGET_FILE:TestShaderKernels>)
 set_tests_properties(cxx.ShaderKernels PROPERTIES ENVIRONMENT "${HYBRIDVOLUME_TEST_ENV}"
@@ -97,11 +100,27 @@ set_tests_properties(cxx.ShaderKernels PROPERTIES ENVIRONMENT "${HYBRIDVOLUME_TE
 # Benchmark of the OpenGL mapper against vtkProjectedTetrahedraMapper (a program that
 # prints a table, not a test): BenchmarkHybridVolumeMapper MESH ARRAY TF CAMERA [SIZE] [FRAMES].
 add_executable(BenchmarkHybridVolumeMapper BenchmarkHybridVolumeMapper.cxx)
-target_link_libraries(BenchmarkHybridVolumeMapper PRIVATE HybridVolume::Rendering
+target_link_libraries(BenchmarkHybridVolumeMapper PRIVATE ${HYBRIDVOLUME_WINDOW_MODULES} HybridVolume::Rendering
   HybridVolume::RenderingOpenGL2
   VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::FiltersGeneral VTK::RenderingOpenGL2
   VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::IOXML)
 target_compile_options(BenchmarkHybridVolumeMapper PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS BenchmarkHybridVolumeMapper
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 HybridVolume::Rendering
-  HybridVolume::RenderingOpenGL2)
+  HybridVolume::RenderingOpenGL2 ${HYBRIDVOLUME_WINDOW_MODULES})
+
+# The EGL window (Rendering/EGL): two windows in one process, a missing device.
+if (HYBRIDVOLUME_EGL_WINDOW)
+  add_executable(TestEGLWindows TestEGLWindows.cxx)
+  target_link_libraries(TestEGLWindows PRIVATE HybridVolume::RenderingEGL
+    VTK::CommonCore VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2)
+  target_include_directories(TestEGLWindows PRIVATE "${HYBRIDVOLUME_EGL_INCLUDE_DIR}")
+  find_library(HYBRIDVOLUME_EGL_LIBRARY EGL REQUIRED)
+  target_link_libraries(TestEGLWindows PRIVATE "${HYBRIDVOLUME_EGL_LIBRARY}" OpenGL::GL)
+  target_compile_options(TestEGLWindows PRIVATE ${HYBRIDVOLUME_WARNING_FLAGS})
+  vtk_module_autoinit(TARGETS TestEGLWindows
+    MODULES VTK::RenderingOpenGL2 HybridVolume::RenderingEGL)
+  add_test(NAME cxx.EGLWindows COMMAND $<TARGET_FILE:TestEGLWindows>)
+  set_tests_properties(cxx.EGLWindows PROPERTIES
+    ENVIRONMENT "${HYBRIDVOLUME_TEST_ENV};HYBRIDVOLUME_OPENGL_WINDOW=egl" TIMEOUT 120)
+endif ()

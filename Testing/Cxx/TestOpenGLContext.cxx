@@ -35,7 +35,8 @@ int main()
   }
   if (!gl->SupportsOpenGL())
   {
-    std::printf("FAIL: vtkOpenGLRenderWindow::SupportsOpenGL() is false\n");
+    std::printf("FAIL: vtkOpenGLRenderWindow::SupportsOpenGL() is false: %s\n",
+      gl->GetOpenGLSupportMessage().c_str());
     return 1;
   }
   std::printf("OK: OpenGL %d.%d (bound: >= 3.2)\n", major, minor);

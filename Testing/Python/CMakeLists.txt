@@ -28,9 +28,13 @@ if (HYBRIDVOLUME_USE_PARAVIEW)
   hybridvolume_python_test(pvpython.import "${HYBRIDVOLUME_PVPYTHON}" test_import.py)
   hybridvolume_python_test(pvpython.plugin "${HYBRIDVOLUME_PVPYTHON}" test_plugin.py)
   hybridvolume_python_test(pvbatch.plugin "${HYBRIDVOLUME_PVBATCH}" test_plugin.py)
-  hybridvolume_python_test(pvpython.representation "${HYBRIDVOLUME_PVPYTHON}" test_paraview_representation.py)
-  hybridvolume_python_test(pvbatch.representation "${HYBRIDVOLUME_PVBATCH}" test_paraview_representation.py)
-  hybridvolume_python_test(pvbatch.coloring "${HYBRIDVOLUME_PVBATCH}" test_paraview_coloring.py)
+  # The rendering ones through bin/hv-pvpython and bin/hv-pvbatch: ParaView with the
+  # plugin loaded at start, rendering through EGL where DISPLAY is unset.
+  set(hv_pvpython "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/hv-pvpython")
+  set(hv_pvbatch "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/hv-pvbatch")
+  hybridvolume_python_test(pvpython.representation "${hv_pvpython}" test_paraview_representation.py)
+  hybridvolume_python_test(pvbatch.representation "${hv_pvbatch}" test_paraview_representation.py)
+  hybridvolume_python_test(pvbatch.coloring "${hv_pvbatch}" test_paraview_coloring.py)
   find_program(HYBRIDVOLUME_PARAVIEW paraview REQUIRED)
   # The real GUI client (--dr) under the test display plays test_paraview_gui.xml (QtTesting).
   hybridvolume_python_test(paraview.gui "${HYBRIDVOLUME_PYTHON}" test_paraview_gui.py "${HYBRIDVOLUME_PARAVIEW}")
@@ -39,4 +43,7 @@ if (HYBRIDVOLUME_USE_PARAVIEW)
     "${HYBRIDVOLUME_PARAVIEW}" --expect-failure no-plugin)
   hybridvolume_python_test(paraview.gui.fails_without_change "${HYBRIDVOLUME_PYTHON}" test_paraview_gui.py
     "${HYBRIDVOLUME_PARAVIEW}" --expect-failure no-change)
+  # Without a DISPLAY (the suite's EGL pass) the GUI tests are skipped, not failed.
+  set_tests_properties(paraview.gui paraview.gui.fails_without_plugin
+    paraview.gui.fails_without_change PROPERTIES SKIP_RETURN_CODE 77)
 endif ()

@@ -130,6 +130,7 @@ mw.Write()
 from vtkmodules.vtkIOImage import vtkPNGReader  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 import numpy as np  # noqa: E402
+import hybridvolume  # noqa: E402
 
 
 def load(path):
@@ -350,7 +351,9 @@ check(code == 0 and backend == "reference" and len(lines) == 1 and NOTE in lines
       "no --backend, no OpenGL 3.3: one note, then the reference backend (exit %d, %r, %r)" % (code, backend, lines))
 check(img_gl31 is not None and img_ref is not None and np.abs(img_gl31 - img_ref).max() == 0,
       "the fallback's image is the reference backend's")
+# No X display and VTK's X window (HYBRIDVOLUME_OPENGL_WINDOW=x): the reference backend.
 no_x = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+no_x["HYBRIDVOLUME_OPENGL_WINDOW"] = "x"
 code, lines, backend, _ = render_default("fallback_nox", env=no_x)
 check(code == 0 and backend == "reference" and len(lines) == 1 and NOTE in lines[0] and "no X display" in lines[0],
       "no --backend, no X display: one note, then the reference backend (exit %d, %r, %r)" % (code, backend, lines))
@@ -359,4 +362,22 @@ check(code == 2 and len(lines) == 1 and NOTE in lines[0],
       "--backend opengl without an X display: one line, exit 2 (%d, %r)" % (code, lines))
 code, lines, _, _ = render_default("fallback_quiet", "--quiet", env=env)
 check(code == 0 and lines == [], "the fallback with --quiet prints nothing (%d, %r)" % (code, lines))
+
+# Without X through EGL (Rendering/EGL, where built): no DISPLAY selects the EGL window,
+# the OpenGL backend renders, and its image is the one rendered through X (same Mesa
+# rasterizer: the bound is 1/255 per channel; 0 measured). A device that does not exist,
+# or a device index that is none, is one line and exit 2.
+if hasattr(hybridvolume, "vtkHybridVolumeEGLRenderWindow"):
+    egl = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "HYBRIDVOLUME_OPENGL_WINDOW")}
+    code, lines, backend, img_egl = render_default("egl", env=egl)
+    check(code == 0 and backend == "opengl" and lines == [],
+          "no DISPLAY: the OpenGL backend renders through EGL (exit %d, %r, %r)" % (code, backend, lines))
+    if os.environ.get("DISPLAY") and img_egl is not None and img_default is not None:
+        diff = np.abs(img_egl.astype(float) - img_default.astype(float)).max()
+        check(diff <= 1.0, "EGL and GLX give the same image: max difference %.1f/255 (bound 1)" % diff)
+    for device, expected in (("7", "EGL device 7 does not exist"), ("abc", "not a device index")):
+        code, lines, _, _ = render_default("egl_device_" + device, "--backend", "opengl",
+                                           env=dict(egl, HYBRIDVOLUME_EGL_DEVICE=device))
+        check(code == 2 and len(lines) == 1 and expected in lines[0],
+              "HYBRIDVOLUME_EGL_DEVICE=%s: one line, exit 2 (%d, %r)" % (device, code, lines))
 finish()

@@ -82,7 +82,10 @@ def shot(view, name):
     return load_png(path)
 
 
-pvs.LoadPlugin(os.environ["HYBRIDVOLUME_PLUGIN"], ns=globals())
+# Run through bin/hv-pvbatch (or hv-pvpython), the plugin is loaded at start (ParaView
+# reports loading it twice as an error).
+if pvs.servermanager.ProxyManager().GetPrototypeProxy("representations", "HybridVolumeRepresentation") is None:
+    pvs.LoadPlugin(os.environ["HYBRIDVOLUME_PLUGIN"], ns=globals())
 mesh_dir = sys.argv[1] if len(sys.argv) > 1 else None
 if not mesh_dir:
     mesh_dir = os.path.join(tmp, "meshes")

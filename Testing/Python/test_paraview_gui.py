@@ -54,6 +54,12 @@ parser.add_argument("--expect-failure", choices=["no-plugin", "wrong-representat
 parser.add_argument("--keep", action="store_true", help="keep the output folder")
 args = parser.parse_args()
 
+if not os.environ.get("DISPLAY"):
+    # The Qt client needs a display: the suite's pass without X (EGL) skips it (ctest's
+    # SKIP_RETURN_CODE); the pass under Xvfb runs it.
+    print("SKIP: the ParaView GUI needs an X display (DISPLAY is unset)")
+    sys.exit(77)
+
 mesh = os.environ["HYBRIDVOLUME_DEMO_MESH"]
 plugin = os.environ["HYBRIDVOLUME_PLUGIN"]
 out = tempfile.mkdtemp(prefix="hv_pvgui_")

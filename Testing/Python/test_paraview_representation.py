@@ -29,7 +29,10 @@ def check(ok, what):
         failures.append(what)
 
 
-pvs.LoadPlugin(os.environ["HYBRIDVOLUME_PLUGIN"], ns=globals())
+# Run through bin/hv-pvbatch (or hv-pvpython), the plugin is loaded at start (ParaView
+# reports loading it twice as an error).
+if pvs.servermanager.ProxyManager().GetPrototypeProxy("representations", "HybridVolumeRepresentation") is None:
+    pvs.LoadPlugin(os.environ["HYBRIDVOLUME_PLUGIN"], ns=globals())
 tf = json.load(open(os.path.join(src, "Testing/Data/demo_tf.json")))
 cam = json.load(open(os.path.join(src, "Testing/Data/demo_camera.json")))
 

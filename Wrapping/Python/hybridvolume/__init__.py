@@ -6,6 +6,13 @@ The wrapped VTK classes of the HybridVolume modules are importable from this
 package (``from hybridvolume import vtkHybridVolumeScene``), next to small helpers.
 """
 
+# The render window without X first (built where VTK has none of its own): importing
+# it selects the EGL window when there is no DISPLAY (or HYBRIDVOLUME_OPENGL_WINDOW=egl),
+# before any window is made.
+try:
+    from .HybridVolumeRenderingEGL import *  # noqa: F401,F403
+except ImportError:  # this VTK renders without X by itself
+    pass
 from .HybridVolumeFilters import *  # noqa: F401,F403
 from .HybridVolumeRendering import *  # noqa: F401,F403
 # The OpenGL implementation: importing it registers vtkOpenGLHybridVolumeMapper as
@@ -17,10 +24,15 @@ __version__ = "0.1.0"
 
 def wrapped_classes():
     """Names of every wrapped VTK class the package provides."""
-    from . import HybridVolumeFilters, HybridVolumeRendering, HybridVolumeRenderingOpenGL2
+    import importlib
 
     names = []
-    for module in (HybridVolumeFilters, HybridVolumeRendering, HybridVolumeRenderingOpenGL2):
+    for name in ("HybridVolumeFilters", "HybridVolumeRendering", "HybridVolumeRenderingOpenGL2",
+                 "HybridVolumeRenderingEGL"):
+        try:
+            module = importlib.import_module("." + name, __name__)
+        except ImportError:  # RenderingEGL: not built where VTK renders without X itself
+            continue
         names.extend(n for n in dir(module) if n.startswith("vtk"))
     return sorted(names)
 

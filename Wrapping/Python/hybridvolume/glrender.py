@@ -135,7 +135,12 @@ class GLRenderer:
         self.window.Render()
         self.first_seconds = time.perf_counter() - t
         self._record_prepare()
-        return self.mapper.IsSupported(self.window), self.mapper.GetSupportMessage()
+        ok, message = self.mapper.IsSupported(self.window), self.mapper.GetSupportMessage()
+        window_error = self.window.GetLastError() if hasattr(self.window, "GetLastError") else ""
+        if not ok and window_error:
+            # The EGL window's own line says why there is no context (device, library).
+            message = "%s; EGL: %s" % (message, window_error)
+        return ok, message
 
     def _record_prepare(self):
         s = self.mapper.GetLastRenderStatistics()
