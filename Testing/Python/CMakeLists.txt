@@ -35,6 +35,10 @@ if (HYBRIDVOLUME_USE_PARAVIEW)
   hybridvolume_python_test(pvpython.representation "${hv_pvpython}" test_paraview_representation.py)
   hybridvolume_python_test(pvbatch.representation "${hv_pvbatch}" test_paraview_representation.py)
   hybridvolume_python_test(pvbatch.coloring "${hv_pvbatch}" test_paraview_coloring.py)
+  if (HYBRIDVOLUME_EGL_WINDOW)
+    # Both launchers without X (and, under X, against the GLX screenshots).
+    hybridvolume_python_test(paraview.headless "${HYBRIDVOLUME_PYTHON}" test_paraview_headless.py)
+  endif ()
   find_program(HYBRIDVOLUME_PARAVIEW paraview REQUIRED)
   # The real GUI client (--dr) under the test display plays test_paraview_gui.xml (QtTesting).
   hybridvolume_python_test(paraview.gui "${HYBRIDVOLUME_PYTHON}" test_paraview_gui.py "${HYBRIDVOLUME_PARAVIEW}")
