@@ -154,6 +154,59 @@ inline void TriangulateFace(const int* loop, int n, const long long* globalIds,
     out.push_back({ { loop[apex], loop[(apex + i) % n], loop[(apex + i + 1) % n] }, face });
   }
 }
+
+/**
+ * Drop the pairs of triangles over the same three points in opposite orientations.
+ *
+ * A hanging point M on an edge a-b (a split-hex cell of snappyHexMesh, M off the
+ * chord a-b once snapped) is a corner of both faces of the cell that meet at the
+ * edge. Each face fanned from a or b has the triangle (a, M, b), the two in opposite
+ * orientations: a fold of zero volume on the cell's surface, which the face
+ * neighbours across both faces hold too (four cells, a non-manifold face, an inner
+ * wall); the edge a-b is then used by four triangles, which breaks the chains of a
+ * cross-section (a brick's caps). The two copies cancel in every integral over the
+ * surface (volume, mean value weights, winding numbers), and the surface stays closed
+ * without them: the cell is bounded by the chord there, and its two face neighbours
+ * meet across the triangle. A triangle twice in the same orientation is left (the
+ * mesh reports it).
+ */
+inline void DropFolds(std::vector<Triangle>& tris)
+{
+  const std::size_t n = tris.size();
+  std::vector<char> dropped(n, 0);
+  bool any = false;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const int* a = tris[i].v;
+    for (std::size_t j = i + 1; j < n && !dropped[i]; ++j)
+    {
+      const int* b = tris[j].v;
+      // b is a reversed, (a0 a2 a1), up to a rotation.
+      const bool reversed = !dropped[j] &&
+        ((b[0] == a[0] && b[1] == a[2] && b[2] == a[1]) ||
+          (b[0] == a[2] && b[1] == a[1] && b[2] == a[0]) ||
+          (b[0] == a[1] && b[1] == a[0] && b[2] == a[2]));
+      if (reversed)
+      {
+        dropped[i] = dropped[j] = 1;
+        any = true;
+      }
+    }
+  }
+  if (!any)
+  {
+    return;
+  }
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (!dropped[i])
+    {
+      tris[kept++] = tris[i];
+    }
+  }
+  tris.resize(kept);
+}
 }
 
 #endif

@@ -76,9 +76,10 @@ inline glm::dvec3 AreaVector(const Polygon& p)
  * order; ids: global point ids (used for the diagonal rule and to merge repeated
  * points; nullptr: local indices); polyFaces: local loops for VTK_POLYHEDRON.
  * Repeated points are merged and consecutive repeats removed from each loop, as
- * PrepareCell does, but zero-area triangles are kept so that every edge stays
- * shared by exactly two triangles. The triangles are flipped if the cell is
- * inverted. Returns false for unknown types or wrong point counts.
+ * PrepareCell does, and folds dropped (DropFolds), but zero-area triangles are kept
+ * so that every edge stays shared by exactly two triangles. The triangles are
+ * flipped if the cell is inverted. Returns false for unknown types or wrong point
+ * counts.
  */
 inline bool BuildCellSurface(int type, const glm::dvec3* pts, int npts, const long long* ids,
   const std::vector<std::vector<int>>* polyFaces, CellSurface& out)
@@ -137,6 +138,7 @@ inline bool BuildCellSurface(int type, const glm::dvec3* pts, int npts, const lo
       TriangulateFace(kept.data(), static_cast<int>(kept.size()), ids, tris, static_cast<int>(f));
     }
   }
+  DropFolds(tris); // as PrepareCell: every edge in two triangles
   double v = 0;
   const glm::dvec3 o = pts[0];
   for (const Triangle& t : tris)

@@ -213,6 +213,7 @@ bool PrepareCell(int vtkCellType, const glm::dvec3* pts, int npts, const long lo
     }
   }
 
+  std::vector<Triangle> tris; // of all faces
   for (size_t f = 0; f < loops->size(); ++f)
   {
     const std::vector<int>& loop = (*loops)[f];
@@ -256,16 +257,18 @@ bool PrepareCell(int vtkCellType, const glm::dvec3* pts, int npts, const long lo
     }
     const int fi = static_cast<int>(out.faces.size());
     out.faces.push_back(kept);
-    std::vector<Triangle> tris;
     TriangulateFace(kept.data(), static_cast<int>(kept.size()), globalIds, tris, fi,
       forced[0] >= 0 && forced[1] >= 0 ? forced : nullptr);
-    for (const Triangle& t : tris)
+  }
+  // Folds before the area test: the two copies of a fold go together even where
+  // their areas, computed in different corner orders, straddle kZeroArea.
+  DropFolds(tris);
+  for (const Triangle& t : tris)
+  {
+    const glm::dvec3 n2 = glm::cross(q[t.v[1]] - q[t.v[0]], q[t.v[2]] - q[t.v[0]]);
+    if (0.5 * glm::length(n2) > kZeroArea)
     {
-      const glm::dvec3 n2 = glm::cross(q[t.v[1]] - q[t.v[0]], q[t.v[2]] - q[t.v[0]]);
-      if (0.5 * glm::length(n2) > kZeroArea)
-      {
-        out.triangles.push_back(t);
-      }
+      out.triangles.push_back(t);
     }
   }
 
