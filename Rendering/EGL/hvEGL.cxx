@@ -6,6 +6,8 @@
 
 #include <dlfcn.h>
 
+#include <cstdlib>
+
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -77,12 +79,15 @@ const Api* Load(std::string& error)
   std::call_once(once,
     []
     {
-      // The glvnd dispatcher first: it finds the vendor (Mesa, NVIDIA) by its JSON.
-      void* lib = dlopen("libEGL.so.1", RTLD_NOW | RTLD_GLOBAL);
+      // glvnd's dispatcher by default: it finds the vendor (Mesa, NVIDIA) by its JSON.
+      // HYBRIDVOLUME_EGL_LIBRARY names another (a vendor's libEGL without glvnd).
+      const char* requested = std::getenv("HYBRIDVOLUME_EGL_LIBRARY");
+      const std::string name = requested && *requested ? requested : "libEGL.so.1";
+      void* lib = dlopen(name.c_str(), RTLD_NOW | RTLD_GLOBAL);
       if (!lib)
       {
         const char* why = dlerror();
-        loadError = std::string("the EGL library libEGL.so.1 could not be loaded (") +
+        loadError = "the EGL library " + name + " could not be loaded (" +
           (why ? why : "unknown reason") +
           "); install libegl1 and a vendor library (libegl-mesa0), or render through X "
           "(HYBRIDVOLUME_OPENGL_WINDOW=x with a DISPLAY)";
@@ -113,7 +118,7 @@ const Api* Load(std::string& error)
       api.QuerySurface = reinterpret_cast<PFNEGLQUERYSURFACEPROC>(get("eglQuerySurface"));
       if (!complete)
       {
-        loadError = "libEGL.so.1 lacks EGL 1.4 entry points; it is not a usable EGL library";
+        loadError = name + " lacks EGL 1.4 entry points; it is not a usable EGL library";
         return;
       }
       const char* clientExtensions = api.QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);

@@ -380,4 +380,13 @@ if hasattr(hybridvolume, "vtkHybridVolumeEGLRenderWindow"):
                                            env=dict(egl, HYBRIDVOLUME_EGL_DEVICE=device))
         check(code == 2 and len(lines) == 1 and expected in lines[0],
               "HYBRIDVOLUME_EGL_DEVICE=%s: one line, exit 2 (%d, %r)" % (device, code, lines))
+    # No EGL library (named by HYBRIDVOLUME_EGL_LIBRARY, as a machine without libEGL has
+    # none): one line, exit 2; without --backend, the reference backend after its note.
+    no_lib = dict(egl, HYBRIDVOLUME_EGL_LIBRARY=os.path.join(tmp, "missing", "libEGL.so.1"))
+    code, lines, _, _ = render_default("egl_nolib", "--backend", "opengl", env=no_lib)
+    check(code == 2 and len(lines) == 1 and "could not be loaded" in lines[0] and "needs OpenGL 3.3" in lines[0],
+          "no EGL library: one line with the reason, exit 2 (%d, %r)" % (code, lines))
+    code, lines, backend, _ = render_default("egl_nolib_default", env=no_lib)
+    check(code == 0 and backend == "reference" and len(lines) == 1 and "could not be loaded" in lines[0],
+          "no EGL library, no --backend: one note, the reference backend (%d, %r, %r)" % (code, backend, lines))
 finish()
