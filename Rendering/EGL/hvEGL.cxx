@@ -165,6 +165,10 @@ std::vector<int> Candidates(const Api& api, int requestedDevice)
   {
     return { requestedDevice };
   }
+  if (requestedDevice == -2)
+  {
+    return { -1 };
+  }
   std::vector<int> order;
   const int count = static_cast<int>(QueryDeviceHandles(api).size());
   for (int i = 0; i < count; ++i)

@@ -55,8 +55,9 @@ struct Display
 // EGL_EXT_device_enumeration.
 std::vector<std::string> DeviceDescriptions(const Api& api);
 
-// The displays to try, in order: the requested device alone (>= 0), or (-1) every
-// device and then the surfaceless platform (-1 in the list).
+// The displays to try, in order: the requested device alone (>= 0), the surfaceless
+// platform alone (-2), or (-1) every device and then the surfaceless platform (-1 in
+// the list).
 std::vector<int> Candidates(const Api& api, int requestedDevice);
 
 // Opens one candidate: its display, initialized, with the OpenGL API bound. Errors

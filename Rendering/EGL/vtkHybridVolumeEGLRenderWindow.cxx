@@ -130,6 +130,11 @@ vtkHybridVolumeEGLRenderWindow::vtkHybridVolumeEGLRenderWindow()
   this->ShowWindow = false;
   if (const char* device = std::getenv("HYBRIDVOLUME_EGL_DEVICE"))
   {
+    if (std::string(device) == "surfaceless")
+    {
+      this->DeviceIndex = SURFACELESS;
+      return;
+    }
     char* end = nullptr;
     const long index = std::strtol(device, &end, 10);
     if (end != device && *end == '\0' && index >= 0)
@@ -140,8 +145,8 @@ vtkHybridVolumeEGLRenderWindow::vtkHybridVolumeEGLRenderWindow()
     {
       // A device index that is not one must not silently render elsewhere.
       this->DeviceIndex = 1 << 30;
-      this->Internals->LastError =
-        std::string("HYBRIDVOLUME_EGL_DEVICE=") + device + " is not a device index (0, 1, ...)";
+      this->Internals->LastError = std::string("HYBRIDVOLUME_EGL_DEVICE=") + device +
+        " is not a device index (0, 1, ...) or \"surfaceless\"";
     }
   }
 }

@@ -31,10 +31,18 @@ public:
   vtkTypeMacro(vtkHybridVolumeEGLRenderWindow, vtkOpenGLRenderWindow);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /** DeviceIndex values besides device indices (0, 1, ...). */
+  enum
+  {
+    ANY_DEVICE = -1, // each device in turn, then the surfaceless platform
+    SURFACELESS = -2 // Mesa's surfaceless platform only
+  };
+
   ///@{
   /**
-   * The EGL device to use: -1 (default, or HYBRIDVOLUME_EGL_DEVICE unset) tries each
-   * device, then the surfaceless platform. Takes effect at the next Initialize().
+   * The EGL device to use: ANY_DEVICE (default; HYBRIDVOLUME_EGL_DEVICE unset), a device
+   * index, or SURFACELESS (HYBRIDVOLUME_EGL_DEVICE=surfaceless). Takes effect at the
+   * next Initialize().
    */
   vtkSetMacro(DeviceIndex, int);
   vtkGetMacro(DeviceIndex, int);
@@ -77,7 +85,7 @@ protected:
   void DestroyWindow() override;
   void OpenGLInitContext() override;
 
-  int DeviceIndex = -1;
+  int DeviceIndex = ANY_DEVICE;
 
 private:
   vtkHybridVolumeEGLRenderWindow(const vtkHybridVolumeEGLRenderWindow&) = delete;

@@ -163,6 +163,18 @@ int main()
   }
 
   {
+    // Mesa's surfaceless platform, the fallback where no device makes a context.
+    Scene surfaceless(0, 1, 0, 32);
+    surfaceless.Window->SetDeviceIndex(vtkHybridVolumeEGLRenderWindow::SURFACELESS);
+    surfaceless.Window->Render();
+    const std::string made = surfaceless.Window->GetDisplayDescription();
+    Check(made.find("surfaceless") != std::string::npos,
+      "the surfaceless platform makes a context: " + made + surfaceless.Window->GetLastError());
+    Check(surfaceless.Shows(0, 1, 0), "and renders on it");
+    surfaceless.Window->Finalize();
+  }
+
+  {
     vtkNew<vtkHybridVolumeEGLRenderWindow> missing;
     missing->SetDeviceIndex(99);
     vtkNew<vtkRenderer> renderer;
