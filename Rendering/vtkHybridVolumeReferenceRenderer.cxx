@@ -3,6 +3,7 @@
 #include "vtkHybridVolumeReferenceRenderer.h"
 
 #include "hvBrush.h"
+#include "hvMeshCheck.h"
 #include "hvRGBAImage.h"
 #include "hvRayCaster.h"
 #include "hvVTKArrays.h"
@@ -22,8 +23,8 @@
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPiecewiseFunction.h"
 #include "vtkPNGWriter.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
@@ -115,11 +116,26 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
     return 0;
   }
   const int w = this->Scene->GetSize()[0], h = this->Scene->GetSize()[1];
+  if (w < 1 || h < 1 || w > hv::MaxImageSide || h > hv::MaxImageSide)
+  {
+    // A huge image would abort in the allocation (std::bad_alloc) instead.
+    vtkErrorMacro("image size " << w << "x" << h << " is outside 1.." << hv::MaxImageSide);
+    return 0;
+  }
   vtkFloatArray* rgba = hv::ResetRGBAImage(output, w, h);
   this->NumberOfRays = this->NumberOfSamples = this->NumberOfInterpolatedSamples = 0;
   this->NumberOfLostWalks = this->NumberOfNaNScalars = 0;
   this->LastChange = 0.0;
   this->LastRefinements = 0;
+
+  // Before anything reads the cells or arrays (every render: arrays may change alone).
+  std::string invalid;
+  if (!hv::CheckGrid(input, invalid))
+  {
+    vtkErrorMacro("invalid mesh: " << invalid);
+    this->Internals->MeshValid = false;
+    return 0;
+  }
 
   // The scalar, by name, on points or cells.
   const char* name = this->ScalarArrayName;

@@ -15,6 +15,7 @@ set(hv_core_sources
   hvBrickBudget.cxx
   hvBrickSet.cxx
   hvGPUMesh.cxx
+  hvMeshCheck.cxx
   hvPartition.cxx
   hvPartitionBrick.cxx
   hvRayCaster.cxx

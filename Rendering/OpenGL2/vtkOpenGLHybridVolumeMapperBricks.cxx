@@ -23,6 +23,7 @@
 #include "hvRGBAImage.h"
 #include "hvResidencyManager.h"
 #include "hvVTKArrays.h"
+#include "hvVTKMesh.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
@@ -469,7 +470,8 @@ bool vtkOpenGLHybridVolumeMapper::UploadOpacityMap(
 {
   vtkInternals& in = *this->Internals;
   std::vector<float> nodes;
-  vtkPiecewiseFunction* pwf = in.DOIMode == hv::DOISource::OpacityMap ? in.Frame.Fields.DOIFunction : nullptr;
+  vtkPiecewiseFunction* pwf =
+    in.DOIMode == hv::DOISource::OpacityMap ? in.Frame.Fields.DOIFunction : nullptr;
   if (!pwf)
   {
     in.OpacityMapNodes = 0;
@@ -529,6 +531,14 @@ bool vtkOpenGLHybridVolumeMapper::FindFields(vtkUnstructuredGrid* input)
       "DOI array '" << this->DOIArrayName << "' not found (" << hv::ListArrays(input) << ")");
     return false;
   }
+  // The mesh check saw the arrays when the mesh changed; they may change alone.
+  std::string shortArray;
+  if (!hv::CheckArrayLength(input, scalars, scalarsOnCells, shortArray) ||
+    !hv::CheckArrayLength(input, doiArray, doiOnCells, shortArray))
+  {
+    vtkErrorMacro("invalid mesh: " << shortArray);
+    return false;
+  }
   fields.Scalars = scalars;
   fields.ScalarsOnCells = scalarsOnCells;
   fields.DOI = doiArray;
@@ -571,6 +581,13 @@ bool vtkOpenGLHybridVolumeMapper::EnsureMesh(
     }
     in.Bricks.clear();
     in.ClassKey = {};
+    // The partition and the brick meshes trust the grid's arrays: check them first.
+    std::string invalid;
+    if (!hv::CheckGrid(input, invalid))
+    {
+      vtkErrorMacro("invalid mesh: " << invalid);
+      return false;
+    }
     const double t0 = vtkTimerLog::GetUniversalTime();
     const bool prepared = this->PrepareBricks(input, prepareInterior);
     this->Stats().LastPartitionSeconds = vtkTimerLog::GetUniversalTime() - t0;

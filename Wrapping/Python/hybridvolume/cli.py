@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """hybridvolume: render and inspect mixed-cell unstructured grids.
 
-Errors in the input (unreadable file, unknown array, unknown JSON key, bad range)
-print one line and exit with status 2.
+Errors in the input (unreadable file, invalid mesh, unknown array, unknown JSON key,
+bad range, an output that cannot be written) print one line and exit with status 2.
 """
 
 import argparse
@@ -93,10 +93,35 @@ def _check_numbers(args):
         raise UserError("--time must be a finite number, got %s" % args.time)
 
 
-def _warn_no_cells(grid, quiet):
-    """A mesh of points without cells renders a transparent image (exit 0), with a warning."""
-    if grid.GetNumberOfCells() == 0 and not quiet:
+def _warn_no_cells(grid):
+    """A mesh of points without cells renders a transparent image (exit 0), with a warning
+    (also under --quiet, as every warning on what the image lacks)."""
+    if grid.GetNumberOfCells() == 0:
         print("warning: the mesh has no cells: nothing to render", file=sys.stderr)
+
+
+def _output(path):
+    """An output file's missing folders are made; a path that cannot be written is a
+    one-line error before anything is rendered (opened here for appending: some writers,
+    the EXR one among them, do not report a failed open)."""
+    if not path:
+        return
+    folder = os.path.dirname(os.path.abspath(path))
+    above = folder
+    while not os.path.exists(above):
+        above = os.path.dirname(above)
+    if not os.path.isdir(above):
+        raise UserError("cannot write '%s': '%s' is a file, not a folder" % (path, above))
+    if os.path.isdir(path):
+        raise UserError("cannot write '%s': it is a folder" % path)
+    existed = os.path.exists(path)
+    try:
+        os.makedirs(folder, exist_ok=True)
+        open(path, "ab").close()
+    except OSError as e:
+        raise UserError("cannot write '%s': %s" % (path, e.strerror or e))
+    if not existed:
+        os.remove(path)
 
 
 def cmd_render(args):
@@ -111,7 +136,7 @@ def cmd_render(args):
     t0 = time.perf_counter()
     grid, _ = read_mesh(args.mesh, args.time, Progress("reading", args.quiet))
     t_read = time.perf_counter() - t0
-    _warn_no_cells(grid, args.quiet)
+    _warn_no_cells(grid)
     scene = load_scene(args.tf, args.camera, args.doi, args.brush, args.size)
     if args.doi and args.doi != "none" and args.doi not in array_names(grid):
         raise UserError("unknown DOI array '%s' (arrays: %s)" % (args.doi, ", ".join(array_names(grid))))
@@ -120,7 +145,8 @@ def cmd_render(args):
     if isinstance(scene_doi, str) and scene_doi not in array_names(grid):
         raise UserError("unknown DOI array '%s' named by the scene's \"doi\" (arrays: %s; --doi none "
                         "renders a DOI of 1)" % (scene_doi, ", ".join(array_names(grid))))
-    os.makedirs(os.path.dirname(os.path.abspath(args.output)), exist_ok=True)
+    for path in (args.output, args.exr, args.stats):
+        _output(path)
     if args.backend is None:
         # The default: the OpenGL mapper; the reference backend where no OpenGL 3.3
         # context can be made (one line on stderr, as ./hv demo does).
@@ -159,8 +185,7 @@ def _render_reference(args, grid, scene, t_read):
     t_render = time.perf_counter() - t1
     if errors.errors:
         raise UserError(first_line(errors.errors[0]))
-    if not args.quiet:
-        errors.print_warnings()
+    errors.print_warnings()  # on the input: also under --quiet
     if not renderer.WritePNG(args.output):
         raise UserError("cannot write '%s'" % args.output)
     if args.exr and not renderer.WriteEXR(args.exr):
@@ -220,8 +245,7 @@ def _render_opengl(args, grid, scene, t_read):
         if not args.quiet:
             print("progressive: %d partial images of at most %d bricks (%s.partNN%s)"
                   % (part, args.progressive, stem, ext or ".png"))
-    if not args.quiet:
-        gl.errors.print_warnings()
+    gl.errors.print_warnings()  # on the input: also under --quiet
     image = gl.image()
     if not write_png(image, scene.GetBackground(), args.output):
         raise UserError("cannot write '%s'" % args.output)
@@ -325,8 +349,10 @@ def cmd_bench(args):
 
     _check_numbers(args)
     grid, _ = read_mesh(args.mesh, args.time, Progress("reading", args.quiet))
-    _warn_no_cells(grid, args.quiet)
+    _warn_no_cells(grid)
     scene = load_scene(args.tf, args.camera, args.doi, args.brush, args.size)
+    for path in (args.table, args.plot):
+        _output(path)
     if args.array not in array_names(grid):
         raise UserError("unknown array '%s' (arrays: %s)" % (args.array, ", ".join(array_names(grid))))
     log = (lambda *a: None) if args.quiet else (lambda m: print(m, file=sys.stderr))
@@ -420,6 +446,10 @@ def main(argv=None):
     except BrokenPipeError:  # output piped into head and the like
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 0
+    except OSError as e:  # a file that could not be written after all (disk full, ...)
+        what = "cannot write '%s': %s" % (e.filename, e.strerror) if e.filename else str(e)
+        print("hybridvolume: error: %s" % what, file=sys.stderr)
+        return EXIT_USAGE
     finally:
         if os.environ.get("HYBRIDVOLUME_VTK_LOG") and output.GetOutput():
             sys.stderr.write(output.GetOutput())

@@ -24,6 +24,10 @@ def _reference_settings(name):
 
 QUALITY = {name: _reference_settings(name) for name in PRESETS}
 
+# Filters/Core/hvMeshCheck.h's MaxImageSide (the core is not wrapped): larger images
+# abort in the allocation or exceed the GL viewport.
+MAX_IMAGE_SIDE = 16384
+
 
 def parse_brush(text):
     """'ARRAY:LO:HI[:SMOOTH]' -> a brush of scene-files.md."""
@@ -71,8 +75,8 @@ def load_scene(tf=None, camera=None, doi=None, brushes=None, size=None):
         brushes = [parse_brush(b) if isinstance(b, str) else b for b in brushes]
         scene.SetDOIJSON(json.dumps({"combine": "or", "brushes": brushes}))
     if size:
-        if size[0] < 1 or size[1] < 1:
-            raise UserError("image size must be positive, got %s" % (list(size),))
+        if not (1 <= size[0] <= MAX_IMAGE_SIDE and 1 <= size[1] <= MAX_IMAGE_SIDE):
+            raise UserError("image size must be 1 to %d pixels a side, got %s" % (MAX_IMAGE_SIDE, list(size)))
         scene.SetSize(int(size[0]), int(size[1]))
     return scene
 
