@@ -59,7 +59,8 @@ set(mapper_tests
   Warped
   SilhouettePixels
   InteractiveMagnification
-  ProgramsPerVariant)
+  ProgramsPerVariant
+  Lifecycle)
 
 foreach (scenario IN LISTS mapper_tests)
   set(test TestMapper${scenario})
@@ -78,6 +79,9 @@ foreach (scenario IN LISTS mapper_tests)
   set_tests_properties(cxx.Mapper.${scenario} PROPERTIES
     ENVIRONMENT "${HYBRIDVOLUME_TEST_ENV}" TIMEOUT 180)
 endforeach ()
+
+# 1,000 mapper lifecycles and 3 x 100 windows (about 2 minutes alone on llvmpipe).
+set_tests_properties(cxx.Mapper.Lifecycle PROPERTIES TIMEOUT 900)
 
 # The GLSL kernels (interpolation, optics) against the C++ core on the numerics
 # tests' cells: the shader libraries composed as the passes compose them
