@@ -60,7 +60,8 @@ set(mapper_tests
   SilhouettePixels
   InteractiveMagnification
   ProgramsPerVariant
-  Lifecycle)
+  Lifecycle
+  BudgetPressure)
 
 foreach (scenario IN LISTS mapper_tests)
   set(test TestMapper${scenario})
@@ -82,6 +83,8 @@ endforeach ()
 
 # 1,000 mapper lifecycles and 3 x 100 windows (about 2 minutes alone on llvmpipe).
 set_tests_properties(cxx.Mapper.Lifecycle PROPERTIES TIMEOUT 900)
+# 1,200 frames under a changing budget (about 70 s alone).
+set_tests_properties(cxx.Mapper.BudgetPressure PROPERTIES TIMEOUT 600)
 
 # The GLSL kernels (interpolation, optics) against the C++ core on the numerics
 # tests' cells: the shader libraries composed as the passes compose them
