@@ -61,7 +61,8 @@ set(mapper_tests
   InteractiveMagnification
   ProgramsPerVariant
   Lifecycle
-  BudgetPressure)
+  BudgetPressure
+  LongRun)
 
 foreach (scenario IN LISTS mapper_tests)
   set(test TestMapper${scenario})
@@ -85,6 +86,8 @@ endforeach ()
 set_tests_properties(cxx.Mapper.Lifecycle PROPERTIES TIMEOUT 900)
 # 1,200 frames under a changing budget (about 70 s alone).
 set_tests_properties(cxx.Mapper.BudgetPressure PROPERTIES TIMEOUT 600)
+# 2,000 frames and 1,000 field changes.
+set_tests_properties(cxx.Mapper.LongRun PROPERTIES TIMEOUT 600)
 
 # The GLSL kernels (interpolation, optics) against the C++ core on the numerics
 # tests' cells: the shader libraries composed as the passes compose them
