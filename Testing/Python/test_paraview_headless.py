@@ -35,25 +35,29 @@ def load(path):
     return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[..., :3].astype(float)
 
 
-def shot(program, window):
+def shot(program, window, *flags):
     """(image or None, the script's output) of bin/hv-<program> under `window` (egl or x)."""
     env = dict(os.environ)
     env["HYBRIDVOLUME_OPENGL_WINDOW"] = window
     if window == "egl":
         env.pop("DISPLAY", None)
     path = os.path.join(tmp, "%s_%s.png" % (program, window))
-    p = subprocess.run([os.path.join(binary, "bin", "hv-" + program), os.path.join(here, "paraview_headless_shot.py"),
-                        path], capture_output=True, text=True, env=env, timeout=300)
+    p = subprocess.run([os.path.join(binary, "bin", "hv-" + program), *flags,
+                        os.path.join(here, "paraview_headless_shot.py"), path],
+                       capture_output=True, text=True, env=env, timeout=300)
     out = p.stdout + p.stderr
     errors = [l for l in out.splitlines() if "ERR|" in l or "FAIL" in l or "Traceback" in l]
     check(p.returncode == 0 and not errors and os.path.exists(path),
-          "hv-%s (%s window): exit %d, no error lines %r" % (program, window, p.returncode, errors[:3]))
+          "hv-%s %s(%s window): exit %d, no error lines %r" % (program, " ".join(flags) + " " if flags else "", window,
+                                                              p.returncode, errors[:3]))
     return (load(path) if os.path.exists(path) else None), out
 
 
 images = {}
 for program in ("pvbatch", "pvpython"):
-    image, out = shot(program, "egl")
+    # pvpython as ParaView's offscreen users run it (its views then ask ParaView for an
+    # offscreen window, which is ours too).
+    image, out = shot(program, "egl", *(["--force-offscreen-rendering"] if program == "pvpython" else []))
     images[program, "egl"] = image
     egl_window = "window: vtkHybridVolumeEGLRenderWindow" in out or "process window: vtkHybridVolumeEGLRenderWindow" in out
     check(egl_window, "hv-%s without DISPLAY renders through the EGL window (%s)" % (
