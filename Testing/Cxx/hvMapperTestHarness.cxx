@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 
 namespace hvtest
 {
@@ -377,6 +378,29 @@ bool KeptMapper::Setup(vtkUnstructuredGrid* grid, const std::string& tf, const s
   hvtest::Check(applied, what + ": scene applied");
   this->Renderer->ResetCameraClippingRange();
   return applied;
+}
+
+double ResidentMiB()
+{
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key)
+  {
+    if (key == "VmRSS:")
+    {
+      double kb = 0;
+      status >> kb;
+      return kb / 1024.0;
+    }
+    status.ignore(1 << 16, '\n');
+  }
+  return 0;
+}
+
+int EnvCount(const char* name, int fallback)
+{
+  const char* value = std::getenv(name);
+  return value && std::atoi(value) > 0 ? std::atoi(value) : fallback;
 }
 
 int ExitStatus()

@@ -88,7 +88,7 @@ struct Images
   int Preset = -1;
   int Bricks = 0, RenderedBricks = 0, BoxMarched = 0, Resampled = 0;
   int Empty = 0, Unstructured = 0, Structured = 0;
-  int Accurate = 0;            // structured because within StructuredErrorTolerance
+  int Accurate = 0; // structured because within StructuredErrorTolerance
   double MaxStructuredError = 0, StructuredSceneError = 0;
   long long UnstructuredBytes = 0, StructuredBytes = 0;
   long long LinearCells = 0;
@@ -149,6 +149,12 @@ struct KeptMapper
 
 /** Prints the number of failed checks; the exit status of a scenario (0: none failed). */
 int ExitStatus();
+
+/** The process's resident memory (VmRSS) in MiB; 0 where /proc is missing. */
+double ResidentMiB();
+
+/** The positive integer in environment variable `name`, or `fallback`. */
+int EnvCount(const char* name, int fallback);
 }
 
 #endif

@@ -28,8 +28,7 @@ using namespace hvtest;
 
 int main()
 {
-  const char* framesEnv = std::getenv("HV_PRESSURE_FRAMES");
-  const int frames = framesEnv && std::atoi(framesEnv) > 0 ? std::atoi(framesEnv) : 1200;
+  const int frames = EnvCount("HV_PRESSURE_FRAMES", 1200);
   auto grid = NewGrid();
   const double lo[3] = { 0, 0, 0 }, hi[3] = { 4, 4, 1 };
   const int n[3] = { 12, 12, 3 };

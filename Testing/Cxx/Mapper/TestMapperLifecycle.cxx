@@ -13,7 +13,6 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,29 +21,6 @@ using namespace hvtest;
 
 namespace
 {
-// Resident memory in MiB (0 where /proc is missing).
-double ResidentMiB()
-{
-  std::ifstream status("/proc/self/status");
-  std::string key;
-  while (status >> key)
-  {
-    if (key == "VmRSS:")
-    {
-      double kb = 0;
-      status >> kb;
-      return kb / 1024.0;
-    }
-    status.ignore(1 << 16, '\n');
-  }
-  return 0;
-}
-
-int Count(const char* name, int fallback)
-{
-  const char* value = std::getenv(name);
-  return value && std::atoi(value) > 0 ? std::atoi(value) : fallback;
-}
 
 struct Scene
 {
@@ -237,8 +213,8 @@ void TestMovedMapper(Scene& scene)
 int main()
 {
   Scene scene;
-  TestCycles(scene, Count("HV_LIFECYCLE_CYCLES", 1000));
-  TestWindows(scene, Count("HV_LIFECYCLE_WINDOWS", 100));
+  TestCycles(scene, EnvCount("HV_LIFECYCLE_CYCLES", 1000));
+  TestWindows(scene, EnvCount("HV_LIFECYCLE_WINDOWS", 100));
   TestMovedMapper(scene);
   return ExitStatus();
 }

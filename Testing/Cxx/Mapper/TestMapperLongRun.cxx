@@ -18,7 +18,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -29,29 +28,6 @@ namespace
 double Now()
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-double ResidentMiB()
-{
-  std::ifstream status("/proc/self/status");
-  std::string key;
-  while (status >> key)
-  {
-    if (key == "VmRSS:")
-    {
-      double kb = 0;
-      status >> kb;
-      return kb / 1024.0;
-    }
-    status.ignore(1 << 16, '\n');
-  }
-  return 0;
-}
-
-int Count(const char* name, int fallback)
-{
-  const char* value = std::getenv(name);
-  return value && std::atoi(value) > 0 ? std::atoi(value) : fallback;
 }
 
 // "p50 p95 p99" of the frame times in ms.
@@ -71,8 +47,8 @@ std::string Percentiles(std::vector<double> ms)
 
 int main()
 {
-  const int frames = Count("HV_LONGRUN_FRAMES", 2000);
-  const int changes = Count("HV_LONGRUN_CHANGES", 1000);
+  const int frames = EnvCount("HV_LONGRUN_FRAMES", 2000);
+  const int changes = EnvCount("HV_LONGRUN_CHANGES", 1000);
   auto grid = NewGrid();
   const double lo[3] = { 0, 0, 0 }, hi[3] = { 3, 3, 1 };
   const int n[3] = { 6, 6, 2 };
