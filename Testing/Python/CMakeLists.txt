@@ -14,6 +14,10 @@ hybridvolume_python_test(python.reference_bad_input "${HYBRIDVOLUME_PYTHON}" tes
 hybridvolume_python_test(python.malformed_inputs "${HYBRIDVOLUME_PYTHON}" test_malformed_inputs.py)
 hybridvolume_python_test(python.cli "${HYBRIDVOLUME_PYTHON}" test_cli.py)
 hybridvolume_python_test(python.readers "${HYBRIDVOLUME_PYTHON}" test_readers.py)
+# A real OpenFOAM case (Testing/Data/openfoam/sphere, committed: no OpenFOAM needed).
+hybridvolume_python_test(python.openfoam "${HYBRIDVOLUME_PYTHON}" test_openfoam.py)
+hybridvolume_python_test(python.openfoam_bad_input "${HYBRIDVOLUME_PYTHON}" test_openfoam_bad_input.py)
+hybridvolume_python_test(python.openfoam_moving "${HYBRIDVOLUME_PYTHON}" test_openfoam_moving.py)
 hybridvolume_python_test(python.reference_vs_vtk "${HYBRIDVOLUME_PYTHON}" test_reference_vs_vtk.py)
 hybridvolume_python_test(python.readme_examples "${HYBRIDVOLUME_PYTHON}" test_readme_examples.py)
 hybridvolume_python_test(python.demo "${HYBRIDVOLUME_PYTHON}" test_demo.py)

@@ -14,7 +14,7 @@ import sys
 import time
 
 from .errors import UserError, ErrorCollector, first_line, silence_vtk_output
-from .io import read_mesh
+from .io import MeshSeries, openfoam_disk_fields, openfoam_structure, read_mesh, update_step
 from .scene import QUALITY, SCHEMES, array_names, load_scene, make_reference_renderer
 
 EXIT_USAGE = 2
@@ -89,8 +89,57 @@ def _check_numbers(args):
     tolerance = getattr(args, "structured_tolerance", None)
     if tolerance is not None and not (math.isfinite(tolerance) and 0 <= tolerance <= 1):
         raise UserError("--structured-tolerance must be a number in [0, 1], got %s" % tolerance)
-    if getattr(args, "time", None) is not None and not math.isfinite(args.time):
-        raise UserError("--time must be a finite number, got %s" % args.time)
+    args.time_spec = _time_spec(getattr(args, "time", None), args.command == "render")
+
+
+def _time_spec(text, series):
+    """--time: None, a number (the step at or before it), and for render also "all" or
+    "A:B" (the written times in [A, B]; an end may be left out), as MeshSeries.select
+    takes them."""
+    if text is None:
+        return None
+    words = "a finite number" + (", all, or A:B (e.g. 0.1:0.5)" if series else "")
+    if series and text == "all":
+        return "all"
+    try:
+        if series and ":" in text:
+            lo, hi = ((float(v) if v.strip() else None) for v in text.split(":", 1))
+            if all(v is None or math.isfinite(v) for v in (lo, hi)) and (lo is None or hi is None or lo <= hi):
+                return (lo, hi)
+        else:
+            value = float(text)
+            if math.isfinite(value):
+                return value
+    except ValueError:
+        pass
+    raise UserError("--time must be %s, got %s" % (words, text))
+
+
+def _require_array(series, grid, time, array):
+    """A one-line error for an array the step at `time` lacks, saying where it is (the
+    backends would only list the arrays present)."""
+    names = array_names(grid)
+    if array in names or array == "none":
+        return
+    if (time, array) in series.unreadable:
+        raise UserError("field '%s' at time %s of '%s' cannot be read: %s" % (
+            array, "%g" % time if time is not None else "(first)", series.path, series.unreadable[(time, array)]))
+    if series.reader is not None and series.reader.IsA("vtkOpenFOAMReader") and time is not None:
+        written = [t for t in series.steps if array in openfoam_disk_fields(series, t)]
+        if written:
+            raise UserError("field '%s' is not written at time %g of '%s' (written at %s; fields at %g: %s)"
+                            % (array, time, series.path, ", ".join("%g" % t for t in written), time,
+                               ", ".join(sorted(set(names))) or "none"))
+    if time is not None and series.steps:
+        raise UserError("unknown array '%s' at time %g (arrays: %s)" % (array, time, ", ".join(sorted(set(names)))))
+
+
+def _warn_unreadable(series):
+    """OpenFOAM field files the reader failed on, left out (once each; also under --quiet,
+    as every warning on what the image lacks)."""
+    for t, field, message in series.new_unreadable():
+        print("warning: field '%s' at time %s cannot be read, left out: %s"
+              % (field, "%g" % t if t is not None else "(first)", message), file=sys.stderr)
 
 
 def _warn_no_cells(grid):
@@ -134,17 +183,16 @@ def cmd_render(args):
         raise UserError("--progressive is not for --quality interactive (which draws every brick in "
                         "each render): use still, presentation or reference")
     t0 = time.perf_counter()
-    grid, _ = read_mesh(args.mesh, args.time, Progress("reading", args.quiet))
+    series = MeshSeries(args.mesh, args.cell_data, Progress("reading", args.quiet))
+    times = series.select(args.time_spec)
+    if isinstance(args.time_spec, (str, tuple)):
+        return _render_series(args, series, times)
+    grid = series.read(times[0])
+    _require_array(series, grid, times[0], args.array)
+    _warn_unreadable(series)
     t_read = time.perf_counter() - t0
     _warn_no_cells(grid)
-    scene = load_scene(args.tf, args.camera, args.doi, args.brush, args.size)
-    if args.doi and args.doi != "none" and args.doi not in array_names(grid):
-        raise UserError("unknown DOI array '%s' (arrays: %s)" % (args.doi, ", ".join(array_names(grid))))
-    # The same for the scene file's "doi" (an array name), before either backend is asked.
-    scene_doi = json.loads(scene.GetDOIJSON()) if scene.GetDOIJSON() else None
-    if isinstance(scene_doi, str) and scene_doi not in array_names(grid):
-        raise UserError("unknown DOI array '%s' named by the scene's \"doi\" (arrays: %s; --doi none "
-                        "renders a DOI of 1)" % (scene_doi, ", ".join(array_names(grid))))
+    scene = _render_scene(args, grid)
     for path in (args.output, args.exr, args.stats):
         _output(path)
     if args.backend is None:
@@ -173,6 +221,174 @@ def cmd_render(args):
             args.mesh, args.array, args.backend, stats["frame_ms"] / 1000.0, t_read, args.output,
             (", " + args.exr) if args.exr else ""))
     return 0
+
+
+def _render_scene(args, grid):
+    """The scene of the render options, its DOI arrays checked against the grid."""
+    scene = load_scene(args.tf, args.camera, args.doi, args.brush, args.size)
+    if args.doi and args.doi != "none" and args.doi not in array_names(grid):
+        raise UserError("unknown DOI array '%s' (arrays: %s)" % (args.doi, ", ".join(array_names(grid))))
+    # The same for the scene file's "doi" (an array name), before either backend is asked.
+    scene_doi = json.loads(scene.GetDOIJSON()) if scene.GetDOIJSON() else None
+    if isinstance(scene_doi, str) and scene_doi not in array_names(grid):
+        raise UserError("unknown DOI array '%s' named by the scene's \"doi\" (arrays: %s; --doi none "
+                        "renders a DOI of 1)" % (scene_doi, ", ".join(array_names(grid))))
+    return scene
+
+
+def _numbered(path, i):
+    """OUT.png -> OUT.0003.png: the image of the series' step i."""
+    stem, ext = os.path.splitext(path)
+    return "%s.%04d%s" % (stem, i, ext or ".png")
+
+
+def _render_series(args, series, times):
+    """--time all or A:B: one image per step (OUT.0000.png, ...). The OpenGL backend
+    keeps one window and mapper: a step with the mesh of the step before swaps the
+    arrays of one grid (the mapper keeps its bricks and uploads only values), moved
+    points partition again, other cells prepare everything. Each image is the one a
+    render of that step alone gives (the scene's defaults are taken per step)."""
+    if args.progressive is not None:
+        raise UserError("--progressive renders one step: give --time a number")
+    outputs = [_numbered(args.output, i) for i in range(len(times))]
+    exrs = [_numbered(args.exr, i) for i in range(len(times))] if args.exr else []
+    for path in outputs[:1] + exrs[:1] + [args.stats]:
+        _output(path)
+    steps = []  # per step: time, output, change, read_ms, step_ms, prep_ms, mesh_builds
+    defaulted = args.backend is None
+    if defaulted:
+        args.backend = "opengl"
+    stats = None
+    if args.backend == "opengl":
+        try:
+            stats = _series_opengl(args, series, times, outputs, exrs, steps)
+        except NoOpenGL as e:
+            # The default falls back as a single render does (no image is written before
+            # the first step's frame tells whether OpenGL runs).
+            if not defaulted:
+                raise
+            if not args.quiet:
+                print("hybridvolume: note: the OpenGL backend cannot run here (%s): using --backend reference"
+                      % e.reason, file=sys.stderr)
+            args.backend = "reference"
+            del steps[:]
+    if stats is None:
+        stats = _series_reference(args, series, times, outputs, exrs, steps)
+    stats["steps"] = steps
+    for change in ("fields", "points", "mesh"):
+        ms = [s["step_ms"] for s in steps[1:] if s["change"] == change]
+        if ms:
+            stats["%s_step_ms" % change] = sorted(ms)[len(ms) // 2]  # median over the later steps
+    if args.stats:
+        with open(args.stats, "w") as f:
+            json.dump(stats, f, indent=2)
+    if not args.quiet:
+        words = {"fields": "field-only steps", "points": "moved-points steps", "mesh": "new-mesh steps"}
+        summary = ", ".join("%s %.1f ms" % (words[c], stats["%s_step_ms" % c]) for c in words
+                            if "%s_step_ms" % c in stats)
+        if args.backend == "reference" and len(steps) > 1:  # it renders every step alone
+            summary = "later steps %.1f ms" % sorted(s["step_ms"] for s in steps[1:])[(len(steps) - 1) // 2]
+        rebuild = stats.get("rebuild_ms")
+        print("rendered %d steps of %s (%s, %s backend): first %.1f ms%s%s: %s ... %s" % (
+            len(steps), args.mesh, args.array, args.backend, steps[0]["step_ms"],
+            ", " + summary if summary else "", ", full rebuild %.1f ms" % rebuild["step_ms"] if rebuild else "",
+            outputs[0], outputs[-1]))
+    return 0
+
+
+def _series_step(args, series, t, current):
+    """Reads step t into the grid `current` (update_step); (grid, change, read seconds)."""
+    t0 = time.perf_counter()
+    new = series.read(t)
+    _require_array(series, new, t, args.array)
+    _warn_unreadable(series)
+    read_s = time.perf_counter() - t0
+    _warn_no_cells(new)
+    if current is None:
+        return new, "mesh", read_s
+    grid, change = update_step(current, new)
+    return grid, change, read_s
+
+
+def _series_opengl(args, series, times, outputs, exrs, steps):
+    from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
+
+    from .glrender import GLRenderer, write_exr, write_png
+
+    reason = _opengl_unavailable()
+    if reason:
+        raise NoOpenGL(reason)
+    budget = None if args.budget is None else int(args.budget * 1024 * 1024)
+    gl, grid, scene = None, None, None
+    for i, t in enumerate(times):
+        grid, change, read_s = _series_step(args, series, t, grid)
+        if gl is None:
+            scene = _render_scene(args, grid)
+            gl = GLRenderer(grid, args.array, scene, args.quality, args.scheme, args.bricks, budget,
+                            component=args.component, structured_tolerance=args.structured_tolerance)
+            ok, message = gl.supported()
+            if not ok:
+                raise NoOpenGL(message)
+            step_s = gl.first_seconds
+        else:
+            gl.set_grid(grid)
+            step_s = gl.render()
+        gl.errors.print_warnings()
+        gl.errors.warnings = []
+        image = gl.image()
+        if not write_png(image, scene.GetBackground(), outputs[i]):
+            raise UserError("cannot write '%s'" % outputs[i])
+        if exrs and not write_exr(image, exrs[i]):
+            raise UserError("cannot write '%s'" % exrs[i])
+        steps.append(_step_record(t, outputs[i], change, read_s, step_s, gl))
+    stats = {"backend": "opengl", "renderer": gl.renderer_string(), "quality": args.quality}
+    if args.stats:
+        # What a step costs without the reuse: the last step again as a new grid (a deep
+        # copy: new points and cells), so that the mapper prepares its mesh again.
+        copy = vtkUnstructuredGrid()
+        copy.DeepCopy(grid)
+        gl.set_grid(copy)
+        stats["rebuild_ms"] = _step_record(times[-1], None, "mesh", 0.0, gl.render(), gl)
+    from . import __version__
+
+    stats["version"] = __version__
+    return stats
+
+
+def _step_record(t, output, change, read_s, step_s, gl=None):
+    record = {"time": t, "output": output, "change": change, "read_ms": read_s * 1000.0, "step_ms": step_s * 1000.0}
+    if gl is not None:
+        p = gl.last_prepare()
+        record["prep_ms"] = dict(zip(("prepare", "partition", "classify", "resample", "upload"),
+                                     (v * 1000.0 for v in p)))
+        record["mesh_builds"] = gl.mapper.GetLastRenderStatistics().GetNumberOfMeshBuilds()
+    return record
+
+
+def _series_reference(args, series, times, outputs, exrs, steps):
+    """The CPU renderer keeps nothing between renders: each step is rendered alone."""
+    from . import __version__
+
+    grid = None
+    for i, t in enumerate(times):
+        grid, change, read_s = _series_step(args, series, t, grid)
+        scene = _render_scene(args, grid)
+        renderer = make_reference_renderer(grid, args.array, scene, args.quality, args.scheme,
+                                           Progress("rendering", args.quiet), component=args.component)
+        errors = ErrorCollector()
+        errors.watch(renderer)
+        t1 = time.perf_counter()
+        renderer.Update()
+        step_s = time.perf_counter() - t1
+        if errors.errors:
+            raise UserError(first_line(errors.errors[0]))
+        errors.print_warnings()
+        if not renderer.WritePNG(outputs[i]):
+            raise UserError("cannot write '%s'" % outputs[i])
+        if exrs and not renderer.WriteEXR(exrs[i]):
+            raise UserError("cannot write '%s'" % exrs[i])
+        steps.append(_step_record(t, outputs[i], change, read_s, step_s))
+    return {"backend": "reference", "quality": args.quality, "version": __version__}
 
 
 def _render_reference(args, grid, scene, t_read):
@@ -298,7 +514,9 @@ def cmd_info(args):
     from vtkmodules.vtkCommonDataModel import vtkCellTypes
 
     _check_numbers(args)
-    grid, steps = read_mesh(args.mesh, args.time, Progress("reading", args.quiet))
+    series = MeshSeries(args.mesh, args.cell_data, Progress("reading", args.quiet))
+    chosen = series.select(args.time_spec)[0]
+    grid, steps = series.read(chosen), series.steps
     counts = {}
     for c in range(grid.GetNumberOfCells()):
         t = grid.GetCellType(c)
@@ -321,6 +539,26 @@ def cmd_info(args):
                 label, "'%s'" % a.GetName(), nc, "s" if nc > 1 else "", rng[0], rng[1],
                 " (magnitude)" if nc > 1 else ""))
     print("time steps: %s" % (", ".join("%g" % t for t in steps) if steps else "none (static)"))
+    foam = series.reader is not None and series.reader.IsA("vtkOpenFOAMReader")
+    if foam:
+        patches, zones = openfoam_structure(args.mesh)
+        print("patches: %d" % len(patches))
+        for name, faces in patches:
+            print("  %-22s %d faces" % (name, faces))
+        print("zones: %d" % len(zones))
+        for name, n in zones:
+            kind = "cells" if name.startswith("cellZones/") else "faces" if name.startswith("faceZones/") else "points"
+            print("  %-22s %d %s" % (name, n, kind))
+    if len(steps) > 1 or series.files is not None:
+        # The arrays as the reader delivers each step (OpenFOAM's reader drops, at time
+        # 0, fields that use $macros or #include: their files are named).
+        print("fields at each time:")
+        for t in steps:
+            step = grid if t == chosen else series.read(t)
+            names = sorted(set(array_names(step)))
+            dropped = [f for f in openfoam_disk_fields(series, t) if f not in names] if foam else []
+            print("  %-10s %s%s" % ("%g" % t, " ".join(names) or "(none)",
+                                    "  (on disk, not read: %s)" % " ".join(dropped) if dropped else ""))
     bricks = _partition_summary(grid)
     print("bricks: %s" % bricks)
     return 0
@@ -348,7 +586,7 @@ def cmd_bench(args):
     from . import bench
 
     _check_numbers(args)
-    grid, _ = read_mesh(args.mesh, args.time, Progress("reading", args.quiet))
+    grid, _ = read_mesh(args.mesh, args.time_spec, Progress("reading", args.quiet), args.cell_data)
     _warn_no_cells(grid)
     scene = load_scene(args.tf, args.camera, args.doi, args.brush, args.size)
     for path in (args.table, args.plot):
@@ -379,7 +617,8 @@ def build_parser():
     p = argparse.ArgumentParser(prog="hybridvolume", description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest="command", required=True)
     r = sub.add_parser("render", help="render a mesh to PNG (and EXR)")
-    r.add_argument("mesh", help=".vtu, .pvtu, .vtm, .vtk, Exodus (.e/.ex2/.exo) or an OpenFOAM case")
+    r.add_argument("mesh", help=".vtu, .pvtu, .vtm, .vtk, Exodus (.e/.ex2/.exo), an OpenFOAM case (its folder, "
+                                  ".foam file or controlDict), or a time series (.pvd, .vtm.series)")
     r.add_argument("--array", required=True, help="point or cell array to render")
     r.add_argument("--component", type=int, default=-1, metavar="N",
                    help="component N of a vector array (default -1: its magnitude)")
@@ -393,7 +632,12 @@ def build_parser():
     r.add_argument("--backend", choices=["opengl", "reference"], default=None,
                    help="opengl: the hybrid mapper (default; the reference backend, with a note on "
                         "stderr, where no OpenGL 3.3 context can be made); reference: the CPU renderer")
-    r.add_argument("--time", type=float, help="time value (nearest step at or before it)")
+    r.add_argument("--time", metavar="T|all|A:B",
+                   help="time value (the written step at or before it); all: every step, A:B: the steps "
+                        "in [A, B], one image each (OUTPUT.0000.png, ...)")
+    r.add_argument("--cell-data", action="store_true",
+                   help="cell arrays only (OpenFOAM: the cell values, without the reader's interpolation "
+                        "to the points)")
     r.add_argument("--frames", type=int, default=3, help="OpenGL backend: timed frames after the first, which prepares the mesh (median)")
     r.add_argument("--bricks", type=int, metavar="CELLS",
                    help="OpenGL backend: kD bricks of at most CELLS cells (default 65536; 0: one brick)")
@@ -414,7 +658,8 @@ def build_parser():
     r.set_defaults(func=cmd_render)
     i = sub.add_parser("info", help="cells, points, arrays, bounds, time steps, bricks")
     i.add_argument("mesh")
-    i.add_argument("--time", type=float)
+    i.add_argument("--time", help="time value (the written step at or before it)")
+    i.add_argument("--cell-data", action="store_true", help="cell arrays only")
     i.add_argument("--quiet", action="store_true")
     i.set_defaults(func=cmd_info)
     b = sub.add_parser("bench", help="frame time against error for every preset and VTK mapper")
@@ -425,7 +670,8 @@ def build_parser():
     b.add_argument("--tf")
     b.add_argument("--camera")
     b.add_argument("--size", type=int, nargs=2, metavar=("W", "H"))
-    b.add_argument("--time", type=float)
+    b.add_argument("--time", help="time value (the written step at or before it)")
+    b.add_argument("--cell-data", action="store_true", help="cell arrays only")
     b.add_argument("--frames", type=int, default=3, help="timed frames per method (median)")
     b.add_argument("--no-vtk", action="store_true", help="skip VTK's mappers")
     b.add_argument("--table", help="write the Markdown table here too")

@@ -50,16 +50,16 @@ class GLRenderer:
         from vtkmodules.vtkRenderingCore import vtkRenderer, vtkVolume, vtkVolumeProperty
         import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
         from . import vtkHybridVolumeMapper
-        from .scene import SCHEMES, array_names, check_component
+        from .scene import SCHEMES, array_names
 
         if array not in array_names(grid):
             raise UserError("unknown array '%s' (arrays: %s)" % (array, ", ".join(array_names(grid))))
         if quality not in QUALITY_PRESETS:
             raise UserError("unknown quality '%s' (%s)" % (quality, ", ".join(sorted(QUALITY_PRESETS))))
-        if not scene.GetCameraSet():
-            # The reference renderer's view of the bounds, so both backends agree.
-            scene.ResetCamera(grid.GetBounds())
-            scene.SetCameraSet(True)
+        self.scene, self.array, self.component = scene, array, component
+        # Without a camera of the scene's, each grid (time step) is viewed as a render
+        # of it alone would view it: the reference renderer's view of its bounds.
+        self.camera_from_bounds = not scene.GetCameraSet()
         w, h = self.size = scene.GetSize()
         self.window = new_render_window(w, h)
         self.renderer = vtkRenderer()
@@ -69,9 +69,7 @@ class GLRenderer:
         self.first_seconds = None
         self.errors = ErrorCollector()
         self.errors.watch(self.mapper)
-        self.mapper.SetInputData(grid)
         self.mapper.SetScalarArrayName(array)
-        self.mapper.SetScalarComponent(check_component(grid, array, component))
         self.mapper.SetInterpolationScheme(SCHEMES[scheme])
         self.mapper.SetQualityPreset(QUALITY_PRESETS[quality])
         self.mapper.SetAutoInteractive(False)
@@ -95,6 +93,26 @@ class GLRenderer:
         # then leaves no image: the mapper culls its bricks itself and draws a
         # transparent image.
         self.renderer.GetCullers().RemoveAllItems()
+        self.grid = None
+        self.set_grid(grid)
+
+    def set_grid(self, grid):
+        """Renders `grid` from the next frame on (a time step: the same grid object with
+        new arrays keeps the mapper's bricks, moved points partition again, another grid
+        prepares everything), with the scene's defaults taken from it as a render of it
+        alone would take them (camera, window, unit distance)."""
+        from .scene import array_names, check_component
+
+        if self.array not in array_names(grid):
+            raise UserError("unknown array '%s' (arrays: %s)" % (self.array, ", ".join(array_names(grid))))
+        if grid is not self.grid:
+            self.mapper.SetInputData(grid)
+            self.grid = grid
+        array, scene = self.array, self.scene
+        self.mapper.SetScalarComponent(check_component(grid, array, self.component))
+        if self.camera_from_bounds:
+            scene.ResetCamera(grid.GetBounds())
+            scene.SetCameraSet(True)
         # The window from the finite values, as the reference renderer's: NaN and Inf
         # values are rendered transparent (vtkDataArray::GetRange keeps Inf, so the
         # mapper's own default window would span it, and has none without finite values).
@@ -142,12 +160,15 @@ class GLRenderer:
             message = "%s; EGL: %s" % (message, window_error)
         return ok, message
 
-    def _record_prepare(self):
+    def last_prepare(self):
+        """The last frame's (prepare, partition, classify, resample, upload) seconds."""
         s = self.mapper.GetLastRenderStatistics()
+        return (s.GetLastPrepareSeconds(), s.GetLastPartitionSeconds(), s.GetLastClassifySeconds(),
+                s.GetLastResampleSeconds(), s.GetLastUploadSeconds())
+
+    def _record_prepare(self):
         if self.first_prepare is None:
-            self.first_prepare = (s.GetLastPrepareSeconds(), s.GetLastPartitionSeconds(),
-                                  s.GetLastClassifySeconds(), s.GetLastResampleSeconds(),
-                                  s.GetLastUploadSeconds())
+            self.first_prepare = self.last_prepare()
 
     def image(self):
         """The last frame as a vtkImageData of premultiplied float RGBA (transparent when

@@ -12,20 +12,54 @@ from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
 from .errors import UserError, ErrorCollector, first_line
 
 
-def _make_reader(path):
+def is_openfoam(path):
+    """An OpenFOAM case: its directory, its .foam file or its system/controlDict."""
+    return (os.path.isdir(path) or os.path.splitext(path)[1].lower() == ".foam"
+            or os.path.basename(path) == "controlDict")
+
+
+def openfoam_case_dir(path):
+    """The case directory of an OpenFOAM path (is_openfoam)."""
+    if os.path.isdir(path):
+        return path
+    folder = os.path.dirname(os.path.abspath(path))
+    return os.path.dirname(folder) if os.path.basename(path) == "controlDict" else folder
+
+
+def _check_openfoam_case(path):
+    """A case vtkOpenFOAMReader can read, or a one-line error on what is missing (the
+    reader itself fails with a pipeline message, or gives an empty output)."""
+    case = openfoam_case_dir(path)
+    if not os.path.isfile(os.path.join(case, "system", "controlDict")):
+        raise UserError("cannot read '%s': a directory that is not an OpenFOAM case (no system/controlDict)" % path)
+    mesh = os.path.join(case, "constant", "polyMesh")
+    missing = [f for f in ("points", "faces", "owner") if not os.path.isfile(os.path.join(mesh, f))
+               and not os.path.isfile(os.path.join(mesh, f + ".gz"))]
+    if missing:
+        decomposed = any(d.startswith("processor") for d in os.listdir(case))
+        raise UserError("cannot read '%s': an OpenFOAM case without a mesh (no constant/polyMesh/%s)%s"
+                        % (path, missing[0], "; it is decomposed: run reconstructPar first" if decomposed else ""))
+
+
+def _make_reader(path, cell_data=False):
     """The VTK reader for a path (file or OpenFOAM case directory)."""
     ext = os.path.splitext(path)[1].lower()
-    if os.path.isdir(path) or ext == ".foam" or os.path.basename(path) == "controlDict":
+    if is_openfoam(path):
         from vtkmodules.vtkIOGeometry import vtkOpenFOAMReader
 
+        _check_openfoam_case(path)
         case = path
         if os.path.isdir(path):
             # vtkOpenFOAMReader wants a file inside the case: controlDict serves.
             case = os.path.join(path, "system", "controlDict")
-            if not os.path.isfile(case):
-                raise UserError("cannot read '%s': a directory that is not an OpenFOAM case" % path)
         r = vtkOpenFOAMReader()
         r.SetFileName(case)
+        # Polyhedra as polyhedra (the mapper walks them; decomposed they would add
+        # points and cells), and the reader's cell-to-point conversion, which takes the
+        # boundary values on the patches (no-slip walls stay at zero velocity), unlike
+        # vtkCellDataToPointData. --cell-data: the cell values alone.
+        r.DecomposePolyhedraOff()
+        r.SetCreateCellToPoint(0 if cell_data else 1)
         return r
     if ext == ".vtu":
         from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
@@ -56,7 +90,7 @@ def _make_reader(path):
         return r
     else:
         raise UserError("cannot read '%s': unsupported file type '%s' (.vtu, .pvtu, .vtm, .vtk, "
-                        "Exodus .e/.ex2/.exo, OpenFOAM case)" % (path, ext or "(none)"))
+                        "Exodus .e/.ex2/.exo, an OpenFOAM case, .pvd, .vtm.series)" % (path, ext or "(none)"))
     r.SetFileName(path)
     return r
 
@@ -415,37 +449,339 @@ def _reader_errors():
     return window, tag, collected
 
 
-def read_mesh(path, time=None, progress=None):
+def _collection_steps(path):
+    """[(time, [files])] of a ParaView collection (.pvd: DataSet elements with a
+    timestep and a file; parts of one timestep are read together) or a file series
+    (.series, e.g. .vtm.series: JSON {"files": [{"name", "time"}]}), in time order."""
+    import json
+    import xml.etree.ElementTree as ET
+
+    folder = os.path.dirname(path)
+    steps = {}
+    try:
+        if path.lower().endswith(".pvd"):
+            for e in ET.parse(path).getroot().iter("DataSet"):
+                steps.setdefault(float(e.get("timestep", "0")), []).append(os.path.join(folder, e.get("file")))
+        else:
+            with open(path) as f:
+                series = json.load(f)
+            for e in series["files"]:
+                steps.setdefault(float(e["time"]), []).append(os.path.join(folder, e["name"]))
+    except (ET.ParseError, OSError, ValueError, KeyError, TypeError) as e:
+        raise UserError("cannot read '%s': not a %s (%s)" % (
+            path, "ParaView collection" if path.lower().endswith(".pvd") else "file series", first_line(e)))
+    if not steps:
+        raise UserError("cannot read '%s': it lists no data sets" % path)
+    return sorted(steps.items())
+
+
+def _is_collection(path):
+    return os.path.splitext(path)[1].lower() in (".pvd", ".series")
+
+
+class MeshSeries:
+    """The time steps of a mesh file, an OpenFOAM case or a time series (.pvd,
+    .vtm.series), each read as one checked vtkUnstructuredGrid. One reader serves every
+    step of a file or case (vtkOpenFOAMReader keeps the mesh between steps)."""
+
+    def __init__(self, path, cell_data=False, progress=None):
+        if not os.path.exists(path):
+            raise UserError("cannot read '%s': no such file" % path)
+        self.path, self.cell_data, self.progress = path, cell_data, progress
+        self.reader = None
+        # OpenFOAM fields the reader failed on, left out: {(time, field): its message}.
+        self.unreadable = {}
+        self._reported = set()
+        if _is_collection(path):
+            self.files = _collection_steps(path)
+            self.steps = [t for t, _ in self.files]
+        else:
+            self.files = None
+            for piece in _xml_files(path):
+                _check_vtu_file(piece)
+            self.reader = self._reader(path)
+            self.steps = self._run(self.reader, path, lambda: time_steps(self.reader))
+
+    def _reader(self, path):
+        reader = _make_reader(path, self.cell_data)
+        if self.progress:
+            reader.AddObserver("ProgressEvent", self.progress)
+        return reader
+
+    @staticmethod
+    def _run(reader, path, action):
+        """action() with the reader's errors (and those of the readers inside it, which
+        reach only the output window) as one UserError."""
+        errors = ErrorCollector()
+        errors.watch(reader)
+        window, tag, window_errors = _reader_errors()
+        try:
+            result = action()
+        finally:
+            window.RemoveObserver(tag)
+        if errors.errors or window_errors:
+            raise UserError("cannot read '%s': %s" % (path, first_line((errors.errors or window_errors)[0])))
+        return result
+
+    def step_at(self, time):
+        """The written time a --time value picks: the step at or before it. Before the
+        first step, or after the last, is an error (no step covers it)."""
+        steps = self.steps
+        if not steps:
+            raise UserError("'%s' has no time steps; drop --time" % self.path)
+        # Written times are decimal (0.1 in a folder name): a value within a relative
+        # 1e-9 of a step is that step.
+        tolerance = 1e-9 * max(1.0, abs(steps[-1]), abs(steps[0]))
+        if time < steps[0] - tolerance or time > steps[-1] + tolerance:
+            raise UserError("time %g is outside the time steps of '%s' [%g, %g]"
+                            % (time, self.path, steps[0], steps[-1]))
+        return max(t for t in steps if t <= time + tolerance)
+
+    def select(self, spec):
+        """The steps a --time option names: None (the first step, or the static mesh),
+        a number (step_at), "all", or "A:B" (every written time in [A, B], either end
+        may be left out)."""
+        if spec is None:
+            return [self.steps[0]] if self.steps else [None]
+        if isinstance(spec, (int, float)):
+            return [self.step_at(spec)]
+        if not self.steps:
+            raise UserError("'%s' has no time steps; drop --time" % self.path)
+        if spec == "all":
+            return list(self.steps)
+        lo, hi = spec
+        lo = self.steps[0] if lo is None else lo
+        hi = self.steps[-1] if hi is None else hi
+        tolerance = 1e-9 * max(1.0, abs(self.steps[-1]), abs(self.steps[0]))
+        chosen = [t for t in self.steps if lo - tolerance <= t <= hi + tolerance]
+        if not chosen:
+            raise UserError("no time step of '%s' in %s:%s (steps: %s)"
+                            % (self.path, "" if spec[0] is None else "%g" % lo, "" if spec[1] is None else "%g" % hi,
+                               ", ".join("%g" % t for t in self.steps)))
+        return chosen
+
+    def read(self, time=None):
+        """The grid at written time `time` (a value of self.steps; None: the reader's
+        default, the first step)."""
+        if self.files is not None:
+            files = dict(self.files)[self.steps[0] if time is None else time]
+            grids = []
+            for f in files:
+                if not os.path.exists(f):
+                    raise UserError("cannot read '%s': it lists '%s', which does not exist" % (self.path, f))
+                for piece in _xml_files(f):
+                    _check_vtu_file(piece)
+                reader = self._reader(f)
+                self._run(reader, f, reader.Update)
+                grids.append(_to_unstructured(reader.GetOutputDataObject(0)))
+            grid = grids[0] if len(grids) == 1 else _to_unstructured(_multiblock(grids))
+            label = files[0]
+        else:
+            reader = self.reader
+            if reader.IsA("vtkOpenFOAMReader"):
+                self._read_foam_step(time)
+            else:
+                self._run(reader, self.path, reader.Update if time is None else lambda: reader.UpdateTimeStep(time))
+            grid = _internal_mesh(reader)
+            label = self.path
+        if grid.GetNumberOfCells() == 0 and grid.GetNumberOfPoints() == 0:
+            raise UserError("cannot read '%s': no cells (not a mesh, or an unreadable file)" % label)
+        if self.cell_data:
+            # Cell values alone (an OpenFOAM reader made no point data then).
+            grid.GetPointData().Initialize()
+        check_grid(grid)
+        return grid
+
+
+    def new_unreadable(self):
+        """[(time, field, message)] of the fields left out since the last call."""
+        new = [(t, f, m) for (t, f), m in self.unreadable.items() if (t, f) not in self._reported]
+        self._reported.update((t, f) for t, f, _ in new)
+        return new
+
+    def _read_foam_step(self, time):
+        """Reads an OpenFOAM step; a field file the reader fails on (it stops at the
+        first one: a `$macro` or an `#includeEtc` it does not expand, a truncated list)
+        is left out of that step with a warning in self.unreadable, so that the other
+        fields still render. A failure that names no field (the mesh) is the error."""
+        reader = self.reader
+        fields = {}
+        for kind in ("Cell", "Point"):
+            for i in range(getattr(reader, "GetNumberOf%sArrays" % kind)()):
+                name = getattr(reader, "Get%sArrayName" % kind)(i)
+                fields[name] = kind
+                getattr(reader, "Set%sArrayStatus" % kind)(name, 1)  # left out at another step, maybe
+        update = reader.Update if time is None else lambda: reader.UpdateTimeStep(time)
+        for _ in range(len(fields) + 1):
+            try:
+                return self._run(reader, self.path, update)
+            except UserError as e:
+                m = re.search(r" of (\S+): ", str(e))
+                field = os.path.basename(m.group(1)) if m else None
+                field = field[:-3] if field and field.endswith(".gz") else field
+                if m is None or field not in fields or os.path.basename(os.path.dirname(m.group(1))) == "polyMesh":
+                    raise
+                getattr(reader, "Set%sArrayStatus" % fields.pop(field))(field, 0)
+                self.unreadable[(time, field)] = str(e).split(": ", 1)[-1]
+
+
+def _multiblock(grids):
+    from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
+
+    m = vtkMultiBlockDataSet()
+    for i, g in enumerate(grids):
+        m.SetBlock(i, g)
+    return m
+
+
+def _internal_mesh(reader):
+    """An OpenFOAM reader's internal mesh (its block 0, "internalMesh"; patches and
+    zones are further blocks, which would count cells twice); any other reader's
+    output as one grid."""
+    data = reader.GetOutputDataObject(0)
+    if reader.IsA("vtkOpenFOAMReader") and isinstance(data, vtkCompositeDataSet):
+        for i in range(data.GetNumberOfBlocks()):
+            meta = data.GetMetaData(i) if data.HasMetaData(i) else None
+            if meta is not None and meta.Get(data.NAME()) == "internalMesh":
+                block = data.GetBlock(i)
+                # Our own grid sharing the reader's arrays: the reader's output changes
+                # at its next step, this one does not.
+                grid = vtkUnstructuredGrid()
+                if block is not None:
+                    grid.ShallowCopy(block)
+                return grid
+    return _to_unstructured(data)
+
+
+def read_mesh(path, time=None, progress=None, cell_data=False):
     """Reads `path` into a vtkUnstructuredGrid, at time `time` (nearest step at or
     before it) when given. Returns (grid, time steps). Raises UserError, also for a
-    grid that fails check_grid."""
-    if not os.path.exists(path):
-        raise UserError("cannot read '%s': no such file" % path)
-    for piece in _xml_files(path):
-        _check_vtu_file(piece)
-    reader = _make_reader(path)
-    errors = ErrorCollector()
-    errors.watch(reader)
-    if progress:
-        reader.AddObserver("ProgressEvent", progress)
-    window, tag, window_errors = _reader_errors()
+    grid that fails check_grid. cell_data: cell arrays only (OpenFOAM: without the
+    reader's interpolation to the points)."""
+    series = MeshSeries(path, cell_data, progress)
+    return series.read(series.select(time)[0]), series.steps
+
+
+def same_cells(a, b):
+    """Whether grids a and b have the same cells (types, connectivity, polyhedron
+    faces), by identity or by value."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    if a.GetNumberOfCells() != b.GetNumberOfCells() or a.GetNumberOfPoints() != b.GetNumberOfPoints():
+        return False
+    if a.GetCells() is b.GetCells() and a.GetCellTypesArray() is b.GetCellTypesArray() and a.GetFaces() is b.GetFaces():
+        return True
+
+    def arrays(g):
+        c = g.GetCells()
+        return [c.GetOffsetsArray() if c else None, c.GetConnectivityArray() if c else None, g.GetCellTypesArray(),
+                g.GetFaces(), g.GetFaceLocations()]
+
+    for x, y in zip(arrays(a), arrays(b)):
+        if (x is None) != (y is None):
+            return False
+        if x is not None and x is not y and not np.array_equal(vtk_to_numpy(x), vtk_to_numpy(y)):
+            return False
+    return True
+
+
+def same_points(a, b):
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    if a.GetPoints() is b.GetPoints():
+        return True
+    if a.GetPoints() is None or b.GetPoints() is None:
+        return False
+    return np.array_equal(vtk_to_numpy(a.GetPoints().GetData()), vtk_to_numpy(b.GetPoints().GetData()))
+
+
+def update_step(current, new):
+    """Moves the time step `new` into the grid `current` where the mesh allows, so that
+    a mapper rendering `current` keeps what does not change. Returns (grid to render,
+    what changed): "fields" (same points and cells: the arrays are swapped, the
+    mapper keeps its bricks), "points" (same cells, moved points: the mapper
+    partitions again) or "mesh" (other cells: `new` itself)."""
+    if not same_cells(current, new):
+        return new, "mesh"
+    change = "fields"
+    if not same_points(current, new):
+        current.SetPoints(new.GetPoints())
+        change = "points"
+    current.GetPointData().ShallowCopy(new.GetPointData())
+    current.GetCellData().ShallowCopy(new.GetCellData())
+    return current, change
+
+
+def _foam_field_class(path):
+    """The FoamFile class of a field file (volScalarField, ...), or None."""
+    import gzip
+
     try:
-        steps = time_steps(reader)
-        if time is not None:
-            if not steps:
-                raise UserError("'%s' has no time steps; drop --time" % path)
-            if time < steps[0] or time > steps[-1]:
-                raise UserError("time %g is outside the time steps of '%s' [%g, %g]"
-                                % (time, path, steps[0], steps[-1]))
-            reader.UpdateTimeStep(time)
-        else:
-            reader.Update()
-    finally:
-        window.RemoveObserver(tag)
-    if errors.errors or window_errors:
-        raise UserError("cannot read '%s': %s" % (path, first_line((errors.errors or window_errors)[0])))
-    grid = _to_unstructured(reader.GetOutputDataObject(0))
-    if grid.GetNumberOfCells() == 0 and grid.GetNumberOfPoints() == 0:
-        raise UserError("cannot read '%s': no cells (not a mesh, or an unreadable file)" % path)
-    check_grid(grid)
-    return grid, steps
+        opener = gzip.open if path.endswith(".gz") else open
+        with opener(path, "rb") as f:
+            head = f.read(2048)
+    except OSError:
+        return None
+    m = re.search(rb"\bclass\s+(\w+)\s*;", head)
+    return m.group(1).decode() if m and head.lstrip().startswith((b"FoamFile", b"/*")) else None
+
+
+def openfoam_disk_fields(series, time):
+    """The volume fields written in the time folder of `time` (by their files), for
+    telling a field the reader dropped, or one not written at that time."""
+    reader = series.reader
+    names = reader.GetTimeNames()
+    values = reader.GetTimeValues()
+    folder = None
+    for i in range(names.GetNumberOfValues() if names else 0):
+        if abs(values.GetValue(i) - time) <= 1e-9 * max(1.0, abs(time)):
+            folder = os.path.join(openfoam_case_dir(series.path), names.GetValue(i))
+    if folder is None or not os.path.isdir(folder):
+        return []
+    fields = []
+    for f in sorted(os.listdir(folder)):
+        cls = _foam_field_class(os.path.join(folder, f))
+        if cls and cls.startswith("vol") and cls.endswith("Field"):
+            fields.append(f[:-3] if f.endswith(".gz") else f)
+    return fields
+
+
+def openfoam_structure(path):
+    """(patches, zones) of a case as vtkOpenFOAMReader reads them at its first time:
+    [(patch name, faces)] and [(zone kind/name, cells or faces or points)]."""
+    from vtkmodules.vtkIOGeometry import vtkOpenFOAMReader
+
+    _check_openfoam_case(path)
+    r = vtkOpenFOAMReader()
+    r.SetFileName(os.path.join(path, "system", "controlDict") if os.path.isdir(path) else path)
+    r.DecomposePolyhedraOff()
+    r.CreateCellToPointOff()
+    r.ReadZonesOn()
+    r.UpdateInformation()
+    for i in range(r.GetNumberOfPatchArrays()):
+        name = r.GetPatchArrayName(i)
+        r.SetPatchArrayStatus(name, 1 if name.startswith("patch/") else 0)
+    # Fields play no part in the structure.
+    for i in range(r.GetNumberOfCellArrays()):
+        r.SetCellArrayStatus(r.GetCellArrayName(i), 0)
+    MeshSeries._run(r, path, r.Update)
+    patches, zones = [], []
+
+    def walk(data, trail):
+        for i in range(data.GetNumberOfBlocks()):
+            block = data.GetBlock(i)
+            name = data.GetMetaData(i).Get(data.NAME()) if data.HasMetaData(i) else str(i)
+            if block is None:
+                continue
+            if block.IsA("vtkMultiBlockDataSet"):
+                walk(block, trail + [name])
+            elif trail[:1] == ["boundary"]:
+                patches.append((name, block.GetNumberOfCells()))
+            elif trail[:1] == ["zones"]:
+                # cellZones: cells; faceZones: faces (polygons); pointZones: vertices.
+                zones.append(("/".join(trail[1:] + [name]), block.GetNumberOfCells()))
+
+    walk(r.GetOutput(), [])
+    return patches, zones
