@@ -113,6 +113,8 @@ struct vtkHybridVolumeBrickPartition::vtkInternals
   uint64_t Hash = 0;
   // Limits the partition was built with.
   std::array<long long, 4> Parameters{ { -1, -1, -1, -1 } };
+  std::array<double, 6> Region{ { 0, -1, 0, -1, 0, -1 } }; // of the last partition
+  hv::Box CellBounds;
   // Source arrays that the bricks' arrays were gathered from.
   hv::ArraySources PointSources, CellSources;
 
@@ -205,7 +207,9 @@ int vtkHybridVolumeBrickPartition::RequestData(
   // The filter's MTime also changes with its input connection: compare the limits.
   const std::array<long long, 4> params{ { static_cast<long long>(this->MaxCellsPerBrick),
     static_cast<long long>(this->MaxPointsPerBrick), this->MaxDepth, this->ComputeCaps ? 1 : 0 } };
-  if (params == in.Parameters && in.SameMesh(input, hashComputed, hash))
+  const std::array<double, 6> region{ { this->Region[0], this->Region[1], this->Region[2],
+    this->Region[3], this->Region[4], this->Region[5] } };
+  if (params == in.Parameters && region == in.Region && in.SameMesh(input, hashComputed, hash))
   {
     this->NumberOfRefreshedArrays =
       hv::RefreshArrays(input->GetPointData(), in.Bricks, true, in.PointSources) +
@@ -221,6 +225,7 @@ int vtkHybridVolumeBrickPartition::RequestData(
       return status;
     }
     in.Parameters = params;
+    in.Region = region;
     in.Remember(input, hashComputed ? hash : vtkInternals::MeshHash(input));
     hv::RememberSources(input->GetPointData(), in.PointSources);
     hv::RememberSources(input->GetCellData(), in.CellSources);
@@ -242,6 +247,9 @@ int vtkHybridVolumeBrickPartition::RequestData(
   fd->AddArray(hv::ArrayOf<vtkIntArray>(names::KdChildren, 2, children));
   fd->AddArray(hv::ArrayOf<vtkIntArray>(names::KdBrick, 1, brick));
   fd->AddArray(hv::ArrayOf<vtkDoubleArray>(names::KdBounds, 6, bounds));
+  const hv::Box& cb = in.CellBounds;
+  fd->AddArray(hv::ArrayOf<vtkDoubleArray>(names::CellBounds, 6,
+    std::vector<double>{ cb.lo[0], cb.hi[0], cb.lo[1], cb.hi[1], cb.lo[2], cb.hi[2] }));
   auto stamp = hv::NamedArray<vtkIdTypeArray>(names::PartitionStamp, 1, 1);
   stamp->SetValue(0, in.Stamp);
   fd->AddArray(stamp);
@@ -323,9 +331,23 @@ int vtkHybridVolumeBrickPartition::Repartition(vtkUnstructuredGrid* input)
                                    const std::function<void(long long, long long)>& body) {
     vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType b, vtkIdType e) { body(b, e); });
   };
-  hv::KdBuildResult built = hv::BuildBrickTree(
-    mesh, census.volumeCells, limits, [&](double f) { this->UpdateProgress(0.4 * f); }, smpFor);
+  hv::Box region;
+  for (int a = 0; a < 3; ++a)
+  {
+    region.lo[a] = this->Region[2 * a];
+    region.hi[a] = this->Region[2 * a + 1];
+  }
+  hv::KdBuildResult built = hv::BuildBrickTree(mesh, census.volumeCells, limits,
+    [&](double f) { this->UpdateProgress(0.4 * f); }, smpFor, this->HasRegion ? &region : nullptr);
   std::vector<uint32_t>().swap(census.volumeCells);
+  if (built.brickCells.empty())
+  {
+    // No cell reaches into the region: a rank whose box holds none of the mesh.
+    in.Bricks.clear();
+    this->NumberOfBricks = 0;
+    return 1;
+  }
+  in.CellBounds = built.cellBounds;
   this->NumberOfOverLimitBricks = static_cast<int>(built.overLimit.size());
   for (const auto& ol : built.overLimit)
   {
@@ -339,13 +361,13 @@ int vtkHybridVolumeBrickPartition::Repartition(vtkUnstructuredGrid* input)
   const int nb = static_cast<int>(built.brickCells.size());
   in.Bricks.assign(nb, nullptr);
   this->DuplicationFactor = hv::DuplicationFactor(built);
-  const hv::Box& root = built.tree.nodes[0].bounds;
   vtkSMPThreadLocal<BrickWork> works;
   auto buildBrick = [&](int b) {
     BrickWork& work = works.Local();
     const hv::Box& box = built.tree.BrickBounds(b);
     hv::GatherBrick(mesh, built.brickCells[b], work.Scratch, work.Cells);
-    hv::ComputeClipFacesAndCaps(mesh, built.brickCells[b], box, root, this->ComputeCaps, work.Caps);
+    hv::ComputeClipFacesAndCaps(
+      mesh, built.brickCells[b], box, built.cellBounds, this->ComputeCaps, work.Caps);
     const hv::BrickTopology topology = hv::CountBrickTopology(work.Cells);
     in.Bricks[b] = hv::NewBrickGrid(
       input, { work.Cells, built.brickCells[b], built.brickOwned[b], work.Caps, topology, box, b });
@@ -424,6 +446,14 @@ void vtkHybridVolumeBrickPartition::GetBrickSet(vtkPartitionedDataSet* bricks, h
   auto* stamp =
     vtkIdTypeArray::SafeDownCast(bricks->GetFieldData()->GetAbstractArray(names::PartitionStamp));
   set.Stamp = stamp && stamp->GetNumberOfValues() == 1 ? stamp->GetValue(0) : -1;
+  auto* cellBounds =
+    vtkDoubleArray::SafeDownCast(bricks->GetFieldData()->GetAbstractArray(names::CellBounds));
+  set.HasCellBounds = cellBounds && cellBounds->GetNumberOfValues() == 6;
+  for (int a = 0; a < 3 && set.HasCellBounds; ++a)
+  {
+    set.CellBounds.lo[a] = cellBounds->GetValue(2 * a);
+    set.CellBounds.hi[a] = cellBounds->GetValue(2 * a + 1);
+  }
   const unsigned int nb = bricks->GetNumberOfPartitions();
   set.Bricks.resize(nb);
   for (unsigned int b = 0; b < nb; ++b)
@@ -491,6 +521,57 @@ bool vtkHybridVolumeBrickPartition::GetFrontToBackOrder(
   return true;
 }
 
+double vtkHybridVolumeBrickPartition::ComputeMaxCellDiameter(vtkUnstructuredGrid* grid)
+{
+  if (!grid || !grid->GetPoints() || grid->GetNumberOfCells() == 0)
+  {
+    return 0.0;
+  }
+  vtkSmartPointer<vtkDoubleArray> pointsD =
+    vtkDoubleArray::SafeDownCast(grid->GetPoints()->GetData());
+  if (!pointsD)
+  {
+    pointsD = vtkSmartPointer<vtkDoubleArray>::New();
+    pointsD->DeepCopy(grid->GetPoints()->GetData());
+  }
+  const hv::MeshArrays mesh = hv::MeshArraysOf(grid, pointsD->GetPointer(0));
+  return hv::MaxCellDiameter(mesh, hv::ClassifyCells(mesh).volumeCells);
+}
+
+void vtkHybridVolumeBrickPartition::SetRegionBounds(const double bounds[6])
+{
+  const bool has = bounds && bounds[0] <= bounds[1] && bounds[2] <= bounds[3] && bounds[4] <= bounds[5];
+  if (!has)
+  {
+    this->ClearRegionBounds();
+    return;
+  }
+  if (this->HasRegion && std::equal(bounds, bounds + 6, this->Region))
+  {
+    return;
+  }
+  this->HasRegion = true;
+  std::copy(bounds, bounds + 6, this->Region);
+  this->Modified();
+}
+
+void vtkHybridVolumeBrickPartition::ClearRegionBounds()
+{
+  if (this->HasRegion)
+  {
+    this->HasRegion = false;
+    const double none[6] = { 0, -1, 0, -1, 0, -1 };
+    std::copy(none, none + 6, this->Region);
+    this->Modified();
+  }
+}
+
+bool vtkHybridVolumeBrickPartition::GetRegionBounds(double bounds[6]) const
+{
+  std::copy(this->Region, this->Region + 6, bounds);
+  return this->HasRegion;
+}
+
 void vtkHybridVolumeBrickPartition::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -498,6 +579,16 @@ void vtkHybridVolumeBrickPartition::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxPointsPerBrick: " << this->MaxPointsPerBrick << "\n";
   os << indent << "MaxDepth: " << this->MaxDepth << "\n";
   os << indent << "ComputeCaps: " << this->ComputeCaps << "\n";
+  os << indent << "RegionBounds: ";
+  if (this->HasRegion)
+  {
+    os << this->Region[0] << " " << this->Region[1] << " " << this->Region[2] << " "
+       << this->Region[3] << " " << this->Region[4] << " " << this->Region[5] << "\n";
+  }
+  else
+  {
+    os << "(none)\n";
+  }
   os << indent << "NumberOfBricks: " << this->NumberOfBricks << "\n";
   os << indent << "NumberOfIgnoredCells: " << this->NumberOfIgnoredCells << "\n";
   os << indent << "NumberOfOverLimitBricks: " << this->NumberOfOverLimitBricks << "\n";

@@ -30,7 +30,8 @@
  *   from the smallest input point id).
  * The output's field data holds the kD-tree, one tuple per node: `hvKdAxis` (-1 for
  * a leaf), `hvKdSplit`, `hvKdChildren` (2), `hvKdBrick` (-1 for inner nodes),
- * `hvKdBounds` (6), and `hvPartitionStamp` (incremented by every re-partition).
+ * `hvKdBounds` (6), and `hvPartitionStamp` (incremented by every re-partition), and
+ * `hvCellBounds` (6: the bricked cells' bounds, past the root where a region cuts).
  * GetKdTree() rebuilds an hv::KdTree from it; GetFrontToBackOrder() gives the
  * compositing order for an eye point; GetBrickSet() reads the whole output as the
  * typed hv::BrickSet that the classifier, the resampler and the mapper work on.
@@ -97,6 +98,19 @@ public:
   ///@}
 
   ///@{
+  /**
+   * The region to brick (none by default): for distributed rendering, one rank's box
+   * of a mesh split over ranks, whose piece holds the cells that straddle the box
+   * whole. Only cells reaching into the box are bricked; the kD root is the box
+   * clipped to their bounds, and the box's faces that cells cross are clip faces with
+   * caps, as split planes are. ClearRegionBounds (or bounds with min > max) removes it.
+   */
+  void SetRegionBounds(const double bounds[6]);
+  void ClearRegionBounds();
+  bool GetRegionBounds(double bounds[6]) const;
+  ///@}
+
+  ///@{
   /** Compute the cap polygons of straddling cells (default on). */
   vtkSetMacro(ComputeCaps, bool);
   vtkGetMacro(ComputeCaps, bool);
@@ -119,6 +133,13 @@ public:
   /** Arrays gathered again by the last field-only update. */
   vtkGetMacro(NumberOfRefreshedArrays, int);
   ///@}
+
+  /**
+   * The largest diameter of the grid's brickable cells (twice the largest distance of a
+   * cell's points from their mean: the renderers' sampling unit, hv::MaxCellDiameter),
+   * 0 for none. For distributed rendering, whose ranks must sample as one would.
+   */
+  static double ComputeMaxCellDiameter(vtkUnstructuredGrid* grid);
 
   /**
    * Brick indices in front-to-back order seen from eye, from the kD-tree in the
@@ -149,6 +170,8 @@ protected:
   vtkIdType MaxPointsPerBrick = 65536;
   int MaxDepth = 48;
   bool ComputeCaps = true;
+  bool HasRegion = false;
+  double Region[6] = { 0, -1, 0, -1, 0, -1 };
 
   int NumberOfBricks = 0;
   vtkIdType NumberOfIgnoredCells = 0;

@@ -260,6 +260,19 @@
           is visible) stay resampled however much budget is left. 0: every brick the budget
           fits is raycast cell by cell.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="Distribution" command="SetDistributionMode" default_values="0"
+        number_of_elements="1" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Redistribute"/>
+          <Entry value="1" text="Pre-partitioned (bounds)"/>
+        </EnumerationDomain>
+        <Documentation>In parallel (pvbatch, pvserver): Redistribute lets ParaView split
+          the mesh into one box per rank (kD cuts over the points), each rank holding
+          every cell that reaches into its box whole, and composite the ranks' images
+          in visibility order; the image is the serial one. Pre-partitioned moves no
+          data and orders the ranks by their pieces' bounds: only for pieces whose
+          bounding boxes do not overlap.</Documentation>
+      </IntVectorProperty>
     </RepresentationProxy>
 
     <Extension name="UnstructuredGridRepresentation">
@@ -290,6 +303,7 @@
             <Property name="MaxCellsPerBrick"/>
             <Property name="TextureBudget"/>
             <Property name="StructuredErrorTolerance"/>
+            <Property name="Distribution"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                 property="Representation" value="Hybrid Volume"/>

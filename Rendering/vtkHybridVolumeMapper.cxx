@@ -20,6 +20,8 @@
 #include "vtkRenderer.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
+
 // The OpenGL implementation (HybridVolume::RenderingOpenGL2) overrides New().
 vtkObjectFactoryNewMacro(vtkHybridVolumeMapper);
 
@@ -245,11 +247,26 @@ bool vtkHybridVolumeMapper::GetPresetUsesLinearScheme(int preset)
 double vtkHybridVolumeMapper::ComputeUnitDistance(vtkVolumeProperty* property)
 {
   vtkDataSet* input = this->GetDataSetInput();
+  double sum = 0.0;
+  vtkIdType count = 0;
+  if (!this->ComputeExtinctionSum(property, nullptr, sum, count) || input->GetNumberOfPoints() == 0)
+  {
+    return 1.0;
+  }
+  return vtkHybridVolumeScene::DefaultUnitDistance(input->GetBounds(), count > 0 ? sum / count : 0.0);
+}
+
+bool vtkHybridVolumeMapper::ComputeExtinctionSum(
+  vtkVolumeProperty* property, const unsigned char* counted, double& sum, vtkIdType& count)
+{
+  sum = 0.0;
+  count = 0;
+  vtkDataSet* input = this->GetDataSetInput();
   bool onCells = false;
   vtkDataArray* scalars = this->FindScalarArray(input, &onCells);
   if (!scalars || !property)
   {
-    return 1.0;
+    return false;
   }
   // The mapper's settings as a scene, whose rule the reference renderer also applies.
   vtkNew<vtkHybridVolumeScene> scene;
@@ -268,7 +285,7 @@ double vtkHybridVolumeMapper::ComputeUnitDistance(vtkVolumeProperty* property)
   else
   {
     double range[2];
-    hv::FiniteRange(scalars, this->ScalarComponent, range);
+    this->GetScalarRange(scalars, range);
     scene->GetEffectiveWindow(range, window);
   }
   scene->SetOpacityDOI(this->UsesOpacityDOI());
@@ -292,7 +309,54 @@ double vtkHybridVolumeMapper::ComputeUnitDistance(vtkVolumeProperty* property)
     doi = out ? out->GetPointData()->GetArray(this->DOIFilter->GetOutputArrayName()) : nullptr;
     this->DOIFilter->SetInputData(static_cast<vtkDataObject*>(nullptr));
   }
-  return scene->GetEffectiveUnitDistance(input, scalars, this->ScalarComponent, doi);
+  double range[2];
+  this->GetScalarRange(scalars, range);
+  scene->GetExtinctionSum(scalars, this->ScalarComponent, doi, range, counted, sum, count);
+  return true;
+}
+
+void vtkHybridVolumeMapper::GetScalarRange(vtkDataArray* scalars, double range[2]) const
+{
+  if (this->GlobalScalarRange[0] <= this->GlobalScalarRange[1])
+  {
+    range[0] = this->GlobalScalarRange[0];
+    range[1] = this->GlobalScalarRange[1];
+    return;
+  }
+  hv::FiniteRange(scalars, this->ScalarComponent, range);
+}
+
+void vtkHybridVolumeMapper::SetRegionBounds(const double bounds[6])
+{
+  if (!bounds || !(bounds[0] <= bounds[1] && bounds[2] <= bounds[3] && bounds[4] <= bounds[5]))
+  {
+    this->ClearRegionBounds();
+    return;
+  }
+  if (!this->HasRegionBounds || !std::equal(bounds, bounds + 6, this->RegionBounds))
+  {
+    this->HasRegionBounds = true;
+    std::copy(bounds, bounds + 6, this->RegionBounds);
+    this->Modified();
+  }
+}
+
+void vtkHybridVolumeMapper::ClearRegionBounds()
+{
+  if (this->HasRegionBounds)
+  {
+    this->HasRegionBounds = false;
+    this->Modified();
+  }
+}
+
+bool vtkHybridVolumeMapper::GetRegionBounds(double bounds[6]) const
+{
+  if (this->HasRegionBounds)
+  {
+    std::copy(this->RegionBounds, this->RegionBounds + 6, bounds);
+  }
+  return this->HasRegionBounds;
 }
 
 void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
@@ -315,6 +379,22 @@ void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TextureBudget: " << this->TextureBudget << "\n";
   os << indent << "ResampleResolutionScale: " << this->ResampleResolutionScale << "\n";
   os << indent << "StructuredErrorTolerance: " << this->StructuredErrorTolerance << "\n";
+  os << indent << "RegionBounds: ";
+  if (this->HasRegionBounds)
+  {
+    for (double b : this->RegionBounds)
+    {
+      os << b << " ";
+    }
+    os << "\n";
+  }
+  else
+  {
+    os << "(none)\n";
+  }
+  os << indent << "GlobalMaxCellDiameter: " << this->GlobalMaxCellDiameter << "\n";
+  os << indent << "GlobalScalarRange: " << this->GlobalScalarRange[0] << " "
+     << this->GlobalScalarRange[1] << "\n";
   os << indent << "Bricks (empty, unstructured, structured): " << this->Stats().NumberOfEmptyBricks
      << ", " << this->Stats().NumberOfUnstructuredBricks << ", "
      << this->Stats().NumberOfStructuredBricks << "\n";

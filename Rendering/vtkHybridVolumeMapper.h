@@ -337,6 +337,44 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Distributed rendering: this mapper renders one rank's share of a mesh split over
+   * ranks, whose images ParaView composites in visibility order of the ranks' boxes
+   * (the "Hybrid Volume" representation sets these under MPI).
+   * - RegionBounds: the rank's box. Its piece holds every cell that reaches into the
+   *   box, whole; rays are clipped to the box, which is the root of the brick
+   *   partition (vtkHybridVolumeBrickPartition::SetRegionBounds): its faces that cut
+   *   cells get caps as brick faces do, and cells outside it are ignored. None by
+   *   default (ClearRegionBounds, or min > max).
+   * - GlobalMaxCellDiameter: the largest cell diameter of the whole mesh, the unit of
+   *   the sampling step, so that every rank samples as one mapper would (0, the
+   *   default: the input's own).
+   * - GlobalScalarRange: the rendered array's range over the whole mesh (of the
+   *   rendered component, or magnitude), for the linear-cell rule, the brick classes and
+   *   the window of a colour map without nodes (min > max, the default: the input's).
+   */
+  void SetRegionBounds(const double bounds[6]);
+#ifndef __VTK_WRAP__
+  /**
+   * ComputeUnitDistance's terms over the input's values (of the rendered array, at its
+   * points or cells) whose `counted` flag is set (all when nullptr), for a mesh split
+   * over ranks whose sums add up (vtkHybridVolumeScene::GetExtinctionSum). False
+   * without scalars or property.
+   */
+  bool ComputeExtinctionSum(
+    vtkVolumeProperty* property, const unsigned char* counted, double& sum, vtkIdType& count);
+#endif
+  /** The rendered values' finite range: GlobalScalarRange when set, else the array's. */
+  void GetScalarRange(vtkDataArray* scalars, double range[2]) const;
+  void ClearRegionBounds();
+  bool GetRegionBounds(double bounds[6]) const;
+  vtkSetMacro(GlobalMaxCellDiameter, double);
+  vtkGetMacro(GlobalMaxCellDiameter, double);
+  vtkSetVector2Macro(GlobalScalarRange, double);
+  vtkGetVector2Macro(GlobalScalarRange, double);
+  ///@}
+
+  ///@{
   /** Upper bound on depth peels per frame (each peel is one more boundary crossing pair). */
   vtkSetClampMacro(MaximumNumberOfPeels, int, 1, 4096);
   vtkGetMacro(MaximumNumberOfPeels, int);
@@ -456,6 +494,10 @@ protected:
   double LinearCellTolerance = 1.0 / 1024.0;
   int MaximumNumberOfPeels = 256;
   bool CaptureImage = false;
+  bool HasRegionBounds = false;
+  double RegionBounds[6] = { 0, -1, 0, -1, 0, -1 };
+  double GlobalMaxCellDiameter = 0.0;
+  double GlobalScalarRange[2] = { 1.0, -1.0 };
 
   std::string SupportMessage;
   vtkHybridVolumeRenderStatistics* Statistics;

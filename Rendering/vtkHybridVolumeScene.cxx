@@ -572,8 +572,22 @@ double vtkHybridVolumeScene::GetEffectiveUnitDistance(
   {
     return 1.0;
   }
-  double range[2];
-  hv::FiniteRange(scalars, component, range);
+  double sum = 0.0;
+  vtkIdType count = 0;
+  this->GetExtinctionSum(scalars, component, doi, nullptr, nullptr, sum, count);
+  return DefaultUnitDistance(mesh->GetBounds(), count > 0 ? sum / count : 0.0);
+}
+
+void vtkHybridVolumeScene::GetExtinctionSum(vtkDataArray* scalars, int component,
+  vtkDataArray* doi, const double* range, const unsigned char* counted, double& sum,
+  vtkIdType& count) const
+{
+  double own[2];
+  if (!range)
+  {
+    hv::FiniteRange(scalars, component, own);
+    range = own;
+  }
   hv::OpticalParameters optics;
   optics.OpticalModel = this->OpticalModel == ISO ? hv::OpticalParameters::Iso
                                                   : hv::OpticalParameters::EmissionAbsorption;
@@ -587,10 +601,14 @@ double vtkHybridVolumeScene::GetEffectiveUnitDistance(
   optics.OpacityMap = hv::WindowAxisNodes(this->OpacityMap);
   const vtkIdType n = scalars->GetNumberOfTuples();
   const bool doiAlong = doi && doi->GetNumberOfTuples() == n;
-  double sum = 0.0;
-  vtkIdType count = 0;
+  sum = 0.0;
+  count = 0;
   for (vtkIdType i = 0; i < n; ++i)
   {
+    if (counted && !counted[i])
+    {
+      continue;
+    }
     const double s = hv::TupleValue(scalars, i, component);
     if (std::isnan(s) || std::isinf(s))
     {
@@ -602,7 +620,6 @@ double vtkHybridVolumeScene::GetEffectiveUnitDistance(
     sum += sigma;
     ++count;
   }
-  return DefaultUnitDistance(mesh->GetBounds(), count > 0 ? sum / count : 0.0);
 }
 
 void vtkHybridVolumeScene::SetDOIJSON(const std::string& json)

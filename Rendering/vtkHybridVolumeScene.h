@@ -112,6 +112,17 @@ public:
     vtkDataSet* mesh, vtkDataArray* scalars, int component, vtkDataArray* doi) const;
   /** The rule above for a box and a mean extinction; 1 if either is degenerate. */
   static double DefaultUnitDistance(const double bounds[6], double meanExtinction);
+#ifndef __VTK_WRAP__
+  /**
+   * The mean extinction's terms, for a mesh split over ranks (each rank sums its
+   * share, the sums add up): the extinction at unit distance 1 summed over the values
+   * of `scalars` whose `counted` flag is set (all when nullptr), and how many were
+   * finite. range: the scalars' finite range over the whole mesh (nullptr: their own),
+   * the window when the scene sets none.
+   */
+  void GetExtinctionSum(vtkDataArray* scalars, int component, vtkDataArray* doi,
+    const double* range, const unsigned char* counted, double& sum, vtkIdType& count) const;
+#endif
   ///@}
 
   ///@{

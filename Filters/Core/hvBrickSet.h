@@ -75,6 +75,10 @@ struct BrickSet
   bool HasTree = false;
   KdTree Tree;
   long long Stamp = -1; ///< the partition's build counter (-1: unknown)
+  /// Bounds of the bricked cells' points: beyond the tree's root where a region cut
+  /// the cells (KdBuildResult::cellBounds); the root's bounds when absent.
+  bool HasCellBounds = false;
+  Box CellBounds;
 
   int NumberOfBricks() const { return static_cast<int>(this->Bricks.size()); }
 };

@@ -43,6 +43,8 @@ constexpr const char* KdChildren = "hvKdChildren";
 constexpr const char* KdBrick = "hvKdBrick";
 constexpr const char* KdBounds = "hvKdBounds";
 constexpr const char* PartitionStamp = "hvPartitionStamp";
+/// Field data, 6 doubles: bounds of the bricked cells' points (KdBuildResult::cellBounds).
+constexpr const char* CellBounds = "hvCellBounds";
 
 // Field data of the brick set, one tuple per brick (the classifier).
 constexpr const char* BrickClass = "hvBrickClass";

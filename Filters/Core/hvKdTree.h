@@ -284,6 +284,9 @@ struct KdBuildResult
   std::vector<long long> brickPoints;
   /// Bricks over a limit (they could not be split), with the reason.
   std::vector<std::pair<int, std::string>> overLimit;
+  /// Bounds of the bricked cells' points: the root box, unless a region clipped it
+  /// (BuildBrickTree), where cells reach past the root's faces.
+  Box cellBounds;
 };
 
 /**

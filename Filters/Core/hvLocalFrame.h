@@ -112,6 +112,30 @@ struct LocalFrame
   bool normalised = false;   ///< anisotropic normalisation applied
 };
 
+/// The mean of n > 0 points.
+inline glm::dvec3 VertexCentroid(const glm::dvec3* pts, int n)
+{
+  glm::dvec3 c(0.0);
+  for (int i = 0; i < n; ++i)
+  {
+    c += pts[i];
+  }
+  return c / static_cast<double>(n);
+}
+
+/// Twice the largest distance of the points from centroid: a cell's diameter, the
+/// unit of the sampling step (LocalFrame::size, before its fallback for coincident
+/// points).
+inline double PointSetDiameter(const glm::dvec3* pts, int n, const glm::dvec3& centroid)
+{
+  double radius = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    radius = std::max(radius, glm::length(pts[i] - centroid));
+  }
+  return 2.0 * radius;
+}
+
 /// Frame of a point set: centroid origin; isotropic scale by the diameter, or
 /// principal axes scaled to unit extent when the set is flatter than kFlatAspect.
 inline LocalFrame MakeLocalFrame(const glm::dvec3* pts, int n)
@@ -121,22 +145,15 @@ inline LocalFrame MakeLocalFrame(const glm::dvec3* pts, int n)
   {
     return f;
   }
-  glm::dvec3 c(0.0);
-  for (int i = 0; i < n; ++i)
-  {
-    c += pts[i];
-  }
-  c /= static_cast<double>(n);
+  const glm::dvec3 c = VertexCentroid(pts, n);
   f.origin = c;
-  double radius = 0;
   glm::dmat3 cov(0.0);
   for (int i = 0; i < n; ++i)
   {
     const glm::dvec3 d = pts[i] - c;
-    radius = std::max(radius, glm::length(d));
     cov += glm::outerProduct(d, d);
   }
-  f.size = 2.0 * radius;
+  f.size = PointSetDiameter(pts, n, c);
   if (!(f.size > 0) || !std::isfinite(f.size))
   {
     f.size = 1.0; // all points coincide: nothing to scale

@@ -4,8 +4,10 @@
 #include "hvPartition.h"
 
 #include "hvCellTypes.h"
+#include "hvLocalFrame.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace hv
 {
@@ -115,7 +117,7 @@ Box UsedPointBounds(const MeshArrays& mesh, const std::vector<uint32_t>& volumeC
 
 KdBuildResult BuildBrickTree(const MeshArrays& mesh, const std::vector<uint32_t>& volumeCells,
   const KdBuildLimits& limits, const std::function<void(double)>& progress,
-  const ParallelFor& parallelFor)
+  const ParallelFor& parallelFor, const Box* region)
 {
   // The centroids take an eighth of the step's progress (they are quick, the split is not).
   const double centroidShare = 0.125;
@@ -124,7 +126,33 @@ KdBuildResult BuildBrickTree(const MeshArrays& mesh, const std::vector<uint32_t>
   {
     progress(centroidShare);
   }
-  const Box root = UsedPointBounds(mesh, volumeCells);
+  // With a region, only the cells that reach into it, and the root clipped to it.
+  std::vector<uint32_t> regionCells;
+  if (region)
+  {
+    for (uint32_t c : volumeCells)
+    {
+      if (CellOverlaps(mesh, c, *region))
+      {
+        regionCells.push_back(c);
+      }
+    }
+  }
+  const std::vector<uint32_t>& cells = region ? regionCells : volumeCells;
+  if (cells.empty())
+  {
+    return KdBuildResult(); // nothing in the region: no tree, no bricks
+  }
+  const Box cellBounds = UsedPointBounds(mesh, cells);
+  Box root = cellBounds;
+  if (region)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      root.lo[a] = std::max(root.lo[a], region->lo[a]);
+      root.hi[a] = std::min(root.hi[a], region->hi[a]);
+    }
+  }
 
   // Distinct points of a cell list: a stamp per point saves clearing a set per call.
   std::vector<uint32_t> stampOf(static_cast<size_t>(mesh.numberOfPoints), 0);
@@ -161,12 +189,61 @@ KdBuildResult BuildBrickTree(const MeshArrays& mesh, const std::vector<uint32_t>
     }
   };
   auto centroid = [&](uint32_t c, int a) { return centroids[3 * static_cast<size_t>(c) + a]; };
-  return BuildKdTree(volumeCells, root, limits, centroid, extent, countPoints, [&](double f) {
-    if (progress)
+  KdBuildResult built =
+    BuildKdTree(cells, root, limits, centroid, extent, countPoints, [&](double f) {
+      if (progress)
+      {
+        progress(centroidShare + (1.0 - centroidShare) * f);
+      }
+    });
+  built.cellBounds = cellBounds;
+  return built;
+}
+
+bool CellOverlaps(const MeshArrays& mesh, long long cell, const Box& box)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    double lo = 1e300, hi = -1e300;
+    for (long long j = 0, n = mesh.CellSize(cell); j < n; ++j)
     {
-      progress(centroidShare + (1.0 - centroidShare) * f);
+      const double x = mesh.points[3 * mesh.CellPoint(cell, j) + a];
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
     }
-  });
+    if (!(lo < box.hi[a] && hi > box.lo[a]))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+double MaxCellDiameter(const MeshArrays& mesh, const std::vector<uint32_t>& cells)
+{
+  double largest = 0.0;
+  std::vector<glm::dvec3> pts;
+  for (uint32_t c : cells)
+  {
+    const long long n = mesh.CellSize(c);
+    if (n <= 0)
+    {
+      continue;
+    }
+    pts.resize(static_cast<size_t>(n));
+    for (long long j = 0; j < n; ++j)
+    {
+      const double* x = mesh.points + 3 * mesh.CellPoint(c, j);
+      pts[j] = glm::dvec3(x[0], x[1], x[2]);
+    }
+    const int m = static_cast<int>(n);
+    const double d = PointSetDiameter(pts.data(), m, VertexCentroid(pts.data(), m));
+    if (std::isfinite(d))
+    {
+      largest = std::max(largest, d);
+    }
+  }
+  return largest;
 }
 
 double DuplicationFactor(const KdBuildResult& built)

@@ -88,10 +88,23 @@ CellCensus ClassifyCells(const MeshArrays& mesh);
  * The kD tree over volumeCells (< 2^32 cells) and each brick's cells and owned flags
  * (hvKdTree.h), from float centroids (12 bytes per cell) in a root box around the
  * points of volumeCells. progress: fraction of this step in [0, 1].
+ *
+ * region (optional): the share of the mesh to brick, for distributed rendering (one
+ * rank's box of a mesh split over ranks, with the cells that straddle the box whole).
+ * Only cells whose extent overlaps its interior are bricked, and the root box is
+ * clipped to it; result.cellBounds then reaches past the root where cells cross the
+ * region's faces, and those faces become clip faces (ComputeClipFacesAndCaps).
  */
 KdBuildResult BuildBrickTree(const MeshArrays& mesh, const std::vector<uint32_t>& volumeCells,
   const KdBuildLimits& limits, const std::function<void(double)>& progress,
-  const ParallelFor& parallelFor = {});
+  const ParallelFor& parallelFor = {}, const Box* region = nullptr);
+
+/// Whether a cell's extent overlaps the interior of box (touching it is not enough).
+bool CellOverlaps(const MeshArrays& mesh, long long cell, const Box& box);
+
+/// The largest cell diameter (PreparedCell::size: twice the largest distance from the
+/// vertex centroid) over cells: the sampling step's unit, from the raw points.
+double MaxCellDiameter(const MeshArrays& mesh, const std::vector<uint32_t>& cells);
 
 /// Cell entries in all bricks / owned cells (>= 1: straddling cells counted per brick).
 double DuplicationFactor(const KdBuildResult& built);
@@ -124,7 +137,8 @@ void GatherBrick(const MeshArrays& mesh, const std::vector<uint32_t>& cells, Bri
 /**
  * The brick faces each cell crosses and the caps there: the polygons where a
  * straddling cell meets a brick face (hvConvexClip.h), oriented along the face's
- * outward normal. Faces of the root box are never clip faces (nothing lies beyond).
+ * outward normal. Faces on the bricked cells' bounds are never clip faces (nothing
+ * lies beyond); with a region, its faces that cells cross are.
  */
 struct BrickCaps
 {
@@ -136,9 +150,9 @@ struct BrickCaps
 };
 
 /// Clip faces of the cells (input ids) of the brick with region box; the caps' polygons
-/// too when withCaps.
+/// too when withCaps. cellBounds: KdBuildResult::cellBounds.
 void ComputeClipFacesAndCaps(const MeshArrays& mesh, const std::vector<uint32_t>& cells,
-  const Box& box, const Box& root, bool withCaps, BrickCaps& caps);
+  const Box& box, const Box& cellBounds, bool withCaps, BrickCaps& caps);
 
 /// Counts of the texture-set size model: cells, points, distinct faces (by sorted
 /// point ids), cell-face references and face vertex slots.

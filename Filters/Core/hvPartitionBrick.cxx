@@ -104,7 +104,7 @@ void GatherBrick(const MeshArrays& mesh, const std::vector<uint32_t>& cells, Bri
 }
 
 void ComputeClipFacesAndCaps(const MeshArrays& mesh, const std::vector<uint32_t>& cells,
-  const Box& box, const Box& root, bool withCaps, BrickCaps& caps)
+  const Box& box, const Box& cellBounds, bool withCaps, BrickCaps& caps)
 {
   const size_t ncb = cells.size();
   caps.clipFaces.assign(ncb, 0);
@@ -131,11 +131,11 @@ void ComputeClipFacesAndCaps(const MeshArrays& mesh, const std::vector<uint32_t>
         lo = std::min(lo, x);
         hi = std::max(hi, x);
       }
-      if (box.lo[a] > root.lo[a] && lo < box.lo[a])
+      if (box.lo[a] > cellBounds.lo[a] && lo < box.lo[a])
       {
         mask |= static_cast<unsigned char>(1u << (2 * a));
       }
-      if (box.hi[a] < root.hi[a] && hi > box.hi[a])
+      if (box.hi[a] < cellBounds.hi[a] && hi > box.hi[a])
       {
         mask |= static_cast<unsigned char>(1u << (2 * a + 1));
       }

@@ -3,29 +3,46 @@
 #include "vtkHybridVolumeRepresentation.h"
 
 #include "vtkAppendFilter.h"
+#include "vtkBoundingBox.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkCommunicator.h"
 #include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkExtractCells.h"
+#include "vtkHybridVolumeBrickPartition.h"
 #include "vtkHybridVolumeMapper.h"
+#include "vtkHybridVolumeScene.h"
 #include "vtkInformation.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODVolume.h"
 #include "vtkPVProcessWindow.h"
 #include "vtkPVRenderView.h"
+#include "vtkPVRenderViewDataDeliveryManager.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkProcessModule.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <numeric>
 #include <cstring>
 #include <sstream>
+#include <vector>
 
 vtkStandardNewMacro(vtkHybridVolumeRepresentation);
 
@@ -89,6 +106,8 @@ int vtkHybridVolumeRepresentation::RequestData(
         this->Cache->ShallowCopy(append->GetOutput());
       }
     }
+    this->DropGhostCells();
+    this->AddGlobalPointIds();
     if (this->Cache->GetNumberOfPoints() > 0)
     {
       this->Cache->GetBounds(this->DataBounds);
@@ -97,8 +116,167 @@ int vtkHybridVolumeRepresentation::RequestData(
   return this->Superclass::RequestData(request, inputVector, outputVector);
 }
 
+void vtkHybridVolumeRepresentation::DropGhostCells()
+{
+  // Upstream pieces may mark the cells they share with other ranks' pieces: those are
+  // another rank's to render (the view moves the cells it needs itself).
+  vtkUnsignedCharArray* ghosts = this->Cache->GetCellGhostArray();
+  if (!ghosts)
+  {
+    return;
+  }
+  const unsigned char others = vtkDataSetAttributes::DUPLICATECELL | vtkDataSetAttributes::HIDDENCELL;
+  vtkNew<vtkIdList> kept;
+  for (vtkIdType c = 0; c < ghosts->GetNumberOfValues(); ++c)
+  {
+    if (!(ghosts->GetValue(c) & others))
+    {
+      kept->InsertNextId(c);
+    }
+  }
+  if (kept->GetNumberOfIds() == ghosts->GetNumberOfValues())
+  {
+    return;
+  }
+  vtkNew<vtkExtractCells> extract;
+  extract->SetInputData(this->Cache);
+  extract->SetCellList(kept);
+  extract->Update();
+  this->Cache = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  this->Cache->ShallowCopy(extract->GetOutput());
+  this->Cache->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+}
+
+void vtkHybridVolumeRepresentation::AddGlobalPointIds()
+{
+  // ParaView's redistribution merges the points that arrive from several ranks: by
+  // global ids when the points have them, else by position, which would also merge
+  // the coincident points of distinct cells (two meshes that touch), whose faces the
+  // serial image keeps as boundary. Where one rank holds the whole mesh (a serial
+  // reader), its point indices are global ids. (Called on every rank: collective.)
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (!controller || controller->GetNumberOfProcesses() <= 1)
+  {
+    return;
+  }
+  const int holds = this->Cache->GetNumberOfPoints() > 0 ? 1 : 0;
+  const int hasIds = holds && this->Cache->GetPointData()->GetGlobalIds() ? 1 : 0;
+  int counts[2] = { 0, 0 };
+  const int local[2] = { holds, hasIds };
+  controller->AllReduce(local, counts, 2, vtkCommunicator::SUM_OP);
+  if (counts[0] != 1 || counts[1] != 0 || !holds)
+  {
+    return;
+  }
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName("GlobalPointIds");
+  ids->SetNumberOfValues(this->Cache->GetNumberOfPoints());
+  std::iota(ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfValues(), vtkIdType(0));
+  this->Cache->GetPointData()->SetGlobalIds(ids);
+}
+
 namespace
 {
+// The grid with its points in ascending global id order, or nullptr if they are in
+// that order already (or have no global ids). The mapper splits polygon faces from the
+// smallest point id (the interpolation core's diagonal rule): with the points as the
+// serial mesh orders them, a rank splits every warped face as one mapper would, and
+// redistribution appends the points that arrive from several ranks in any order.
+vtkSmartPointer<vtkUnstructuredGrid> InGlobalPointOrder(vtkUnstructuredGrid* grid)
+{
+  vtkDataArray* gids = grid ? grid->GetPointData()->GetGlobalIds() : nullptr;
+  const vtkIdType np = grid ? grid->GetNumberOfPoints() : 0;
+  if (!gids || gids->GetNumberOfTuples() != np || np == 0)
+  {
+    return nullptr;
+  }
+  std::vector<vtkIdType> order(static_cast<std::size_t>(np));
+  std::iota(order.begin(), order.end(), vtkIdType(0));
+  std::stable_sort(order.begin(), order.end(),
+    [&](vtkIdType a, vtkIdType b) { return gids->GetTuple1(a) < gids->GetTuple1(b); });
+  bool sorted = true;
+  for (vtkIdType i = 0; i < np && sorted; ++i)
+  {
+    sorted = order[i] == i;
+  }
+  if (sorted)
+  {
+    return nullptr;
+  }
+  std::vector<vtkIdType> newId(static_cast<std::size_t>(np));
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    newId[order[i]] = i;
+  }
+  auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataType(grid->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(np);
+  vtkPointData* inPD = grid->GetPointData();
+  vtkPointData* outPD = out->GetPointData();
+  outPD->CopyAllocate(inPD, np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    points->SetPoint(i, grid->GetPoint(order[i]));
+    outPD->CopyData(inPD, order[i], i);
+  }
+  out->SetPoints(points);
+  // Cells in their order, their point ids (and polyhedron face streams) renumbered.
+  vtkNew<vtkCellArray> cells;
+  cells->DeepCopy(grid->GetCells());
+  vtkDataArray* connectivity = cells->GetConnectivityArray();
+  for (vtkIdType k = 0; k < connectivity->GetNumberOfValues(); ++k)
+  {
+    connectivity->SetTuple1(k, static_cast<double>(newId[static_cast<vtkIdType>(connectivity->GetTuple1(k))]));
+  }
+  vtkIdTypeArray* faces = grid->GetFaces();
+  vtkIdTypeArray* locations = grid->GetFaceLocations();
+  vtkNew<vtkIdTypeArray> newFaces;
+  if (faces && locations)
+  {
+    newFaces->DeepCopy(faces);
+    for (vtkIdType c = 0; c < locations->GetNumberOfValues(); ++c)
+    {
+      vtkIdType at = locations->GetValue(c);
+      if (at < 0)
+      {
+        continue;
+      }
+      const vtkIdType nf = newFaces->GetValue(at++);
+      for (vtkIdType f = 0; f < nf; ++f)
+      {
+        const vtkIdType n = newFaces->GetValue(at++);
+        for (vtkIdType j = 0; j < n; ++j, ++at)
+        {
+          newFaces->SetValue(at, newId[newFaces->GetValue(at)]);
+        }
+      }
+    }
+    out->SetCells(grid->GetCellTypesArray(), cells, locations, newFaces);
+  }
+  else
+  {
+    out->SetCells(grid->GetCellTypesArray(), cells);
+  }
+  out->GetCellData()->ShallowCopy(grid->GetCellData());
+  out->GetFieldData()->ShallowCopy(grid->GetFieldData());
+  return out;
+}
+
+// The first of the boxes that holds x, -1 for none: each point of a mesh split over
+// ranks is counted by one rank only (boxes that share faces share points).
+int FirstBoxHolding(const std::vector<vtkBoundingBox>& boxes, const double x[3])
+{
+  for (std::size_t b = 0; b < boxes.size(); ++b)
+  {
+    if (boxes[b].ContainsPoint(x))
+    {
+      return static_cast<int>(b);
+    }
+  }
+  return -1;
+}
+
 // Whether the view draws through HybridVolume's EGL window (pvpython) or into the
 // context of a process window that is one (pvbatch).
 bool DrawsThroughEGL(vtkRenderWindow* window)
@@ -145,8 +323,19 @@ int vtkHybridVolumeRepresentation::ProcessViewRequest(
     vtkPVRenderView::SetPiece(inInfo, this, this->Cache);
     outInfo->Set(vtkPVRenderView::NEED_ORDERED_COMPOSITING(), 1);
     vtkPVRenderView::SetGeometryBounds(inInfo, this, this->DataBounds);
-    vtkPVRenderView::SetOrderedCompositingConfiguration(
-      inInfo, this, vtkPVRenderView::USE_BOUNDS_FOR_REDISTRIBUTION);
+    if (this->DistributionMode == PRE_PARTITIONED)
+    {
+      vtkPVRenderView::SetOrderedCompositingConfiguration(
+        inInfo, this, vtkPVRenderView::USE_BOUNDS_FOR_REDISTRIBUTION);
+    }
+    else
+    {
+      // The view cuts space into one box per rank over these points and moves whole
+      // cells to every box they reach into; the mapper clips them (SetRegionBounds).
+      vtkPVRenderView::SetOrderedCompositingConfiguration(inInfo, this,
+        vtkPVRenderView::DATA_IS_REDISTRIBUTABLE | vtkPVRenderView::USE_DATA_FOR_LOAD_BALANCING);
+      vtkPVRenderView::SetRedistributionModeToDuplicateBoundaryCells(inInfo, this);
+    }
     if (this->NeedsDistributedRendering())
     {
       vtkPVRenderView::SetRequiresDistributedRendering(inInfo, this, true);
@@ -161,22 +350,173 @@ int vtkHybridVolumeRepresentation::ProcessViewRequest(
   }
   else if (request_type == vtkPVView::REQUEST_RENDER())
   {
-    this->Mapper->SetInputDataObject(vtkPVView::GetDeliveredPiece(inInfo, this));
-    this->UpdateMapperParameters();
+    vtkDataObject* piece = vtkPVView::GetDeliveredPiece(inInfo, this);
+    if (piece != this->DeliveredPiece || (piece && piece->GetMTime() != this->DeliveredPieceTime))
+    {
+      this->DeliveredPiece = piece;
+      this->DeliveredPieceTime = piece ? piece->GetMTime() : 0;
+      this->OrderedPiece = InGlobalPointOrder(vtkUnstructuredGrid::SafeDownCast(piece));
+    }
+    this->Mapper->SetInputDataObject(
+      this->OrderedPiece ? static_cast<vtkDataObject*>(this->OrderedPiece) : piece);
+    this->UpdateMapperParameters(this->UpdateDistribution());
     this->Actor->SetMapper(this->Mapper);
   }
   return 1;
 }
 
-void vtkHybridVolumeRepresentation::UpdateMapperParameters()
+void vtkHybridVolumeRepresentation::UpdateScalarComponent()
 {
   // A vector array is rendered as the colour map's vector mode says: one component or
   // the magnitude, as ParaView colours it.
   vtkColorTransferFunction* ctf = this->Property->GetRGBTransferFunction(0);
   this->Mapper->SetScalarComponent(
     ctf && ctf->GetVectorMode() == vtkScalarsToColors::COMPONENT ? ctf->GetVectorComponent() : -1);
+}
+
+bool vtkHybridVolumeRepresentation::UpdateDistribution()
+{
+  this->UpdateScalarComponent();
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
+  if (ranks <= 1)
+  {
+    this->Mapper->ClearRegionBounds();
+    this->Mapper->SetGlobalMaxCellDiameter(0.0);
+    this->Mapper->SetGlobalScalarRange(1.0, -1.0);
+    return false;
+  }
+  const int rank = controller->GetLocalProcessId();
+  // The rank's box: the view's cut that its redistributed piece was made for.
+  auto* view = vtkPVView::SafeDownCast(this->GetView());
+  auto* delivery = vtkPVRenderViewDataDeliveryManager::SafeDownCast(
+    view ? view->GetDeliveryManager() : nullptr);
+  std::vector<vtkBoundingBox> cuts;
+  if (delivery && static_cast<int>(delivery->GetCuts().size()) == ranks)
+  {
+    cuts = delivery->GetCuts();
+  }
+  double region[6];
+  if (!cuts.empty() && cuts[rank].IsValid())
+  {
+    cuts[rank].GetBounds(region);
+    this->Mapper->SetRegionBounds(region);
+  }
+  else
+  {
+    this->Mapper->ClearRegionBounds();
+  }
+
+  // Every rank reduces at every render (a few doubles), so no rank waits on another's
+  // choice; the local terms are recomputed only when the piece or the array change.
+  vtkDataSet* piece = this->Mapper->GetDataSetInput();
+  bool onCells = false;
+  vtkDataArray* scalars = piece ? this->Mapper->FindScalarArray(piece, &onCells) : nullptr;
+  std::ostringstream key;
+  key << piece << ':' << (piece ? piece->GetMTime() : 0) << ':' << scalars << ':'
+      << (scalars ? scalars->GetMTime() : 0) << ':' << this->Mapper->GetScalarComponent() << ':'
+      << (delivery ? delivery->GetCutsMTime().GetMTime() : 0);
+  double* t = this->LocalTerms;
+  if (key.str() != this->LocalTermsKey)
+  {
+    this->LocalTermsKey = key.str();
+    this->LocalTermsSumKey.clear();
+    // Maxima: cell diameter; -min, max of the values; -min, max of the bounds.
+    std::fill(t, t + 9, -VTK_DOUBLE_MAX);
+    t[0] = vtkHybridVolumeBrickPartition::ComputeMaxCellDiameter(
+      vtkUnstructuredGrid::SafeDownCast(piece));
+    if (scalars)
+    {
+      double range[2];
+      scalars->GetFiniteRange(range, this->Mapper->GetScalarComponent());
+      if (range[0] <= range[1])
+      {
+        t[1] = -range[0];
+        t[2] = range[1];
+      }
+    }
+    if (piece && piece->GetNumberOfPoints() > 0)
+    {
+      double b[6];
+      piece->GetBounds(b);
+      for (int k = 0; k < 6; ++k)
+      {
+        t[3 + k] = k % 2 ? b[k] : -b[k];
+      }
+    }
+  }
+  double global[9];
+  controller->AllReduce(t, global, 9, vtkCommunicator::MAX_OP);
+  this->Mapper->SetGlobalMaxCellDiameter(global[0]);
+  this->Mapper->SetGlobalScalarRange(-global[1], global[2]);
+
+  // The automatic unit distance of the whole mesh: the extinction summed over every
+  // value once (each rank counts those in its box and no earlier one), over all points.
+  double sums[2] = { 0.0, 0.0 };
+  if (!(this->OpacityUnitDistance > 0.0))
+  {
+    std::ostringstream sumKey;
+    sumKey << this->LocalTermsKey << ':' << global[1] << ':' << global[2] << ':'
+           << (this->Mapper->GetDOIArrayName() ? this->Mapper->GetDOIArrayName() : "");
+    if (sumKey.str() != this->LocalTermsSumKey)
+    {
+      this->LocalTermsSumKey = sumKey.str();
+      std::vector<unsigned char> counted;
+      if (scalars && !cuts.empty())
+      {
+        counted.resize(static_cast<std::size_t>(scalars->GetNumberOfTuples()), 0);
+        vtkNew<vtkIdList> scratch;
+        for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+        {
+          double x[3] = { 0.0, 0.0, 0.0 };
+          if (onCells)
+          {
+            // The cell's vertex centroid.
+            vtkIdType n = 0;
+            const vtkIdType* ids = nullptr;
+            vtkUnstructuredGrid::SafeDownCast(piece)->GetCellPoints(i, n, ids, scratch);
+            for (vtkIdType j = 0; j < n; ++j)
+            {
+              double p[3];
+              piece->GetPoint(ids[j], p);
+              x[0] += p[0] / n;
+              x[1] += p[1] / n;
+              x[2] += p[2] / n;
+            }
+          }
+          else
+          {
+            piece->GetPoint(i, x);
+          }
+          counted[i] = FirstBoxHolding(cuts, x) == rank ? 1 : 0;
+        }
+      }
+      vtkIdType count = 0;
+      this->LocalTerms[9] = 0.0;
+      this->Mapper->ComputeExtinctionSum(
+        this->Property, counted.empty() ? nullptr : counted.data(), this->LocalTerms[9], count);
+      this->LocalTerms[10] = static_cast<double>(count);
+    }
+    sums[0] = this->LocalTerms[9];
+    sums[1] = this->LocalTerms[10];
+  }
+  double total[2];
+  controller->AllReduce(sums, total, 2, vtkCommunicator::SUM_OP);
+  const double bounds[6] = { -global[3], global[4], -global[5], global[6], -global[7], global[8] };
+  this->DistributedUnitDistance = bounds[0] <= bounds[1]
+    ? vtkHybridVolumeScene::DefaultUnitDistance(bounds, total[1] > 0 ? total[0] / total[1] : 0.0)
+    : 1.0;
+  return true;
+}
+
+void vtkHybridVolumeRepresentation::UpdateMapperParameters(bool distributed)
+{
   double u = this->OpacityUnitDistance;
-  if (!(u > 0.0))
+  if (!(u > 0.0) && distributed)
+  {
+    u = this->DistributedUnitDistance;
+  }
+  else if (!(u > 0.0))
   {
     vtkDataSet* input = this->Mapper->GetDataSetInput();
     vtkDataArray* scalars = this->Mapper->FindScalarArray(input);

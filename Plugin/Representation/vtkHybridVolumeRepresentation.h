@@ -82,6 +82,26 @@ public:
   double GetEffectiveUnitDistance() const { return this->EffectiveUnitDistance; }
   ///@}
 
+  ///@{
+  /**
+   * Parallel rendering (pvbatch under MPI, pvserver). REDISTRIBUTE (default): ParaView
+   * cuts the mesh into one box per rank (kD cuts over the points) and moves the cells,
+   * each rank holding every cell that reaches into its box whole; the mapper clips its
+   * rays to the box, every rank samples and classifies with the whole mesh's cell
+   * diameter, scalar range and unit distance, and IceT composites the ranks' images in
+   * visibility order: the image is the serial one. PRE_PARTITIONED moves nothing and
+   * orders the ranks by their pieces' bounds: right only for pieces whose bounding
+   * boxes do not overlap.
+   */
+  enum
+  {
+    REDISTRIBUTE = 0,
+    PRE_PARTITIONED = 1
+  };
+  vtkSetClampMacro(DistributionMode, int, REDISTRIBUTE, PRE_PARTITIONED);
+  vtkGetMacro(DistributionMode, int);
+  ///@}
+
   vtkHybridVolumeMapper* GetMapper() { return this->Mapper; }
 
 protected:
@@ -93,7 +113,13 @@ protected:
   bool AddToView(vtkView* view) override;
   bool RemoveFromView(vtkView* view) override;
   /** What the mapper reads from the colour map at each render (the vector component). */
-  void UpdateMapperParameters();
+  void UpdateScalarComponent();
+  /** The unit distance at each render (distributed: UpdateDistribution's automatic one). */
+  void UpdateMapperParameters(bool distributed);
+  /** Drops the input cells that upstream ghost marks give to another rank. */
+  void DropGhostCells();
+  /** Global point ids where one rank holds the whole mesh (collective; see there). */
+  void AddGlobalPointIds();
 
   vtkHybridVolumeMapper* Mapper;
   vtkSmartPointer<vtkUnstructuredGrid> Cache;
@@ -106,6 +132,22 @@ protected:
   // Whether to ask the view for distributed rendering (not in one process that
   // renders through the EGL window: see the definition).
   bool NeedsDistributedRendering();
+
+  // Across ranks, at every render (collective): the rank's cut box and the whole
+  // mesh's values to the mapper (vtkHybridVolumeMapper::SetRegionBounds ...), and the
+  // automatic unit distance from all ranks' terms. False in one process.
+  bool UpdateDistribution();
+
+  int DistributionMode = REDISTRIBUTE;
+  // This rank's terms of the whole mesh's values, kept while the key holds.
+  std::string LocalTermsKey;
+  double LocalTerms[11] = {}; // see UpdateDistribution
+  std::string LocalTermsSumKey;
+  // The delivered piece, and the same with its points in global id order (or null).
+  vtkDataObject* DeliveredPiece = nullptr;
+  vtkMTimeType DeliveredPieceTime = 0;
+  vtkSmartPointer<vtkUnstructuredGrid> OrderedPiece;
+  double DistributedUnitDistance = 1.0;
 
 private:
   vtkHybridVolumeRepresentation(const vtkHybridVolumeRepresentation&) = delete;

@@ -266,7 +266,10 @@ bool vtkOpenGLHybridVolumeMapper::PrepareFrame(
   {
     return false;
   }
-  this->Stats().MaximumCellDiameter = in.MaxCellDiameter;
+  // The sampling unit: the whole mesh's when this mapper renders one rank's share.
+  in.SamplingDiameter =
+    this->GlobalMaxCellDiameter > 0.0 ? this->GlobalMaxCellDiameter : in.MaxCellDiameter;
+  this->Stats().MaximumCellDiameter = in.SamplingDiameter;
   this->Stats().LastNumberOfBricks = static_cast<int>(in.Bricks.size());
   f.MaxBrickCells = 0;
   for (auto& b : in.Bricks)
@@ -377,8 +380,8 @@ void vtkOpenGLHybridVolumeMapper::SetFrameUniforms(const double scalarWindow[2])
   u.Tan[1] = static_cast<float>(f.Pinhole.TanHalfY);
   u.Size[0] = static_cast<float>(f.RaySize[0]);
   u.Size[1] = static_cast<float>(f.RaySize[1]);
-  u.MeanValueSpacing = static_cast<float>(f.MeanValueSpacing * in.MaxCellDiameter);
-  u.LinearSpacing = static_cast<float>(f.LinearSpacing * in.MaxCellDiameter);
+  u.MeanValueSpacing = static_cast<float>(f.MeanValueSpacing * in.SamplingDiameter);
+  u.LinearSpacing = static_cast<float>(f.LinearSpacing * in.SamplingDiameter);
   u.Window[0] = static_cast<float>(scalarWindow[0]);
   u.Window[1] = static_cast<float>(scalarWindow[1]);
   u.FocusOpacity = static_cast<float>(this->FocusOpacity);

@@ -75,14 +75,40 @@ bool vtkOpenGLHybridVolumeMapper::PrepareBricks(vtkUnstructuredGrid* input, bool
   const vtkIdType perBrick = cells > this->MaxCellsPerBrick
     ? this->MaxCellsPerBrick
     : std::max<vtkIdType>(this->MaxCellsPerBrick / 2, (cells + 1) / 2);
-  if (this->MaxCellsPerBrick > 0 && cells > this->MaxCellsPerBrick / 2 && cells > 1)
+  // A region inside the input's bounds clips it: the partition does, even to one brick.
+  bool clipsToRegion = false;
+  for (int k = 0; k < 6 && this->HasRegionBounds; ++k)
+  {
+    clipsToRegion = clipsToRegion ||
+      (k % 2 ? this->RegionBounds[k] < root[k] : this->RegionBounds[k] > root[k]);
+  }
+  if (clipsToRegion ||
+    (this->MaxCellsPerBrick > 0 && cells > this->MaxCellsPerBrick / 2 && cells > 1))
   {
     in.Partition->SetInputData(input);
     in.Partition->SetMaxCellsPerBrick(perBrick);
     in.Partition->SetComputeCaps(true); // the brick entries (hvGPUBrick.h AddCaps)
+    if (clipsToRegion)
+    {
+      in.Partition->SetRegionBounds(this->RegionBounds);
+    }
+    else
+    {
+      in.Partition->ClearRegionBounds();
+    }
     in.Partition->Update();
     in.Parts = in.Partition->GetOutput();
     vtkHybridVolumeBrickPartition::GetBrickSet(in.Parts, in.Set);
+    if (in.Set.HasCellBounds)
+    {
+      // Brick faces on the bricked cells' bounds have nothing beyond them; the region's
+      // faces that cut cells do (they lie inside these bounds).
+      for (int a = 0; a < 3; ++a)
+      {
+        root[2 * a] = in.Set.CellBounds.lo[a];
+        root[2 * a + 1] = in.Set.CellBounds.hi[a];
+      }
+    }
     for (int p = 0; p < in.Set.NumberOfBricks(); ++p)
     {
       const hv::BrickSetEntry& entry = in.Set.Bricks[p];
@@ -216,7 +242,16 @@ bool vtkOpenGLHybridVolumeMapper::ClassifyBricks(
     hv::ClassifyOptions options;
     options.Budget = budget;
     options.Parallel = parallel;
-    hv::BrickFieldRange(nb, scalarValues, options.ScalarRange, parallel);
+    if (this->GlobalScalarRange[0] <= this->GlobalScalarRange[1])
+    {
+      // One rank's share of a mesh: its classes weigh the values as the whole mesh's.
+      options.ScalarRange[0] = this->GlobalScalarRange[0];
+      options.ScalarRange[1] = this->GlobalScalarRange[1];
+    }
+    else
+    {
+      hv::BrickFieldRange(nb, scalarValues, options.ScalarRange, parallel);
+    }
     if (!(options.ScalarRange[0] <= options.ScalarRange[1]))
     {
       options.ScalarRange[0] = options.ScalarRange[1] = 0.0;
@@ -387,7 +422,15 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
     in.Frame.Preset != REFERENCE)
   {
     double range[2] = { 0.0, 0.0 };
-    fields.Scalars->GetFiniteRange(range, this->ScalarComponent);
+    if (this->GlobalScalarRange[0] <= this->GlobalScalarRange[1])
+    {
+      range[0] = this->GlobalScalarRange[0];
+      range[1] = this->GlobalScalarRange[1];
+    }
+    else
+    {
+      fields.Scalars->GetFiniteRange(range, this->ScalarComponent);
+    }
     values.LinearTolerance[0] = this->LinearCellTolerance * std::max(range[1] - range[0], 0.0);
     values.LinearTolerance[1] = this->LinearCellTolerance;
   }
@@ -408,6 +451,11 @@ bool vtkOpenGLHybridVolumeMapper::UploadBricks(
   {
     in.ScalarRange[0] = std::min(in.ScalarRange[0], b->GPU.ValueRange[0]);
     in.ScalarRange[1] = std::max(in.ScalarRange[1], b->GPU.ValueRange[1]);
+  }
+  if (this->GlobalScalarRange[0] <= this->GlobalScalarRange[1])
+  {
+    in.ScalarRange[0] = this->GlobalScalarRange[0];
+    in.ScalarRange[1] = this->GlobalScalarRange[1];
   }
   if (!(in.ScalarRange[0] <= in.ScalarRange[1]))
   {
@@ -570,9 +618,14 @@ bool vtkOpenGLHybridVolumeMapper::EnsureMesh(
   meshTime =
     std::max(meshTime, input->GetCellTypesArray() ? input->GetCellTypesArray()->GetMTime() : 0);
   meshTime = std::max(meshTime, input->GetFaces() ? input->GetFaces()->GetMTime() : 0);
+  std::array<double, 6> region{ { 0, -1, 0, -1, 0, -1 } };
+  if (this->HasRegionBounds)
+  {
+    std::copy(this->RegionBounds, this->RegionBounds + 6, region.begin());
+  }
   if (!in.MeshValid || in.MeshTime != meshTime || in.MeshPoints != input->GetPoints() ||
     in.MeshCells != input->GetCells() || in.MeshCellsPerBrick != this->MaxCellsPerBrick ||
-    (prepareInterior && !in.MeshInterior))
+    in.MeshRegion != region || (prepareInterior && !in.MeshInterior))
   {
     in.MeshValid = false;
     if (in.Window)
@@ -600,6 +653,7 @@ bool vtkOpenGLHybridVolumeMapper::EnsureMesh(
     in.MeshPoints = input->GetPoints();
     in.MeshCells = input->GetCells();
     in.MeshCellsPerBrick = this->MaxCellsPerBrick;
+    in.MeshRegion = region;
     ++this->Stats().NumberOfMeshBuilds;
     in.MeshInterior = prepareInterior;
   }

@@ -41,6 +41,12 @@ if (HYBRIDVOLUME_USE_PARAVIEW)
   hybridvolume_python_test(pvpython.representation "${hv_pvpython}" test_paraview_representation.py)
   hybridvolume_python_test(pvbatch.representation "${hv_pvbatch}" test_paraview_representation.py)
   hybridvolume_python_test(pvbatch.coloring "${hv_pvbatch}" test_paraview_coloring.py)
+  # mpiexec pvbatch against serial pvbatch (under X only: exit 77 without DISPLAY).
+  find_program(HYBRIDVOLUME_MPIEXEC mpiexec)
+  if (HYBRIDVOLUME_MPIEXEC)
+    hybridvolume_python_test(pvbatch.distributed "${HYBRIDVOLUME_PYTHON}" test_paraview_distributed.py)
+    set_tests_properties(pvbatch.distributed PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1500)
+  endif ()
   if (HYBRIDVOLUME_EGL_WINDOW)
     # Both launchers without X (and, under X, against the GLX screenshots).
     hybridvolume_python_test(paraview.headless "${HYBRIDVOLUME_PYTHON}" test_paraview_headless.py)
