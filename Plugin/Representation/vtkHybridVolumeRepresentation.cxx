@@ -16,6 +16,7 @@
 #include "vtkExtractCells.h"
 #include "vtkHybridVolumeBrickPartition.h"
 #include "vtkHybridVolumeMapper.h"
+#include "vtkHybridVolumeRenderStatistics.h"
 #include "vtkHybridVolumeScene.h"
 #include "vtkInformation.h"
 #include "vtkIdList.h"
@@ -26,6 +27,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODVolume.h"
+#include "vtkPVLogger.h"
 #include "vtkPVProcessWindow.h"
 #include "vtkPVRenderView.h"
 #include "vtkPVRenderViewDataDeliveryManager.h"
@@ -379,6 +381,17 @@ bool vtkHybridVolumeRepresentation::UpdateDistribution()
   this->UpdateScalarComponent();
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
+  {
+    // Each rank's share of the work (the benchmark of distributed rendering reads it).
+    vtkDataSet* input = this->Mapper->GetDataSetInput();
+    vtkHybridVolumeRenderStatistics* stats = this->Mapper->GetLastRenderStatistics();
+    vtkVLogF(PARAVIEW_LOG_RENDERING_VERBOSITY(),
+      "HybridVolume rank %d: %lld cells, %d bricks, previous render %.4f s (prepare %.4f s, "
+      "preset %d)",
+      controller ? controller->GetLocalProcessId() : 0,
+      static_cast<long long>(input ? input->GetNumberOfCells() : 0), stats->GetLastNumberOfBricks(),
+      stats->GetLastRenderSeconds(), stats->GetLastPrepareSeconds(), stats->GetLastQualityPreset());
+  }
   if (ranks <= 1)
   {
     this->Mapper->ClearRegionBounds();

@@ -4,6 +4,7 @@
 serially or under mpiexec (test_paraview_distributed.py drives it).
 
   pvbatch paraview_distributed_shot.py MESH ARRAY MODE OUT AZIMUTHS
+  pvpython paraview_distributed_shot.py MESH ARRAY MODE OUT AZIMUTHS HOST:PORT   (a client)
 
 MODE: how the data arrives on the ranks.
   plain         the reader (rank 0 holds the whole mesh);
@@ -25,6 +26,10 @@ from paraview import simple as pvs
 # numpy's names), which must not overwrite the script's own.
 def main():
     mesh, array_name, mode, out = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
+    if len(sys.argv) > 6:
+        # A client of pvserver at host:port (run by pvpython).
+        host, port = sys.argv[6].rsplit(":", 1)
+        pvs.Connect(host, int(port))
     azimuths = [float(a) for a in sys.argv[5].split(",")]
     W = H = 200
 
@@ -108,6 +113,11 @@ self.GetOutput().ShallowCopy(extract.GetOutput())
                     x, y, _ = renderer.GetDisplayPoint()
                     pixels.append([x, y])
         info["azimuths"]["%03d" % int(az)] = {"region": region if has_region else None, "cut_pixels": pixels}
+    # Two interactive renders, then a still one: each rank logs the previous render's preset
+    # (with PARAVIEW_LOG_RENDERING_VERBOSITY=INFO).
+    view.InteractiveRender()
+    view.InteractiveRender()
+    view.StillRender()
     stats = mapper.GetLastRenderStatistics()
     info["rank0"] = {
         "cells": mapper.GetInput().GetNumberOfCells() if mapper.GetInput() else 0,

@@ -15,8 +15,10 @@ with point GlobalIds), through ParaView's RedistributeDataSet filter, and pre-pa
 (no data moves; the ranks other than 0 are empty). Each screenshot (200x200, at two
 opposite azimuths: the compositing order flips) is compared with the serial pvbatch
 screenshot of the same scene: RMSE at most 2/255 over RGB. The log must show ordered
-compositing and the redistribution. Across the warped mesh's cut, the difference in a
-band of pixels along the cut plane's projection is at most 2/255 in mean (no seam).
+compositing and the redistribution, and that every rank renders ParaView's interactive
+renders with the interactive preset. Across the warped mesh's cut, the difference in a
+band of pixels along the cut plane's projection is at most 2/255 in mean (no seam). A
+pvpython client of `mpiexec -n 2 pvserver` gives the serial image too.
 
 Not asserted (Documentation/limitations.md, "Distributed rendering"): the two-body mesh
 through RedistributeDataSet, whose pieces come from two ranks without point global ids:
@@ -29,6 +31,8 @@ holds pre-generated meshes.
 """
 import json
 import os
+import re
+import socket
 import subprocess
 import sys
 import tempfile
@@ -74,7 +78,8 @@ def shoot(mesh, array, mode, ranks, name, azimuths="30,210"):
         cmd = ["mpiexec", "--oversubscribe", "-n", str(ranks)] + cmd
         if os.geteuid() == 0:
             cmd.insert(1, "--allow-run-as-root")
-    env = dict(os.environ, PARAVIEW_LOG_DATA_MOVEMENT_VERBOSITY="INFO")
+    env = dict(os.environ, PARAVIEW_LOG_DATA_MOVEMENT_VERBOSITY="INFO",
+               PARAVIEW_LOG_RENDERING_VERBOSITY="INFO")
     for attempt in range(4):
         r = subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=env)
         log = r.stdout + r.stderr
@@ -163,6 +168,10 @@ for name, mode, ranks in cases:
     if mode != "bounds":
         check("Using ordered compositing w/ data redistribution" in log and "redistribute: " in log,
               "%s: the log shows ordered compositing with redistribution" % label)
+        interactive = set(re.findall(r"HybridVolume rank (\d+): .*preset 0\)", log))
+        check(len(interactive) == ranks,
+              "%s: interactive renders use the interactive preset on every rank (%d of %d)" % (
+                  label, len(interactive), ranks))
         check(info.get("rank0", {}).get("global_max_cell_diameter", 0) > 0,
               "%s: rank 0 samples with the whole mesh's cell diameter (%.4g)" % (
                   label, info.get("rank0", {}).get("global_max_cell_diameter", 0)))
@@ -170,6 +179,57 @@ for name, mode, ranks in cases:
         seam(serial[name], images, info, label)
     print("INFO %s: rank 0 holds %s cells in %s bricks" % (
         label, info.get("rank0", {}).get("cells"), info.get("rank0", {}).get("bricks")))
+
+# pvserver under mpiexec and a pvpython client: the plugin loads on both sides (the
+# hv- wrappers' PV_PLUGIN_PATH) and the server's ranks render the representation.
+def free_port():
+    with socket.socket() as sock:
+        sock.bind(("localhost", 0))
+        return sock.getsockname()[1]
+
+
+def client_shot(mesh, array, name, ranks=2):
+    for attempt in range(3):
+        port = free_port()
+        server_cmd = ["mpiexec", "--oversubscribe", "-n", str(ranks), os.path.join(build, "bin", "hv-pvserver"),
+                      "--server-port=%d" % port]
+        if os.geteuid() == 0:
+            server_cmd.insert(1, "--allow-run-as-root")
+        server = subprocess.Popen(server_cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        server_log = []
+        start = time.time()
+        while time.time() - start < 120:
+            line = server.stdout.readline()
+            if not line:
+                break
+            server_log.append(line)
+            if "Accepting connection" in line:
+                break
+        out = os.path.join(tmp, name)
+        client = subprocess.run([os.path.join(build, "bin", "hv-pvpython"), shot_script, mesh, array, "plain", out,
+                                 "30,210", "localhost:%d" % port], capture_output=True, text=True, timeout=600)
+        server.terminate()
+        try:
+            rest, _ = server.communicate(timeout=30)
+        except subprocess.TimeoutExpired:
+            server.kill()
+            rest, _ = server.communicate()
+        log = "".join(server_log) + (rest or "") + client.stdout + client.stderr
+        if "bad X server connection" not in log:
+            break
+        print("INFO %s: the X server refused a connection, running it again" % name)
+    errors = [l for l in log.splitlines() if " ERR| " in l or "Traceback" in l]
+    check(client.returncode == 0 and not errors,
+          "%s: pvserver (%d ranks) and a pvpython client ran without errors%s" % (
+              name, ranks, "" if not errors else ": " + errors[0][-200:]))
+    images = {}
+    for az in ("030", "210"):
+        path = "%s.az%s.png" % (out, az)
+        images[az] = load_png(path) if os.path.exists(path) else None
+    return images
+
+
+compare(serial["comb"], client_shot(meshes["comb"][0], "smooth", "comb.pvserver.2"), "comb, pvserver, 2 ranks")
 
 # Known limitation, figures only (see the docstring).
 images, _, _ = shoot(meshes["twobody"][0], "smooth", "redistribute", 2, "twobody.redistribute.2")
