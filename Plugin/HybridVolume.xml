@@ -245,11 +245,13 @@
           bricks.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="TextureBudget" command="SetTextureBudgetMiB"
-        default_values="128" number_of_elements="1" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="16384"/>
+        default_values="-1" number_of_elements="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="-1" max="16384"/>
         <Documentation>Texture memory (MiB) for all bricks. Every brick holds at least its
           resampled 3D texture; the most interesting bricks are raycast cell by cell while
-          their cell data fits. 0: every brick resampled (structured).</Documentation>
+          their cell data fits. 0: every brick resampled (structured). -1 (default):
+          automatic, a quarter of the GPU memory the driver reports (NVIDIA, AMD), else
+          128 MiB. In parallel the budget applies per rank.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="StructuredErrorTolerance" command="SetStructuredErrorTolerance"
         default_values="0.05" number_of_elements="1" panel_visibility="advanced">

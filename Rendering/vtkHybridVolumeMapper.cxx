@@ -326,6 +326,17 @@ void vtkHybridVolumeMapper::GetScalarRange(vtkDataArray* scalars, double range[2
   hv::FiniteRange(scalars, this->ScalarComponent, range);
 }
 
+void vtkHybridVolumeMapper::SetTextureBudget(vtkIdType bytes)
+{
+  bytes = std::max<vtkIdType>(bytes, 0);
+  if (bytes != this->TextureBudget || this->AutomaticTextureBudget)
+  {
+    this->TextureBudget = bytes;
+    this->AutomaticTextureBudget = false;
+    this->Modified();
+  }
+}
+
 void vtkHybridVolumeMapper::SetRegionBounds(const double bounds[6])
 {
   if (!bounds || !(bounds[0] <= bounds[1] && bounds[2] <= bounds[3] && bounds[4] <= bounds[5]))
@@ -376,7 +387,9 @@ void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ContextOpacity: " << this->ContextOpacity << "\n";
   os << indent << "ContextLuminance: " << this->ContextLuminance << "\n";
   os << indent << "MaxCellsPerBrick: " << this->MaxCellsPerBrick << "\n";
-  os << indent << "TextureBudget: " << this->TextureBudget << "\n";
+  os << indent << "TextureBudget: " << this->TextureBudget
+     << (this->AutomaticTextureBudget ? " (automatic)" : "") << ", last "
+     << this->EffectiveTextureBudget << "\n";
   os << indent << "ResampleResolutionScale: " << this->ResampleResolutionScale << "\n";
   os << indent << "StructuredErrorTolerance: " << this->StructuredErrorTolerance << "\n";
   os << indent << "RegionBounds: ";

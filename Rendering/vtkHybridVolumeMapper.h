@@ -307,8 +307,18 @@ public:
    * scalars or DOI, every brick is unstructured. 1M mixed cells (29 bricks), 512x512,
    * llvmpipe: all structured 80 MB, all unstructured 284 MB; see the README's table.
    */
-  vtkSetClampMacro(TextureBudget, vtkIdType, 0, VTK_ID_MAX);
+  virtual void SetTextureBudget(vtkIdType bytes);
   vtkGetMacro(TextureBudget, vtkIdType);
+  /**
+   * Whether the budget comes from the GPU (default on, until SetTextureBudget sets
+   * one): a quarter of the memory the driver reports (GL_NVX_gpu_memory_info,
+   * GL_ATI_meminfo), TextureBudget (128 MiB by default) where it reports none or a
+   * quarter is less. GetEffectiveTextureBudget: the budget of the last render.
+   */
+  vtkSetMacro(AutomaticTextureBudget, bool);
+  vtkGetMacro(AutomaticTextureBudget, bool);
+  vtkBooleanMacro(AutomaticTextureBudget, bool);
+  vtkIdType GetEffectiveTextureBudget() const { return this->EffectiveTextureBudget; }
   /**
    * Resolution of structured bricks: the resampler's ResolutionScale (default 1:
    * the longest axis has at least cbrt(cells in the brick) voxels, a power of two).
@@ -509,6 +519,8 @@ protected:
   bool LastRenderComplete = true;
   vtkIdType MaxCellsPerBrick = 65536;
   vtkIdType TextureBudget = vtkIdType(128) << 20;
+  bool AutomaticTextureBudget = true;
+  vtkIdType EffectiveTextureBudget = vtkIdType(128) << 20;
   unsigned long DOIGeneration = 0; // bumped whenever ApplyScene sets new DOI brushes
   double ResampleResolutionScale = 1.0;
   double StructuredErrorTolerance = 0.05;

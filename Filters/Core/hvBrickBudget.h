@@ -55,6 +55,22 @@ struct Residency
  */
 Residency AssignResidency(const BrickBudget& bricks, const std::vector<char>& visible,
   long long budget, double interactiveShare = 1.0, const std::vector<char>& promotable = {});
+
+/// The budget when the driver reports nothing: 128 MiB.
+constexpr long long FallbackTextureBudget = 128LL << 20;
+
+/**
+ * The automatic texture budget from the GPU memory the driver reports (bytes; 0: it
+ * reports none): a quarter of it, so that the application's other data, the
+ * framebuffers and other processes keep the rest; the fallback when nothing is
+ * reported, and never below it (a driver that reports a small share of a large memory
+ * would otherwise starve the walk).
+ */
+inline long long AutomaticTextureBudget(long long reportedBytes)
+{
+  return reportedBytes > 0 && reportedBytes / 4 > FallbackTextureBudget ? reportedBytes / 4
+                                                                         : FallbackTextureBudget;
+}
 }
 
 #endif

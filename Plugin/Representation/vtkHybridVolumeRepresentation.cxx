@@ -661,7 +661,12 @@ void vtkHybridVolumeRepresentation::SetMaxCellsPerBrick(int cells)
 
 void vtkHybridVolumeRepresentation::SetTextureBudgetMiB(double mib)
 {
-  this->Mapper->SetTextureBudget(static_cast<vtkIdType>(std::max(0.0, mib) * 1024.0 * 1024.0));
+  if (mib < 0.0)
+  {
+    this->Mapper->SetAutomaticTextureBudget(true); // from the GPU's memory (the mapper's rule)
+    return;
+  }
+  this->Mapper->SetTextureBudget(static_cast<vtkIdType>(mib * 1024.0 * 1024.0));
 }
 
 void vtkHybridVolumeRepresentation::SetStructuredErrorTolerance(double tolerance)

@@ -64,7 +64,7 @@ public:
   void SetInteractiveUnstructuredShare(double share);
   void SetLinearCellTolerance(double tolerance);
   void SetMaxCellsPerBrick(int cells);
-  /** Texture memory budget in MiB (the mapper takes bytes). */
+  /** Texture memory budget in MiB (the mapper takes bytes); negative: automatic. */
   void SetTextureBudgetMiB(double mib);
   void SetStructuredErrorTolerance(double tolerance);
   ///@}

@@ -19,6 +19,7 @@ set(private_sources
   hvBrickResources.cxx
   hvBrickUpload.cxx
   hvBrickView.cxx
+  hvGPUMemory.cxx
   hvMagnify.cxx
   hvProgramCache.cxx
   hvResidencyManager.cxx
@@ -28,6 +29,7 @@ set(private_headers
   hvBrickGeometry.h
   hvBrickPasses.h
   hvBrickResources.h
+  hvGPUMemory.h
   hvBrickUpload.h
   hvBrickView.h
   hvCacheKeys.h

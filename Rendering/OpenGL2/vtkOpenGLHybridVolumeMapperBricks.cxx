@@ -8,12 +8,14 @@
 #include "vtkOpenGLHybridVolumeMapper.h"
 #include "vtkOpenGLHybridVolumeMapperInternals.h"
 
+#include "hvBrickBudget.h"
 #include "hvBrickPasses.h"
 #include "hvBrickSet.h"
 #include "hvBrickUpload.h"
 #include "hvBrickView.h"
 #include "hvBrush.h"
 #include "hvCamera.h"
+#include "hvGPUMemory.h"
 #include "hvGPUBrick.h"
 #include "hvMagnify.h"
 #include "hvOpenGL.h"
@@ -690,8 +692,18 @@ bool vtkOpenGLHybridVolumeMapper::EnsureFields(
   hv::ClassKey classKey;
   classKey.Fields = key;
   classKey.Classify = in.Parts && in.Bricks.size() > 1 && !scalarsOnCells && !doiOnCells;
+  if (in.BudgetWindow != in.Window)
+  {
+    // Asked once per context (a render is in progress: it is current).
+    in.BudgetWindow = in.Window;
+    in.ReportedGPUBytes = in.Window ? hv::ReportedGPUMemoryBytes() : 0;
+  }
+  this->EffectiveTextureBudget = this->AutomaticTextureBudget
+    ? static_cast<vtkIdType>(std::max<long long>(
+        hv::AutomaticTextureBudget(in.ReportedGPUBytes), this->TextureBudget))
+    : this->TextureBudget;
   classKey.Budget =
-    (preset == PRESENTATION || preset == REFERENCE) ? VTK_ID_MAX : this->TextureBudget;
+    (preset == PRESENTATION || preset == REFERENCE) ? VTK_ID_MAX : this->EffectiveTextureBudget;
   classKey.ResolutionScale = this->ResampleResolutionScale;
   classKey.Isoparametric = scheme == ISOPARAMETRIC;
   const bool classify = classKey.Classify;

@@ -45,6 +45,12 @@ hv::BrickBudget FourBricks()
 
 int main()
 {
+  // The automatic budget: a quarter of the reported GPU memory, 128 MiB when none is
+  // reported or a quarter would be less.
+  Expect(hv::AutomaticTextureBudget(0) == 128LL << 20, "no reported memory: 128 MiB");
+  Expect(hv::AutomaticTextureBudget(80LL << 30) == 20LL << 30, "80 GiB reported: 20 GiB");
+  Expect(hv::AutomaticTextureBudget(256LL << 20) == 128LL << 20, "256 MiB reported: 128 MiB");
+  Expect(hv::AutomaticTextureBudget(-5) == 128LL << 20, "a negative report: 128 MiB");
   const hv::BrickBudget b = FourBricks();
   const std::vector<char> all = { 1, 1, 1, 1 };
 

@@ -139,14 +139,18 @@ def scalar(p):
 cells = scalar(display.MaxCellsPerBrick)
 check(cells == 65536, "MaxCellsPerBrick defaults to 65536 (%s)" % cells)
 budget = scalar(display.TextureBudget)
-check(abs(budget - 128) < 1e-9, "TextureBudget defaults to 128 MiB (%s)" % budget)
-check(mapper.GetTextureBudget() == 128 << 20 and mapper.GetMaxCellsPerBrick() == 65536,
-      "the mapper has the panel's defaults")
+check(budget == -1, "TextureBudget defaults to -1, automatic (%s)" % budget)
+# Automatic: a quarter of the GPU memory the driver reports (llvmpipe reports none, so
+# at least 128 MiB).
+check(mapper.GetAutomaticTextureBudget() and mapper.GetEffectiveTextureBudget() >= 128 << 20 and
+      mapper.GetMaxCellsPerBrick() == 65536,
+      "the mapper has the panel's defaults (automatic budget: %d MiB)" % (mapper.GetEffectiveTextureBudget() >> 20))
 display.MaxCellsPerBrick = 10000
 display.TextureBudget = 0
 shot3 = os.path.join(tmp, "structured.png")
 pvs.SaveScreenshot(shot3, view, ImageResolution=[W, H])
-check(mapper.GetMaxCellsPerBrick() == 10000 and mapper.GetTextureBudget() == 0,
+check(mapper.GetMaxCellsPerBrick() == 10000 and mapper.GetTextureBudget() == 0 and
+      not mapper.GetAutomaticTextureBudget() and mapper.GetEffectiveTextureBudget() == 0,
       "the panel's MaxCellsPerBrick and TextureBudget reach the mapper")
 check(mapper.GetLastRenderStatistics().GetNumberOfStructuredBricks() >= 7 and mapper.GetLastRenderStatistics().GetNumberOfUnstructuredBricks() == 0,
       "budget 0: every brick structured (%d structured, %d unstructured)" % (
@@ -155,7 +159,8 @@ e = load(shot3)
 rmse3 = float(np.sqrt(((e - a) ** 2).mean())) if e.shape == a.shape else 1.0
 check(rmse3 <= 10 / 255, "structured bricks vs the still image: RMSE %.4f (bound %.4f)" % (rmse3, 10 / 255))
 display.MaxCellsPerBrick = 65536
-display.TextureBudget = 128
+display.TextureBudget = -1
+check(mapper.GetAutomaticTextureBudget(), "TextureBudget -1: automatic again")
 # A multi-block input works too (the representation merges the blocks).
 group = pvs.GroupDatasets(Input=[reader])
 d2 = pvs.Show(group, view)

@@ -499,7 +499,8 @@ def _render_opengl(args, grid, scene, t_read):
         # Brick textures (what the budget bounds); the screen targets and colour map apart.
         "texture_bytes": st.GetUnstructuredTextureBytes() + st.GetStructuredTextureBytes(),
         "screen_texture_bytes": st.GetTextureBytes() - st.GetUnstructuredTextureBytes() - st.GetStructuredTextureBytes(),
-        "texture_budget_bytes": m.GetTextureBudget(),
+        "texture_budget_bytes": m.GetEffectiveTextureBudget(),
+        "texture_budget_automatic": bool(m.GetAutomaticTextureBudget()),
         "quality": {"preset": args.quality, "scheme": args.scheme, "peels": st.GetLastNumberOfPeels()},
         "camera": {"position": list(cam.GetPosition()), "focal_point": list(cam.GetFocalPoint()),
                    "view_up": list(cam.GetViewUp()), "view_angle": cam.GetViewAngle(),
