@@ -62,9 +62,9 @@ struct vtkOpenGLHybridVolumeMapper::vtkInternals
   std::vector<int> EyeCells; // GPUMesh::CellsAround (at most hv::MaxEyeCells)
   glm::dvec3 EyeAt{ 0.0 };
   double MaxCellDiameter = 0.0;
-  double SamplingDiameter = 0.0;
+  double SamplingDiameter = 0.0; // MaxCellDiameter, or the mapper's GlobalMaxCellDiameter
   vtkOpenGLRenderWindow* BudgetWindow = nullptr; // the context ReportedGPUBytes is of
-  long long ReportedGPUBytes = 0; // MaxCellDiameter, or the mapper's GlobalMaxCellDiameter
+  long long ReportedGPUBytes = 0;                // GPU memory its driver reports (0: none)
   vtkIdType MeshCellsPerBrick = 0;
   std::array<double, 6> MeshRegion{ { 0, -1, 0, -1, 0, -1 } }; // (none: min > max)
   bool MeshValid = false;
