@@ -62,7 +62,8 @@ set(mapper_tests
   ProgramsPerVariant
   Lifecycle
   BudgetPressure
-  LongRun)
+  LongRun
+  Regions)
 
 foreach (scenario IN LISTS mapper_tests)
   set(test TestMapper${scenario})
