@@ -56,16 +56,21 @@ struct ArrayKey
   }
 };
 
+// A brick's geometry by its points and cells objects, not by the grid: the grids are
+// this filter's shallow copies of its input, new objects at every execution, which
+// share the input's points and cells (and a new grid may or may not reuse a freed one's
+// address: ASan builds showed the difference).
 struct GeometryKey
 {
-  vtkUnstructuredGrid* Grid = nullptr;
+  const void* Points = nullptr; // identity only, never dereferenced
+  const void* Cells = nullptr;
   vtkMTimeType PointsMTime = 0, CellsMTime = 0;
   int Mode = -1, Scheme = -1;
   double Scale = 0;
   bool operator==(const GeometryKey& o) const
   {
-    return Grid == o.Grid && PointsMTime == o.PointsMTime && CellsMTime == o.CellsMTime && Mode == o.Mode &&
-      Scheme == o.Scheme && Scale == o.Scale;
+    return Points == o.Points && Cells == o.Cells && PointsMTime == o.PointsMTime &&
+      CellsMTime == o.CellsMTime && Mode == o.Mode && Scheme == o.Scheme && Scale == o.Scale;
   }
 };
 
@@ -229,8 +234,9 @@ vtkImageData* vtkHybridVolumeBrickResampler::GetBrickImage(int b)
     scalar.Name = scalar.Array && scalar.Array->GetName() ? scalar.Array->GetName() : "";
     doi.Array = this->DOIArrayName && *this->DOIArrayName ? pd->GetArray(this->DOIArrayName) : nullptr;
   }
-  const GeometryKey gk{ g, g->GetPoints() ? g->GetPoints()->GetMTime() : 0,
-    g->GetCells() ? g->GetCells()->GetMTime() : 0, this->Mode, this->InterpolationScheme, this->ResolutionScale };
+  const GeometryKey gk{ g->GetPoints(), g->GetCells(),
+    g->GetPoints() ? g->GetPoints()->GetMTime() : 0, g->GetCells() ? g->GetCells()->GetMTime() : 0,
+    this->Mode, this->InterpolationScheme, this->ResolutionScale };
   const ArrayKey sk{ scalar.Array, scalar.Array ? scalar.Array->GetMTime() : 0, scalar.Name,
     scalar.Component, scalar.InputIds };
   const ArrayKey dk{ doi.Array, doi.Array ? doi.Array->GetMTime() : 0, doi.Name, -1, doi.InputIds };
