@@ -8,6 +8,22 @@ project(HybridVolume VERSION 0.1.0 LANGUAGES C CXX)
 option(HYBRIDVOLUME_USE_PARAVIEW "Build against ParaView and build the ParaView plugin" ON)
 option(HYBRIDVOLUME_WRAP_PYTHON "Build the Python package 'hybridvolume'" ON)
 option(BUILD_TESTING "Build the tests" ON)
+option(HYBRIDVOLUME_SANITIZE
+  "Build the project's own code with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HYBRIDVOLUME_FUZZ "Build the libFuzzer harnesses of Testing/Fuzz (clang only)" OFF)
+if (HYBRIDVOLUME_SANITIZE)
+  # Directory-wide, so that every target of this tree (VTK modules, core, tests) is
+  # instrumented and none of VTK's; UBSan reports abort so that they fail the tests.
+  # Testing/Sanitizers/README.md says how to run them.
+  set(_hv_sanitize_flags -fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_compile_options(${_hv_sanitize_flags})
+  add_link_options(${_hv_sanitize_flags})
+endif ()
+if (HYBRIDVOLUME_FUZZ AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # Coverage for libFuzzer in all of our code; Testing/Fuzz links the fuzzer itself.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif ()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -22,6 +22,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <exception>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -167,7 +168,17 @@ bool vtkHybridVolumeDOIFilter::SetDOIFromJSON(const char* json)
   Json::CharReaderBuilder builder;
   std::string errors;
   std::istringstream in(json ? json : "");
-  if (!Json::parseFromStream(builder, in, &root, &errors))
+  bool parsed = false;
+  try
+  {
+    parsed = Json::parseFromStream(builder, in, &root, &errors);
+  }
+  catch (const std::exception& e)
+  {
+    // jsoncpp throws instead of reporting where arrays nest past its stack limit.
+    errors = e.what();
+  }
+  if (!parsed)
   {
     vtkErrorMacro("doi: invalid JSON: " << errors);
     return false;

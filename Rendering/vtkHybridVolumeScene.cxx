@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <exception>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -47,7 +48,16 @@ bool ParseJSON(const char* text, Json::Value& root, std::string& errors)
   Json::CharReaderBuilder builder;
   builder["rejectDupKeys"] = true;
   std::istringstream in(text ? text : "");
-  const bool ok = Json::parseFromStream(builder, in, &root, &errors);
+  bool ok = false;
+  try
+  {
+    ok = Json::parseFromStream(builder, in, &root, &errors);
+  }
+  catch (const std::exception& e)
+  {
+    // jsoncpp throws instead of reporting where arrays nest past its stack limit.
+    errors = e.what();
+  }
   // jsoncpp's messages span lines; keep them on one.
   std::replace(errors.begin(), errors.end(), '\n', ' ');
   while (!errors.empty() && errors.back() == ' ')

@@ -36,3 +36,7 @@ add_subdirectory(Bricks)
 if (HYBRIDVOLUME_WRAP_PYTHON)
   add_subdirectory(Python)
 endif ()
+# Renders bounded by the mapper's caps (crafted meshes).
+add_subdirectory(Timeouts)
+# Fuzz targets: their corpora replayed in every build, libFuzzer runs in clang builds.
+add_subdirectory(Fuzz)

@@ -131,6 +131,15 @@ bool CheckMesh(const MeshCheckInput& m, std::string& error)
         return false;
       }
     }
+    // The face tables of a fixed-shape cell index its points: the partition and both
+    // renderers would read past a shorter cell.
+    const int need = CellPointCount(m.Types[c]);
+    if (need > 0 && e - b != need)
+    {
+      error = "cell " + std::to_string(c) + " of type " + std::to_string(m.Types[c]) + " has " +
+        std::to_string(e - b) + " points instead of " + std::to_string(need);
+      return false;
+    }
     if (m.Types[c] == Polyhedron && !CheckFaceRecord(m, c, error))
     {
       return false;

@@ -110,7 +110,10 @@ bool RayMesh::Build(const MeshArrays& m, MeshReport& report, std::string& error)
   std::vector<std::vector<long long>> loops;
   for (std::size_t c = 0; c < nc; ++c)
   {
-    if (!IsSupported(m.CellTypes[c]))
+    // Cells of the wrong size are skipped below; their face tables would read past them.
+    if (!IsSupported(m.CellTypes[c]) ||
+      (m.CellTypes[c] != Polyhedron &&
+        m.Offsets[c + 1] - m.Offsets[c] != CellPointCount(m.CellTypes[c])))
     {
       continue;
     }

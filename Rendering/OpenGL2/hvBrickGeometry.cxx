@@ -243,7 +243,10 @@ void AddCaps(BrickGeometry& b)
     const long long i = static_cast<long long>(std::floor(x.x / weldDistance)) + dx;
     const long long j = static_cast<long long>(std::floor(x.y / weldDistance)) + dy;
     const long long k = static_cast<long long>(std::floor(x.z / weldDistance)) + dz;
-    return (i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL);
+    // Unsigned: the products of far cells overflow, which is undefined for signed ones.
+    const auto u = [](long long v) { return static_cast<unsigned long long>(v); };
+    return static_cast<long long>(
+      (u(i) * 73856093ULL) ^ (u(j) * 19349663ULL) ^ (u(k) * 83492791ULL));
   };
   std::vector<glm::dvec3> welded;
   auto weld = [&](const glm::dvec3& x)

@@ -6,6 +6,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
+#include "vtkSetGet.h"
 #include "vtkShaderProgram.h"
 
 #include <cstring>
@@ -476,6 +477,17 @@ bool BrickPasses::Peel(const DrawnBrick& br, const BrickView& view, bool onePeel
     if (!goesOn)
     {
       break;
+    }
+    if (peel + 1 == maxPeels && !this->PeelCapWarned)
+    {
+      // The cap bounds a render of a mesh that folds back on itself along rays more
+      // often than that (or a walk that never ends): its rays stop here. Once per
+      // render (the passes of one render), not per brick.
+      this->PeelCapWarned = true;
+      vtkGenericWarningMacro("HybridVolume: rays still go on after "
+        << maxPeels
+        << " depth peels of a brick (MaximumNumberOfPeels): the image misses "
+           "what lies behind");
     }
   }
   return true;

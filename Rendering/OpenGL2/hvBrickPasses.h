@@ -151,6 +151,7 @@ private:
   const PassSources& Sources;
   const FrameUniforms& Uniforms;
   std::string Error;
+  bool PeelCapWarned = false; // Peel warns once per render when a brick needs more peels
 };
 }
 
