@@ -45,6 +45,19 @@ namespace
 {
 namespace names = hv::BrickArrays;
 
+// The grid's points as doubles: its own array when it is already double.
+vtkSmartPointer<vtkDoubleArray> PointsAsDoubles(vtkUnstructuredGrid* grid)
+{
+  vtkSmartPointer<vtkDoubleArray> points =
+    vtkDoubleArray::SafeDownCast(grid->GetPoints()->GetData());
+  if (!points)
+  {
+    points = vtkSmartPointer<vtkDoubleArray>::New();
+    points->DeepCopy(grid->GetPoints()->GetData());
+  }
+  return points;
+}
+
 /// 64-bit content hash of an array's bytes, chunked so it can run in parallel.
 uint64_t HashBytes(const void* data, size_t n, uint64_t seed)
 {
@@ -314,14 +327,8 @@ int vtkHybridVolumeBrickPartition::Repartition(vtkUnstructuredGrid* input)
     return 0;
   }
 
-  // ---- kD tree, on the points as doubles (the input's array when it is already double).
-  vtkSmartPointer<vtkDoubleArray> pointsD =
-    vtkDoubleArray::SafeDownCast(input->GetPoints()->GetData());
-  if (!pointsD)
-  {
-    pointsD = vtkSmartPointer<vtkDoubleArray>::New();
-    pointsD->DeepCopy(input->GetPoints()->GetData());
-  }
+  // ---- kD tree, on the points as doubles.
+  vtkSmartPointer<vtkDoubleArray> pointsD = PointsAsDoubles(input);
   mesh.points = pointsD->GetPointer(0);
   hv::KdBuildLimits limits;
   limits.maxCells = this->MaxCellsPerBrick;
@@ -527,13 +534,7 @@ double vtkHybridVolumeBrickPartition::ComputeMaxCellDiameter(vtkUnstructuredGrid
   {
     return 0.0;
   }
-  vtkSmartPointer<vtkDoubleArray> pointsD =
-    vtkDoubleArray::SafeDownCast(grid->GetPoints()->GetData());
-  if (!pointsD)
-  {
-    pointsD = vtkSmartPointer<vtkDoubleArray>::New();
-    pointsD->DeepCopy(grid->GetPoints()->GetData());
-  }
+  vtkSmartPointer<vtkDoubleArray> pointsD = PointsAsDoubles(grid);
   const hv::MeshArrays mesh = hv::MeshArraysOf(grid, pointsD->GetPointer(0));
   return hv::MaxCellDiameter(mesh, hv::ClassifyCells(mesh).volumeCells);
 }

@@ -361,7 +361,7 @@ int vtkHybridVolumeRepresentation::ProcessViewRequest(
     }
     this->Mapper->SetInputDataObject(
       this->OrderedPiece ? static_cast<vtkDataObject*>(this->OrderedPiece) : piece);
-    this->UpdateMapperParameters(this->UpdateDistribution());
+    this->UpdateMapperParameters(this->UpdateDistribution(inInfo));
     this->Actor->SetMapper(this->Mapper);
   }
   return 1;
@@ -376,7 +376,7 @@ void vtkHybridVolumeRepresentation::UpdateScalarComponent()
     ctf && ctf->GetVectorMode() == vtkScalarsToColors::COMPONENT ? ctf->GetVectorComponent() : -1);
 }
 
-bool vtkHybridVolumeRepresentation::UpdateDistribution()
+bool vtkHybridVolumeRepresentation::UpdateDistribution(vtkInformation* inInfo)
 {
   this->UpdateScalarComponent();
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
@@ -392,7 +392,18 @@ bool vtkHybridVolumeRepresentation::UpdateDistribution()
       static_cast<long long>(input ? input->GetNumberOfCells() : 0), stats->GetLastNumberOfBricks(),
       stats->GetLastRenderSeconds(), stats->GetLastPrepareSeconds(), stats->GetLastQualityPreset());
   }
-  if (ranks <= 1)
+  // Only in a render that ParaView composites across the ranks in visibility order:
+  // every rank takes part in it (ParaView's redistribution before this request is
+  // collective too). A render of one process alone (a client's, or the root's of data
+  // gathered to it) must not wait on the others.
+  auto* renderView = vtkPVRenderView::SafeDownCast(this->GetView());
+  const bool lod = inInfo && inInfo->Has(vtkPVRenderView::USE_LOD()) &&
+    inInfo->Get(vtkPVRenderView::USE_LOD()) != 0;
+  const bool composited = ranks > 1 && renderView &&
+    (lod ? renderView->GetUseDistributedRenderingForLODRender()
+         : renderView->GetUseDistributedRenderingForRender()) &&
+    renderView->GetUseOrderedCompositing();
+  if (!composited)
   {
     this->Mapper->ClearRegionBounds();
     this->Mapper->SetGlobalMaxCellDiameter(0.0);
@@ -401,9 +412,8 @@ bool vtkHybridVolumeRepresentation::UpdateDistribution()
   }
   const int rank = controller->GetLocalProcessId();
   // The rank's box: the view's cut that its redistributed piece was made for.
-  auto* view = vtkPVView::SafeDownCast(this->GetView());
-  auto* delivery = vtkPVRenderViewDataDeliveryManager::SafeDownCast(
-    view ? view->GetDeliveryManager() : nullptr);
+  auto* delivery =
+    vtkPVRenderViewDataDeliveryManager::SafeDownCast(renderView->GetDeliveryManager());
   std::vector<vtkBoundingBox> cuts;
   if (delivery && static_cast<int>(delivery->GetCuts().size()) == ranks)
   {

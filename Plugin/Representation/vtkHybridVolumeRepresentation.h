@@ -133,10 +133,11 @@ protected:
   // renders through the EGL window: see the definition).
   bool NeedsDistributedRendering();
 
-  // Across ranks, at every render (collective): the rank's cut box and the whole
-  // mesh's values to the mapper (vtkHybridVolumeMapper::SetRegionBounds ...), and the
-  // automatic unit distance from all ranks' terms. False in one process.
-  bool UpdateDistribution();
+  // Across ranks, at every render that ParaView composites in visibility order
+  // (collective): the rank's cut box and the whole mesh's values to the mapper
+  // (vtkHybridVolumeMapper::SetRegionBounds ...), and the automatic unit distance from
+  // all ranks' terms. False otherwise (one process, or a render of one process alone).
+  bool UpdateDistribution(vtkInformation* inInfo);
 
   int DistributionMode = REDISTRIBUTE;
   // This rank's terms of the whole mesh's values, kept while the key holds.

@@ -32,6 +32,7 @@ holds pre-generated meshes.
 import json
 import os
 import re
+import signal
 import socket
 import subprocess
 import sys
@@ -39,8 +40,9 @@ import tempfile
 import time
 
 import numpy as np
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from hvtest import check, finish, read_png  # noqa: E402
 
 if not os.environ.get("DISPLAY"):
     print("SKIP: needs an X display (ParaView's parallel rendering check opens one)")
@@ -53,22 +55,23 @@ shot_script = os.path.join(src, "Testing", "Python", "paraview_distributed_shot.
 tmp = tempfile.mkdtemp(prefix="hv_distributed_")
 mesh_dir = sys.argv[1] if len(sys.argv) > 1 else tmp
 BOUND = 2.0 / 255.0
-failures = []
 
 
-def check(ok, what):
-    print(("OK   " if ok else "FAIL ") + what)
-    sys.stdout.flush()
-    if not ok:
-        failures.append(what)
+SHOT_SECONDS = 300
 
 
-def load_png(path):
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    d = r.GetOutput().GetDimensions()
-    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).reshape(d[1], d[0], -1)[..., :3].astype(float) / 255
+def run_bounded(cmd, env=None):
+    """(exit status or None past SHOT_SECONDS, output)."""
+    # In its own process group, so that a run past the limit goes with all its ranks.
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
+                         start_new_session=True)
+    try:
+        out, _ = p.communicate(timeout=SHOT_SECONDS)
+        return p.returncode, out
+    except subprocess.TimeoutExpired:
+        os.killpg(p.pid, signal.SIGKILL)
+        out, _ = p.communicate()
+        return None, out or ""
 
 
 def shoot(mesh, array, mode, ranks, name, azimuths="30,210"):
@@ -81,14 +84,18 @@ def shoot(mesh, array, mode, ranks, name, azimuths="30,210"):
     env = dict(os.environ, PARAVIEW_LOG_DATA_MOVEMENT_VERBOSITY="INFO",
                PARAVIEW_LOG_RENDERING_VERBOSITY="INFO")
     for attempt in range(4):
-        r = subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=env)
-        log = r.stdout + r.stderr
+        returncode, log = run_bounded(cmd, env)
         # The shared Xvfb refuses about 1 in 100 connections (retry_on_x_refusal.sh):
-        # that run says nothing about the code; one mpiexec run opens several.
-        if "bad X server connection" not in log:
+        # that run says nothing about the code; one mpiexec run opens several. A refusal
+        # during ParaView's capability check on one rank can leave the ranks waiting on
+        # each other (seen once in 30 runs): a run past the time limit is run again too.
+        if "bad X server connection" not in log and returncode is not None:
             break
-        print("INFO %s: the X server refused a connection, running it again" % name)
+        print("INFO %s: %s, running it again" % (
+            name, "the run did not finish in %d s" % SHOT_SECONDS if returncode is None
+            else "the X server refused a connection"))
         time.sleep(2 + 3 * attempt)
+    r = subprocess.CompletedProcess(cmd, -1 if returncode is None else returncode)
     errors = [l for l in log.splitlines() if " ERR| " in l or "Traceback" in l]
     check(r.returncode == 0 and not errors,
           "%s: pvbatch (%d rank%s) ran without errors%s" % (name, ranks, "s" if ranks > 1 else "",
@@ -97,7 +104,7 @@ def shoot(mesh, array, mode, ranks, name, azimuths="30,210"):
     images = {}
     for az in azimuths.split(","):
         path = "%s.az%03d.png" % (out, int(float(az)))
-        images["%03d" % int(float(az))] = load_png(path) if os.path.exists(path) else None
+        images["%03d" % int(float(az))] = read_png(path) if os.path.exists(path) else None
     return images, info, log
 
 
@@ -206,26 +213,26 @@ def client_shot(mesh, array, name, ranks=2):
             if "Accepting connection" in line:
                 break
         out = os.path.join(tmp, name)
-        client = subprocess.run([os.path.join(build, "bin", "hv-pvpython"), shot_script, mesh, array, "plain", out,
-                                 "30,210", "localhost:%d" % port], capture_output=True, text=True, timeout=600)
+        returncode, client_log = run_bounded([os.path.join(build, "bin", "hv-pvpython"), shot_script, mesh, array,
+                                              "plain", out, "30,210", "localhost:%d" % port])
         server.terminate()
         try:
             rest, _ = server.communicate(timeout=30)
         except subprocess.TimeoutExpired:
             server.kill()
             rest, _ = server.communicate()
-        log = "".join(server_log) + (rest or "") + client.stdout + client.stderr
-        if "bad X server connection" not in log:
+        log = "".join(server_log) + (rest or "") + client_log
+        if "bad X server connection" not in log and returncode is not None:
             break
-        print("INFO %s: the X server refused a connection, running it again" % name)
+        print("INFO %s: the X server refused a connection or the run did not finish, running it again" % name)
     errors = [l for l in log.splitlines() if " ERR| " in l or "Traceback" in l]
-    check(client.returncode == 0 and not errors,
+    check(returncode == 0 and not errors,
           "%s: pvserver (%d ranks) and a pvpython client ran without errors%s" % (
               name, ranks, "" if not errors else ": " + errors[0][-200:]))
     images = {}
     for az in ("030", "210"):
         path = "%s.az%s.png" % (out, az)
-        images[az] = load_png(path) if os.path.exists(path) else None
+        images[az] = read_png(path) if os.path.exists(path) else None
     return images
 
 
@@ -235,7 +242,4 @@ compare(serial["comb"], client_shot(meshes["comb"][0], "smooth", "comb.pvserver.
 images, _, _ = shoot(meshes["twobody"][0], "smooth", "redistribute", 2, "twobody.redistribute.2")
 compare(serial["twobody"], images, "twobody, redistribute, 2 ranks (limitation)", assert_bound=False)
 
-if failures:
-    print("%d check(s) failed" % len(failures))
-    sys.exit(1)
-print("all checks passed")
+finish()
