@@ -373,39 +373,32 @@ def _series_reference(args, series, times, outputs, exrs, steps):
     for i, t in enumerate(times):
         grid, change, read_s = _series_step(args, series, t, grid)
         scene = _render_scene(args, grid)
-        renderer = make_reference_renderer(grid, args.array, scene, args.quality, args.scheme,
-                                           Progress("rendering", args.quiet), component=args.component)
-        errors = ErrorCollector()
-        errors.watch(renderer)
-        t1 = time.perf_counter()
-        renderer.Update()
-        step_s = time.perf_counter() - t1
-        if errors.errors:
-            raise UserError(first_line(errors.errors[0]))
-        errors.print_warnings()
-        if not renderer.WritePNG(outputs[i]):
-            raise UserError("cannot write '%s'" % outputs[i])
-        if exrs and not renderer.WriteEXR(exrs[i]):
-            raise UserError("cannot write '%s'" % exrs[i])
+        _, step_s = _reference_frame(args, grid, scene, outputs[i], exrs[i] if exrs else None)
         steps.append(_step_record(t, outputs[i], change, read_s, step_s))
     return {"backend": "reference", "quality": args.quality, "version": __version__}
 
 
-def _render_reference(args, grid, scene, t_read):
+def _reference_frame(args, grid, scene, png, exr):
+    """Renders one frame with the reference renderer into png (and exr): (renderer, seconds)."""
     renderer = make_reference_renderer(grid, args.array, scene, args.quality, args.scheme,
                                        Progress("rendering", args.quiet), component=args.component)
     errors = ErrorCollector()
     errors.watch(renderer)
     t1 = time.perf_counter()
     renderer.Update()
-    t_render = time.perf_counter() - t1
+    seconds = time.perf_counter() - t1
     if errors.errors:
         raise UserError(first_line(errors.errors[0]))
     errors.print_warnings()  # on the input: also under --quiet
-    if not renderer.WritePNG(args.output):
-        raise UserError("cannot write '%s'" % args.output)
-    if args.exr and not renderer.WriteEXR(args.exr):
-        raise UserError("cannot write '%s'" % args.exr)
+    if not renderer.WritePNG(png):
+        raise UserError("cannot write '%s'" % png)
+    if exr and not renderer.WriteEXR(exr):
+        raise UserError("cannot write '%s'" % exr)
+    return renderer, seconds
+
+
+def _render_reference(args, grid, scene, t_read):
+    renderer, t_render = _reference_frame(args, grid, scene, args.output, args.exr)
     ll, lc, converge, _ = QUALITY[args.quality]
     return _stats(args, scene, renderer, t_read, t_render, ll, lc, converge)
 
