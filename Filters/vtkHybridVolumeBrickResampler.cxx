@@ -524,7 +524,8 @@ vtkImageData* vtkHybridVolumeBrickResampler::GetBrickImage(int b)
         }
         GetCell(g, gids, c, tmp, d);
         const int n = static_cast<int>(d.pts.size());
-        if (!hv::PrepareCell(d.type, d.pts.data(), n, d.gids.data(), &d.faces, pc))
+        if (!hv::PrepareCell(
+              d.type, d.pts.data(), n, d.gids.data(), &d.faces, pc, nullptr, hv::CellParts::TetraLean))
         {
           continue;
         }

@@ -250,8 +250,9 @@
         <Documentation>Texture memory (MiB) for all bricks. Every brick holds at least its
           resampled 3D texture; the most interesting bricks are raycast cell by cell while
           their cell data fits. 0: every brick resampled (structured). -1 (default):
-          automatic, a quarter of the GPU memory the driver reports (NVIDIA, AMD), else
-          128 MiB. In parallel the budget applies per rank.</Documentation>
+          automatic, a quarter of the GPU memory the driver reports (NVIDIA, AMD; for
+          Mesa's llvmpipe the host's memory, where its textures live), else 128 MiB. In
+          parallel the budget applies per rank.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="StructuredErrorTolerance" command="SetStructuredErrorTolerance"
         default_values="0.05" number_of_elements="1" panel_visibility="advanced">

@@ -62,11 +62,13 @@ void AddInterior(GPUMesh& m, const RayMesh& mesh, int c, const glm::dvec3& origi
 }
 }
 
-void GPUMesh::Build(const RayMesh& mesh, std::size_t numberOfPoints, const glm::dvec3& origin, bool interior)
+void GPUMesh::Build(const RayMesh& mesh, std::size_t numberOfPoints, const glm::dvec3& origin, bool interior,
+  std::size_t extraTriangles, std::size_t extraPoints)
 {
   *this = GPUMesh();
   this->Origin = origin;
   this->HasInterior = interior;
+  this->Points.reserve(4 * (numberOfPoints + extraPoints));
   this->Points.resize(4 * numberOfPoints);
   this->NumberOfPoints = numberOfPoints;
   for (std::size_t p = 0; p < numberOfPoints; ++p)
@@ -87,7 +89,9 @@ void GPUMesh::Build(const RayMesh& mesh, std::size_t numberOfPoints, const glm::
   {
     triangles += mesh.TriangleCount(c);
   }
+  this->Triangles.reserve(4 * (triangles + extraTriangles));
   this->Triangles.resize(4 * triangles);
+  this->TriangleCells.reserve(2 * (triangles + extraTriangles));
   this->TriangleCells.resize(2 * triangles);
   for (int c = 0; c < nc; ++c)
   {
@@ -127,6 +131,29 @@ void GPUMesh::Build(const RayMesh& mesh, std::size_t numberOfPoints, const glm::
   }
   this->Boundary = mesh.BoundaryTriangles();
   std::fill(this->EntryGroupEnd, this->EntryGroupEnd + 7, static_cast<int>(this->Boundary.size()));
+  this->ShrinkToFit(); // the interior records grew cell by cell
+}
+
+void GPUMesh::ShrinkToFit()
+{
+  // Only where the spare capacity is worth a copy (shrinking reallocates).
+  auto shrink = [](auto& v)
+  {
+    if (v.capacity() > v.size() + v.size() / 8 + 64)
+    {
+      v.shrink_to_fit();
+    }
+  };
+  for (std::vector<float>* v : { &this->Points, &this->CellPoints, &this->CellSizes })
+  {
+    shrink(*v);
+  }
+  for (std::vector<int>* v : { &this->Triangles, &this->TriangleCells, &this->Cells, &this->Interior,
+         &this->CellPointIds, &this->CellEdges, &this->Boundary, &this->Entries })
+  {
+    shrink(*v);
+  }
+  shrink(this->InputCells);
 }
 
 std::vector<int> GPUMesh::CellsAround(const glm::dvec3& x, std::size_t maxCells) const

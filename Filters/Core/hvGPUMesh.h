@@ -67,9 +67,14 @@ struct GPUMesh
   double MaxCellDiameter = 0.0;
 
   /** Fill from a built RayMesh with numberOfPoints points; interior: the data for
-   *  scheme samples inside cells (mean value / isoparametric). */
-  void Build(const RayMesh& mesh, std::size_t numberOfPoints, const glm::dvec3& origin, bool interior);
+   *  scheme samples inside cells (mean value / isoparametric). extraTriangles and
+   *  extraPoints: room reserved for what will be appended (a kD brick's caps), so that
+   *  appending copies nothing. */
+  void Build(const RayMesh& mesh, std::size_t numberOfPoints, const glm::dvec3& origin, bool interior,
+    std::size_t extraTriangles = 0, std::size_t extraPoints = 0);
   std::size_t Bytes() const;
+  /** Releases the arrays' spare capacity (the mesh lives as long as its brick). */
+  void ShrinkToFit();
   /**
    * The cells whose bounds hold world point x, the cell whose face triangles enclose
    * it first (by winding number: the walk's own faces, warped cells included), at

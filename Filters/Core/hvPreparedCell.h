@@ -152,19 +152,59 @@ TriangleFrame<Real> ConvertFrame(const TriangleFrame<double>& d)
 }
 
 /**
+ * What PrepareCell computes besides a cell's points, triangles and local frame.
+ * - All: also the triangle frames (CPU mean value weights), edges (the GPU's), and
+ *   the isoparametric map.
+ * - TetraLean: as All, but a non-degenerate tetrahedron stops after its points: every
+ *   scheme is barycentric there, which reads nothing else. Most cells of CFD meshes
+ *   are tetrahedra, and their frames were most of their preparation's time.
+ * - WithoutFrames: TetraLean, and no cell gets triangle frames (about 150 B per
+ *   triangle: 115 MB for a brick of 64K hexahedra), for the GPU mesh, whose mean value
+ *   weights are computed on the GPU from the points and edges.
+ */
+enum class CellParts
+{
+  All,
+  TetraLean,
+  WithoutFrames
+};
+
+/**
  * Prepare one cell. pts: npts world points in VTK order; globalIds: the mesh's
  * point ids (nullptr: local indices), used for the global diagonal rule and to
  * recognise repeated points; polyFaces: local-index loops for VTK_POLYHEDRON
  * (outward); forcedDiagonals: per face, two loop positions of a diagonal to use
  * ({-1,-1}: none). Returns false for unusable input (unknown type, wrong point
  * count, no faces); a degenerate cell still returns true with `degenerate` set.
+ * parts: what is prepared beyond the points, triangles and frame (CellParts).
+ * `out`'s arrays keep their capacity, so that a loop reusing one cell allocates
+ * only while its cells grow.
  */
 template <typename Real>
 bool PrepareCell(int vtkCellType, const glm::dvec3* pts, int npts, const long long* globalIds,
   const std::vector<std::vector<int>>* polyFaces, PreparedCell<Real>& out,
-  const std::vector<std::array<int, 2>>* forcedDiagonals = nullptr)
+  const std::vector<std::array<int, 2>>* forcedDiagonals = nullptr,
+  CellParts parts = CellParts::All)
 {
-  out = PreparedCell<Real>();
+  {
+    auto emptied = [](auto& v)
+    {
+      auto kept = std::move(v);
+      kept.clear();
+      return kept;
+    };
+    auto points = emptied(out.points);
+    auto triangles = emptied(out.triangles);
+    auto frames = emptied(out.frames);
+    auto edges = emptied(out.edges);
+    auto triEdges = emptied(out.triEdges);
+    out = PreparedCell<Real>();
+    out.points = std::move(points);
+    out.triangles = std::move(triangles);
+    out.frames = std::move(frames);
+    out.edges = std::move(edges);
+    out.triEdges = std::move(triEdges);
+  }
   out.type = vtkCellType;
   const int expected = CellPointCount(vtkCellType);
   const std::vector<std::vector<int>>* loops = &CellFaces(vtkCellType);
@@ -296,6 +336,10 @@ bool PrepareCell(int vtkCellType, const glm::dvec3* pts, int npts, const long lo
   {
     out.points[i] = glm::vec<3, Real>(q[i]);
   }
+  if (parts != CellParts::All && vtkCellType == Tetra && npts == 4 && !out.degenerate)
+  {
+    return true;
+  }
   glm::dvec3 iso[8];
   out.hasIsoMap = IsoMapCoefficients(vtkCellType, q.data(), iso);
   for (int m = 0; out.hasIsoMap && m < 8; ++m)
@@ -304,8 +348,11 @@ bool PrepareCell(int vtkCellType, const glm::dvec3* pts, int npts, const long lo
   }
   for (const Triangle& t : out.triangles)
   {
-    out.frames.push_back(
-      detail::ConvertFrame<Real>(detail::MakeFrame(q[t.v[0]], q[t.v[1]], q[t.v[2]])));
+    if (parts != CellParts::WithoutFrames)
+    {
+      out.frames.push_back(
+        detail::ConvertFrame<Real>(detail::MakeFrame(q[t.v[0]], q[t.v[1]], q[t.v[2]])));
+    }
     std::array<int, 3> te{};
     for (int k = 0; k < 3; ++k)
     {

@@ -91,7 +91,7 @@ void GlobalLoops(const MeshArrays& m, std::size_t c, std::vector<std::vector<lon
 }
 }
 
-bool RayMesh::Build(const MeshArrays& m, MeshReport& report, std::string& error)
+bool RayMesh::Build(const MeshArrays& m, MeshReport& report, std::string& error, CellParts parts)
 {
   report = MeshReport();
   this->Points = m.Points;
@@ -200,7 +200,7 @@ bool RayMesh::Build(const MeshArrays& m, MeshReport& report, std::string& error)
     }
     PreparedCell<double> cell;
     const bool ok = PrepareCell<double>(type, pts.data(), static_cast<int>(n), ids,
-      type == Polyhedron ? &localFaces : nullptr, cell, &forced);
+      type == Polyhedron ? &localFaces : nullptr, cell, &forced, parts);
     if (!ok || cell.triangles.empty())
     {
       ++report.SkippedCells;

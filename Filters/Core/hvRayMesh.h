@@ -55,7 +55,9 @@ struct MeshTriangle
 class RayMesh
 {
 public:
-  bool Build(const MeshArrays& mesh, MeshReport& report, std::string& error);
+  /** parts: what each cell keeps (PrepareCell); the GPU mesh needs no frames. */
+  bool Build(const MeshArrays& mesh, MeshReport& report, std::string& error,
+    CellParts parts = CellParts::TetraLean);
 
   int NumberOfCells() const { return static_cast<int>(this->Prepared.size()); }
   const PreparedCell<double>& Cell(int c) const { return this->Prepared[c]; }

@@ -103,6 +103,18 @@ bool FaceHoldsPoints(
   }
   return false;
 }
+
+void CapFanBounds(const hv::BrickCapsView& caps, std::size_t& triangles, std::size_t& corners)
+{
+  // A fan has at most corners - 2 triangles; the welded cap points are at most the corners.
+  triangles = corners = 0;
+  for (long long q = 0; q < caps.NumberOfPolygons(); ++q)
+  {
+    const long long n = caps.Offsets[q + 1] - caps.Offsets[q];
+    triangles += n > 2 ? static_cast<std::size_t>(n - 2) : 0;
+    corners += n > 0 ? static_cast<std::size_t>(n) : 0;
+  }
+}
 }
 
 bool BuildBrickGeometry(BrickGeometry& b, vtkUnstructuredGrid* input, bool interior,
@@ -111,7 +123,7 @@ bool BuildBrickGeometry(BrickGeometry& b, vtkUnstructuredGrid* input, bool inter
   MeshArrays arrays;
   ToMeshArrays(b.Grid, arrays);
   RayMesh rayMesh;
-  if (!rayMesh.Build(arrays, report, error))
+  if (!rayMesh.Build(arrays, report, error, CellParts::WithoutFrames))
   {
     error = "cannot prepare the mesh: " + error;
     return false;
@@ -120,7 +132,10 @@ bool BuildBrickGeometry(BrickGeometry& b, vtkUnstructuredGrid* input, bool inter
   b.Grid->GetBounds(bounds);
   glm::dvec3 origin(
     0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));
-  b.Mesh.Build(rayMesh, static_cast<std::size_t>(b.Grid->GetNumberOfPoints()), origin, interior);
+  std::size_t capTriangles = 0, capCorners = 0;
+  CapFanBounds(b.Clip ? b.Caps : hv::BrickCapsView(), capTriangles, capCorners);
+  b.Mesh.Build(rayMesh, static_cast<std::size_t>(b.Grid->GetNumberOfPoints()), origin, interior,
+    capTriangles, capCorners);
   if (b.Mesh.MaxCellPoints > 64)
   {
     error = "cells with " + std::to_string(b.Mesh.MaxCellPoints) +
@@ -283,6 +298,11 @@ void AddCaps(BrickGeometry& b)
   std::vector<std::array<int, 3>> fan;
   const long long polygons = caps.NumberOfPolygons();
   const long long capPoints = caps.Points.Size / 3;
+  // Growing the mesh's arrays by doubling would keep up to twice the brick's triangles
+  // for as long as the brick lives: GPUMesh::Build reserved room for the caps.
+  std::size_t fanTriangles = 0, fanCorners = 0;
+  CapFanBounds(caps, fanTriangles, fanCorners);
+  boundary.reserve(boundary.size() + fanTriangles);
   for (long long q = 0; q < polygons; ++q)
   {
     const long long cell = caps.Cell[q];
@@ -320,5 +340,6 @@ void AddCaps(BrickGeometry& b)
     boundary.insert(boundary.end(), faceCaps[f].begin(), faceCaps[f].end());
     m.EntryGroupEnd[f + 1] = static_cast<int>(boundary.size());
   }
+  m.ShrinkToFit(); // the welded cap points grew Points one by one
 }
 }

@@ -5,6 +5,9 @@
 #include "hvOpenGL.h"
 
 #include <cstring>
+#if defined(__unix__)
+#include <unistd.h>
+#endif
 
 namespace hv
 {
@@ -31,6 +34,25 @@ long long ReportedGPUMemoryBytes()
   {
     glGetIntegerv(textureFreeMemoryATI, kib);
   }
-  return kib[0] > 0 ? static_cast<long long>(kib[0]) * 1024 : 0;
+  if (kib[0] > 0)
+  {
+    return static_cast<long long>(kib[0]) * 1024;
+  }
+  // Mesa's software rasterizers keep textures in host memory and report the machine's
+  // memory as their video memory (GLX_MESA_query_renderer, which EGL lacks): the same
+  // figure, so that a large mesh on llvmpipe is not held to the 128 MiB fallback.
+  const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  const bool software = renderer &&
+    (std::strncmp(renderer, "llvmpipe", 8) == 0 || std::strncmp(renderer, "softpipe", 8) == 0);
+#if defined(__unix__)
+  if (software)
+  {
+    const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGESIZE);
+    return pages > 0 && pageSize > 0 ? static_cast<long long>(pages) * pageSize : 0;
+  }
+#else
+  (void)software;
+#endif
+  return 0;
 }
 }

@@ -48,6 +48,7 @@ from foreign.common import (NAMES, POINT_ARRAYS, CheckError, check, compact, con
 from foreign.delaunay import make_delaunay  # noqa: E402
 from foreign.gmsh_meshes import interface, make_comb, make_duct, make_twobody  # noqa: E402
 from foreign.gmsh_session import import_gmsh  # noqa: E402
+from foreign.refine import refine  # noqa: E402
 
 MESHES = ("duct", "delaunay", "twobody", "warped", "comb", "polydual", "snappy")
 DEFAULT_MESHES = ("duct", "delaunay", "twobody")
@@ -126,11 +127,12 @@ def build_polyhedral(name, param, outdir, active):
     sys.stdout.flush()
 
 
-def build(name, size, outdir, active):
+def build(name, size, outdir, active, param=None, refinements=0, filename=None):
+    param = SIZES[size][name] if param is None else param
     if name in OPENFOAM_MESHES:
-        return build_polyhedral(name, SIZES[size][name], outdir, active)
+        return build_polyhedral(name, param, outdir, active)
     t0 = time.time()
-    points, blocks, info = MAKERS[name](SIZES[size][name])
+    points, blocks, info = MAKERS[name](param)
     t_gen = time.time() - t0
     points, blocks = compact(points, blocks)
     # A flat layer (warped) has no volume: it is exempt from the orientation and volume
@@ -143,6 +145,13 @@ def build(name, size, outdir, active):
     else:
         points, solid, tangles = untangle(points, solid)
         blocks = solid
+    if refinements:
+        check(flat is None, "--refine: not for meshes with a flat layer")
+        for _ in range(refinements):
+            points, blocks = refine(points, blocks)
+            blocks, _, _ = orient(points, blocks)
+        solid = blocks
+        info["width"] /= 2 ** refinements  # the steep layer stays about 3 cells wide
     worst = min(face_tets(points, t, c).min() for t, c in solid)
     check(worst > 0, "a cell with a face tet <= 0 after untangling")
     boundary = conformity(points, blocks, info["on_boundary"])
@@ -164,12 +173,14 @@ def build(name, size, outdir, active):
         notes.append("untangled %d overlapping gmsh tets by moving %d nodes (at most %.2g)" % tangles)
     if nflat:
         notes.append("%d flat hexahedra (zero thickness)" % nflat)
+    if refinements:
+        notes.append("refined uniformly %d time%s" % (refinements, "s" if refinements > 1 else ""))
     if "solid_blocks" in info:
         quads = [b for b in boundary if b.shape[1] == 4][0]
         matched, dup = interface(points, blocks, info["solid_blocks"], quads)
         notes.append("interface %d quads matched, %d points duplicated" % (matched, dup))
     add_fields(grid, *fields(points, blocks, info["width"]), active)
-    path = os.path.join(outdir, name + ".vtu")
+    path = os.path.join(outdir, (filename or name) + ".vtu")
     write(grid, path)
     read_back(path, grid, active)
     t_all = time.time() - t0
@@ -190,8 +201,15 @@ def main():
     ap.add_argument("--size", choices=sorted(SIZES), default="small")
     ap.add_argument("--only", nargs="+", choices=MESHES, metavar="NAME", help=" ".join(MESHES))
     ap.add_argument("--active", choices=POINT_ARRAYS, help="make this point array the active scalars")
+    ap.add_argument("--param", type=float, help="the maker's size parameter instead of --size's (see SIZES)")
+    ap.add_argument("--refine", type=int, default=0, metavar="K",
+                    help="refine K times uniformly (x8 cells each; gmsh meshes and comb only)")
+    ap.add_argument("--name", help="write OUTDIR/NAME.vtu (one mesh only)")
     args = ap.parse_args()
     names = [m for m in MESHES if (m in args.only if args.only else m in DEFAULT_MESHES)]
+    if args.name and len(names) != 1:
+        sys.stderr.write("make_foreign_meshes.py: --name needs exactly one mesh in --only\n")
+        return 2
     missing = [m for m in names if m not in SIZES[args.size]]
     if missing:
         sys.stderr.write("make_foreign_meshes.py: no %s mesh at --size %s\n" % (", ".join(missing), args.size))
@@ -204,7 +222,7 @@ def main():
     os.makedirs(args.outdir, exist_ok=True)
     try:
         for name in names:
-            build(name, args.size, args.outdir, args.active)
+            build(name, args.size, args.outdir, args.active, args.param, args.refine, args.name)
     except CheckError as e:
         sys.stderr.write("make_foreign_meshes.py: check failed: %s\n" % e)
         return 1

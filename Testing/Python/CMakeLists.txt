@@ -25,6 +25,7 @@ hybridvolume_python_test(python.brick_variants "${HYBRIDVOLUME_PYTHON}" test_bri
 hybridvolume_python_test(python.cell_shapes "${HYBRIDVOLUME_PYTHON}" test_cell_shapes.py)
 hybridvolume_python_test(python.polyhedra_walk "${HYBRIDVOLUME_PYTHON}" test_polyhedra_walk.py)
 hybridvolume_python_test(python.refinement_interfaces "${HYBRIDVOLUME_PYTHON}" test_refinement_interfaces.py)
+hybridvolume_python_test(python.mesh_refinement "${HYBRIDVOLUME_PYTHON}" test_mesh_refinement.py)
 hybridvolume_python_test(python.default_look "${HYBRIDVOLUME_PYTHON}" test_default_look.py)
 hybridvolume_python_test(python.doi_functions "${HYBRIDVOLUME_PYTHON}" test_doi_functions.py)
 hybridvolume_python_test(python.camera_model "${HYBRIDVOLUME_PYTHON}" test_camera_model.py)

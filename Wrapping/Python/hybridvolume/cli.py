@@ -636,7 +636,8 @@ def build_parser():
     r.add_argument("--bricks", type=int, metavar="CELLS",
                    help="OpenGL backend: kD bricks of at most CELLS cells (default 65536; 0: one brick)")
     r.add_argument("--budget", type=float, metavar="MIB",
-                   help="OpenGL backend: texture budget in MiB for all brick textures (default 128); "
+                   help="OpenGL backend: texture budget in MiB for all brick textures (default: a quarter "
+                        "of the GPU memory the driver reports, the host's for llvmpipe, else 128); "
                         "the least important bricks are resampled to 3D textures, the rest raycast cell by cell")
     r.add_argument("--structured-tolerance", type=float, metavar="E",
                    help="OpenGL backend: still renders raycast a brick cell by cell only where its "
