@@ -7,6 +7,7 @@
 #ifndef hvBrickGrids_h
 #define hvBrickGrids_h
 
+#include "hvGridCheck.h" // CheckGrid before MeshArraysOf
 #include "hvPartition.h"
 
 #include "vtkDataSetAttributes.h"

@@ -37,6 +37,7 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkHybridVolumeBrickPartition);
@@ -212,6 +213,17 @@ int vtkHybridVolumeBrickPartition::RequestData(
     in.Bricks.clear();
     this->NumberOfBricks = 0;
     return 1;
+  }
+  // The partition trusts the grid's arrays (cells and faces inside them, finite points,
+  // arrays as long as the points and cells), as the renderers do: check them first,
+  // also before a field-only update, which gathers every array again.
+  std::string invalid;
+  if (!hv::CheckGrid(input, invalid))
+  {
+    vtkErrorMacro("invalid mesh: " << invalid << ". No bricks were made.");
+    in.Bricks.clear();
+    this->NumberOfBricks = 0;
+    return 0;
   }
 
   // Field-only update?

@@ -45,7 +45,10 @@
  * Caveats: only linear 3D cells are bricked (tetra, voxel, hexahedron, wedge,
  * pyramid, pentagonal/hexagonal prism, polyhedron). 0D/1D/2D cells are ignored and
  * counted (warning). Quadratic and higher-order 3D cells are refused with an error
- * (linearize them first, e.g. with vtkTessellatorFilter). "Overlaps" is decided by
+ * (linearize them first, e.g. with vtkTessellatorFilter), and so is a grid the
+ * renderers would refuse (cells or polyhedron faces that index past their arrays,
+ * NaN, Inf or beyond-1e18 coordinates, arrays shorter than the points or cells: the
+ * checks of hv::CheckMesh): one error line, no bricks. "Overlaps" is decided by
  * per-axis extents, so a cell may be listed in a brick it only meets with its
  * bounding box (its clipped volume there is zero). More cells than the limit at one
  * spot give an over-limit brick and a warning. Input field data is not copied.

@@ -5,23 +5,13 @@
 #ifndef hvVTKMesh_h
 #define hvVTKMesh_h
 
+#include "hvGridCheck.h" // CheckGrid, CheckArrayLength (the partition checks grids too)
 #include "hvRayMesh.h"
 
-class vtkDataArray;
 class vtkUnstructuredGrid;
 
 namespace hv
 {
-/**
- * Whether both backends can read the grid (Filters/Core/hvMeshCheck.h): cells and
- * polyhedron faces inside their arrays, finite coordinates, point and cell arrays
- * at least as long as the points and cells. False with a one-line `error`. Call it
- * before ToMeshArrays or the brick partition, which trust the arrays.
- */
-bool CheckGrid(vtkUnstructuredGrid* grid, std::string& error);
-/** Whether a point (or cell) array has a value for every point (cell) of the grid. */
-bool CheckArrayLength(
-  vtkUnstructuredGrid* grid, vtkDataArray* array, bool onCells, std::string& error);
 void ToMeshArrays(vtkUnstructuredGrid* grid, MeshArrays& m);
 }
 

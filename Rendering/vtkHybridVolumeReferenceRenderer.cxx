@@ -124,7 +124,7 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
   }
   vtkFloatArray* rgba = hv::ResetRGBAImage(output, w, h);
   this->NumberOfRays = this->NumberOfSamples = this->NumberOfInterpolatedSamples = 0;
-  this->NumberOfLostWalks = this->NumberOfNaNScalars = 0;
+  this->NumberOfLostWalks = this->NumberOfCappedWalks = this->NumberOfNaNScalars = 0;
   this->LastChange = 0.0;
   this->LastRefinements = 0;
 
@@ -395,6 +395,7 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
     this->NumberOfSamples += total.Samples;
     this->NumberOfInterpolatedSamples += total.InterpolatedSamples;
     this->NumberOfLostWalks += total.LostWalks;
+    this->NumberOfCappedWalks += total.CappedWalks;
     if (!previous.empty())
     {
       double change = 0.0;
@@ -423,6 +424,13 @@ int vtkHybridVolumeReferenceRenderer::RequestData(
   {
     vtkWarningMacro(<< this->NumberOfLostWalks
                     << " ray walks found no exit face (degenerate geometry) and skipped ahead");
+  }
+  if (this->NumberOfCappedWalks > 0)
+  {
+    vtkWarningMacro(<< this->NumberOfCappedWalks
+                    << " ray walks reached their cap of 8 cell steps per cell (plus 16): the "
+                       "mesh's neighbour links lead round a cycle of cells (overlapping or "
+                       "folded cells); those rays end there");
   }
   std::copy(current.begin(), current.end(), rgba->GetPointer(0));
   timer->StopTimer();

@@ -108,6 +108,8 @@ public:
   vtkGetMacro(NumberOfSamples, vtkIdType);
   vtkGetMacro(NumberOfInterpolatedSamples, vtkIdType);
   vtkGetMacro(NumberOfLostWalks, vtkIdType);
+  /** Rays whose walk reached the step cap (8 per cell + 16: a cycle of cells) and ended. */
+  vtkGetMacro(NumberOfCappedWalks, vtkIdType);
   vtkGetMacro(NumberOfNaNScalars, vtkIdType);
   vtkGetMacro(MaximumCellDiameter, double);
   /** The camera used (the scene's, or the reset view of the bounds). */
@@ -150,6 +152,7 @@ protected:
   vtkIdType NumberOfSamples = 0;
   vtkIdType NumberOfInterpolatedSamples = 0;
   vtkIdType NumberOfLostWalks = 0;
+  vtkIdType NumberOfCappedWalks = 0;
   vtkIdType NumberOfNaNScalars = 0;
   double MaximumCellDiameter = 0.0;
   vtkCamera* UsedCamera;

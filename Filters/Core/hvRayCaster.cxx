@@ -150,6 +150,8 @@ glm::dvec4 RayCaster::CastPixel(int i, int j, RayStats& stats) const
   const glm::dvec3 dir = PixelRayDirection(cam, i, j);
   const WatertightRay ray(cam.Eye, dir);
   ++stats.Rays;
+  // A walk that reached the step cap ends the ray (as it does on the GPU, in the brick).
+  const long long capped = stats.CappedWalks;
 
   std::vector<BoundaryHit> hits;
   const auto& tile =
@@ -239,7 +241,7 @@ glm::dvec4 RayCaster::CastPixel(int i, int j, RayStats& stats) const
     const int exitTriangle = this->Walk(ray, this->EyeCell, -1, in, acc, stats, exitT);
     finishWalk(0, exitTriangle, exitT);
   }
-  for (std::size_t k = 0; k < unique.size() && !acc.Opaque(); ++k)
+  for (std::size_t k = 0; k < unique.size() && !acc.Opaque() && stats.CappedWalks == capped; ++k)
   {
     if (done[k])
     {
@@ -333,7 +335,8 @@ int RayCaster::Walk(const WatertightRay& ray, int cell, int triangle, Knot in, A
     // The shared triangle has the same points in both cells: values carry over.
     in = out;
   }
-  ++stats.LostWalks;
+  // Neighbour links that lead round a cycle of cells (cells that overlap or fold over).
+  ++stats.CappedWalks;
   return -1;
 }
 

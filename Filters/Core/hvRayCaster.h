@@ -42,6 +42,7 @@ struct RayStats
   long long CellSegments = 0;
   long long BoundaryHits = 0;
   long long LostWalks = 0; // a walk found no exit (degenerate geometry); the ray skipped on
+  long long CappedWalks = 0; // a walk reached the step cap (a cycle of cells); the ray ended
   void Add(const RayStats& o)
   {
     this->Rays += o.Rays;
@@ -50,6 +51,7 @@ struct RayStats
     this->CellSegments += o.CellSegments;
     this->BoundaryHits += o.BoundaryHits;
     this->LostWalks += o.LostWalks;
+    this->CappedWalks += o.CappedWalks;
   }
 };
 
@@ -78,7 +80,8 @@ private:
     double T, S, D;
   };
   // Walks from `in` (at a crossing of `triangle`, or -1 inside `cell`) to the boundary
-  // exit; returns the exit triangle (or -1 when lost or opaque) and its ray parameter.
+  // exit; returns the exit triangle (or -1 when lost, capped or opaque) and its ray
+  // parameter.
   int Walk(const WatertightRay& ray, int cell, int triangle, Knot in, Accumulator& acc,
     RayStats& stats, double& exitT) const;
   // The cell that contains x, or -1.

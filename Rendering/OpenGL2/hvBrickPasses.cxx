@@ -40,6 +40,10 @@ bool PeelTargets::Ensure(vtkOpenGLRenderWindow* window, int w, int h)
   {
     glGenQueries(1, &this->Query);
   }
+  if (!this->StepCapQuery)
+  {
+    glGenQueries(1, &this->StepCapQuery);
+  }
   if (this->EntryFBO && this->Size[0] == w && this->Size[1] == h)
   {
     return true;
@@ -118,7 +122,11 @@ void PeelTargets::Release(vtkWindow* window)
   {
     glDeleteQueries(1, &this->Query);
   }
-  this->Query = 0;
+  if (this->StepCapQuery && window)
+  {
+    glDeleteQueries(1, &this->StepCapQuery);
+  }
+  this->Query = this->StepCapQuery = 0;
 }
 
 void PeelTargets::ClearExits()
@@ -451,29 +459,11 @@ bool BrickPasses::Peel(const DrawnBrick& br, const BrickView& view, bool onePeel
       break;
     }
     // Another peel only if some ray of this brick goes on (hvPendingFS.glsl).
-    vtkShaderProgram* pending = this->Ready(ShaderPass::PeelTest, "peel test");
-    if (!pending)
+    bool goesOn = false;
+    if (!this->PeelTest(fromEye, false, goesOn))
     {
       return false;
     }
-    t.ExitFBO->Bind();
-    t.ExitFBO->ActivateDrawBuffers(1);
-    state->vtkglDisable(GL_DEPTH_TEST);
-    state->vtkglDisable(GL_BLEND);
-    state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    t.EntryTexture->Activate();
-    t.ExitTexture->Activate();
-    pending->SetUniformi("in_entry", t.EntryTexture->GetTextureUnit());
-    pending->SetUniformi("in_exit", t.ExitTexture->GetTextureUnit());
-    pending->SetUniformi("in_fromEye", fromEye ? 1 : 0);
-    glBeginQuery(GL_ANY_SAMPLES_PASSED, t.Query);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glEndQuery(GL_ANY_SAMPLES_PASSED);
-    t.EntryTexture->Deactivate();
-    t.ExitTexture->Deactivate();
-    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    GLuint goesOn = 0;
-    glGetQueryObjectuiv(t.Query, GL_QUERY_RESULT, &goesOn);
     if (!goesOn)
     {
       break;
@@ -489,6 +479,79 @@ bool BrickPasses::Peel(const DrawnBrick& br, const BrickView& view, bool onePeel
         << " depth peels of a brick (MaximumNumberOfPeels): the image misses "
            "what lies behind");
     }
+  }
+  // A walk that reached its step cap marks its ray's exit record, which stays until
+  // the next brick. One more peel test finds it: an occlusion query over the brick's
+  // scissor rectangle, one texel read per pixel, where GL 3.3 core has no atomic
+  // counters or storage buffers and a readback of the exits would copy them all. Its
+  // result is read when the next brick asks again or when the frame ends (Finish),
+  // so that it adds no wait to single-peel frames, which have no other query. None
+  // once the render has warned.
+  if (raysPass == ShaderPass::Walk)
+  {
+    this->Finish(); // the brick before's
+    bool ignored = false;
+    if (!this->StepCapWarned && !this->PeelTest(false, true, ignored))
+    {
+      return false;
+    }
+    this->StepCapPending = !this->StepCapWarned;
+  }
+  return true;
+}
+
+void BrickPasses::Finish()
+{
+  if (!this->StepCapPending)
+  {
+    return;
+  }
+  this->StepCapPending = false;
+  GLuint capped = 0;
+  glGetQueryObjectuiv(this->Targets.StepCapQuery, GL_QUERY_RESULT, &capped);
+  if (capped && !this->StepCapWarned)
+  {
+    this->StepCapWarned = true;
+    vtkGenericWarningMacro("HybridVolume: ray walks reached their cap of "
+      << this->Uniforms.MaxSteps
+      << " cell steps in a brick (8 per cell of the largest brick, plus 16): the mesh's "
+         "neighbour links lead round a cycle of cells (overlapping or folded cells); "
+         "those rays end there");
+  }
+}
+
+bool BrickPasses::PeelTest(bool fromEye, bool stepCap, bool& any)
+{
+  PeelTargets& t = this->Targets;
+  vtkOpenGLState* state = this->Window->GetState();
+  vtkShaderProgram* pending = this->Ready(ShaderPass::PeelTest, "peel test");
+  if (!pending)
+  {
+    return false;
+  }
+  t.ExitFBO->Bind();
+  t.ExitFBO->ActivateDrawBuffers(1);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  t.EntryTexture->Activate();
+  t.ExitTexture->Activate();
+  pending->SetUniformi("in_entry", t.EntryTexture->GetTextureUnit());
+  pending->SetUniformi("in_exit", t.ExitTexture->GetTextureUnit());
+  pending->SetUniformi("in_fromEye", fromEye ? 1 : 0);
+  pending->SetUniformi("in_stepCapTest", stepCap ? 1 : 0);
+  glBeginQuery(GL_ANY_SAMPLES_PASSED, stepCap ? t.StepCapQuery : t.Query);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glEndQuery(GL_ANY_SAMPLES_PASSED);
+  t.EntryTexture->Deactivate();
+  t.ExitTexture->Deactivate();
+  state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  any = false;
+  if (!stepCap) // Finish reads the step cap's
+  {
+    GLuint result = 0;
+    glGetQueryObjectuiv(t.Query, GL_QUERY_RESULT, &result);
+    any = result != 0;
   }
   return true;
 }

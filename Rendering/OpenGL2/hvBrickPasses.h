@@ -39,6 +39,7 @@ struct PeelTargets
     ExitTriTexture;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> VAO;
   unsigned int Query = 0;
+  unsigned int StepCapQuery = 0; // read once a brick later (BrickPasses::Finish)
   int Size[2] = { 0, 0 };
 
   bool Ensure(vtkOpenGLRenderWindow* window, int w, int h);
@@ -129,6 +130,9 @@ public:
   bool Peel(const DrawnBrick& br, const BrickView& view, bool onePeel, int maxPeels, int& peels,
     const std::vector<int>& eyeCells = std::vector<int>());
   const std::string& GetError() const { return this->Error; }
+  /** Reads the last walked brick's step-cap test and warns (once per render) if a walk
+   *  stopped at its cap. Call after the frame's last brick. */
+  void Finish();
 
 private:
   /** The program of pass p (the frame's variant), bound; nullptr with Error set if it fails. */
@@ -143,6 +147,13 @@ private:
     vtkShaderProgram* program, const DrawnBrick& br, const BrickView& view, bool exits, bool caps);
   bool DrawRays(ShaderPass pass, bool fromEntries, const DrawnBrick& br, const BrickView& view,
     const std::vector<int>& eyeCells = std::vector<int>());
+  /**
+   * The peel test (hvPendingFS.glsl) under an occlusion query: whether a ray of the
+   * brick goes on behind this peel (`any`), or (stepCap) whether a walk of the brick
+   * stopped at its step cap (StepCapQuery, read by Finish). False with Error set if the
+   * shader fails.
+   */
+  bool PeelTest(bool fromEye, bool stepCap, bool& any);
 
   vtkOpenGLRenderWindow* Window;
   PeelTargets& Targets;
@@ -152,6 +163,8 @@ private:
   const FrameUniforms& Uniforms;
   std::string Error;
   bool PeelCapWarned = false; // Peel warns once per render when a brick needs more peels
+  bool StepCapWarned = false; // and when a walk reaches its step cap
+  bool StepCapPending = false; // a step-cap test waits for Finish
 };
 }
 

@@ -172,6 +172,9 @@ std::string SharedDefines()
   integer("HV_NEIGHBOUR_MESH_BOUNDARY", kNeighbourMeshBoundary);
   integer("HV_NEIGHBOUR_BRICK_CUT", kNeighbourBrickCut);
   integer("HV_NEIGHBOUR_BOX_CAP", kNeighbourBoxCap);
+  // The entry of a done ray's exit record when its walk stopped at the step cap
+  // (hvWalkFS.glsl, hvPendingFS.glsl): no triangle, no resume code (>= -2 - triangles).
+  integer("HV_EXIT_STEP_CAPPED", -2147483647);
   return d.str();
 }
 

@@ -519,6 +519,7 @@ bool vtkOpenGLHybridVolumeMapper::DrawBricks(vtkOpenGLRenderWindow* window)
     this->Stats().LastNumberOfBoxMarchedBricks += draw.BoxMarch ? 1 : 0;
     this->Stats().LastNumberOfWalkedBricks += draw.Class == hv::BrickClass::Unstructured ? 1 : 0;
   }
+  passes.Finish();
   return true;
 }
 

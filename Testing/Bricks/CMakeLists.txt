@@ -5,6 +5,7 @@
 set(brick_tests
   TestBrickKdTree
   TestBrickPartition
+  TestBrickPartitionInvalid
   TestBrickClassifyResample)
 
 # The texture budget rule is part of the VTK-free core: tested without VTK.

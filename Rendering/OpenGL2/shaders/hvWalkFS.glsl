@@ -25,6 +25,7 @@ uniform int in_maxSteps;
 
 layout(location = 0) out vec4 fragOutput0;  // premultiplied RGBA of this peel
 layout(location = 1) out ivec2 fragOutput1; // (floatBitsToInt(exit t), entry triangle)
+                                            // or, at the step cap, (3e38, HV_EXIT_STEP_CAPPED)
 
 //HV::Ray::Dec
 //HV::Optics::Dec
@@ -230,7 +231,7 @@ void main()
   float resumeT = tEntry;
   vec4 resumeAcc = vec4(0.0);
   // done: the walk ended itself (else llvmpipe's bound ended this loop, or its own).
-  bool spent = false, done = false, stepped = false;
+  bool spent = false, done = false, stepped = false, capped = false;
   for (int it = 0; it < 4 * in_maxSteps; ++it)
   {
     // Here no loop has been cut short yet (llvmpipe would have ended this one): the
@@ -242,8 +243,17 @@ void main()
       resumeAcc = g_acc;
       stepped = false;
     }
-    if (Opaque() || steps >= in_maxSteps)
+    if (Opaque())
     {
+      done = true;
+      break;
+    }
+    if (steps >= in_maxSteps)
+    {
+      // The walk-step cap: neighbour links that lead round a cycle of cells (cells
+      // that overlap or fold over) would never end the walk. The ray ends here in this
+      // brick with the colour it has, and its exit record says so (the cap test).
+      capped = true;
       done = true;
       break;
     }
@@ -349,5 +359,6 @@ void main()
     return;
   }
   fragOutput0 = g_acc;
-  fragOutput1 = ivec2(floatBitsToInt(Opaque() || beyond ? 3.0e38 : PeelExit(tEntry, exitT)), entry);
+  fragOutput1 = capped ? ivec2(floatBitsToInt(3.0e38), HV_EXIT_STEP_CAPPED)
+                       : ivec2(floatBitsToInt(Opaque() || beyond ? 3.0e38 : PeelExit(tEntry, exitT)), entry);
 }
