@@ -5,6 +5,7 @@
 #include "vtkAppendFilter.h"
 #include "vtkBoundingBox.h"
 #include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommunicator.h"
@@ -41,8 +42,11 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
-#include <numeric>
+#include <array>
+#include <cmath>
 #include <cstring>
+#include <map>
+#include <numeric>
 #include <sstream>
 #include <vector>
 
@@ -151,40 +155,223 @@ void vtkHybridVolumeRepresentation::DropGhostCells()
 
 void vtkHybridVolumeRepresentation::AddGlobalPointIds()
 {
-  // ParaView's redistribution merges the points that arrive from several ranks: by
-  // global ids when the points have them, else by position, which would also merge
-  // the coincident points of distinct cells (two meshes that touch), whose faces the
-  // serial image keeps as boundary. Where one rank holds the whole mesh (a serial
-  // reader), its point indices are global ids. (Called on every rank: collective.)
+  // ParaView's redistribution merges the points that arrive on a rank from several
+  // ranks: by global ids when the points have them, else by position, which would also
+  // merge the coincident points of distinct cells (two meshes that touch), whose faces
+  // the serial image keeps as boundary. Where no rank has ids, each rank's points are
+  // numbered after those of the ranks before it (one rank holding the mesh: its point
+  // indices), so nothing is merged there; the copies of a point that pieces split
+  // upstream share are welded in the delivered piece (InGlobalPointOrder). Called on
+  // every rank: collective, and every rank takes the same branch after the all-gather.
+  this->SourcePointOffsets.clear();
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   if (!controller || controller->GetNumberOfProcesses() <= 1)
   {
     return;
   }
-  const int holds = this->Cache->GetNumberOfPoints() > 0 ? 1 : 0;
-  const int hasIds = holds && this->Cache->GetPointData()->GetGlobalIds() ? 1 : 0;
-  int counts[2] = { 0, 0 };
-  const int local[2] = { holds, hasIds };
-  controller->AllReduce(local, counts, 2, vtkCommunicator::SUM_OP);
-  if (counts[0] != 1 || counts[1] != 0 || !holds)
+  const int ranks = controller->GetNumberOfProcesses();
+  const vtkIdType np = this->Cache->GetNumberOfPoints();
+  const vtkIdType local[2] = { np, np > 0 && this->Cache->GetPointData()->GetGlobalIds() ? 1 : 0 };
+  std::vector<vtkIdType> all(2 * static_cast<std::size_t>(ranks));
+  controller->AllGather(local, all.data(), 2);
+  std::vector<vtkIdType> offsets(static_cast<std::size_t>(ranks) + 1, 0);
+  int holders = 0;
+  for (int r = 0; r < ranks; ++r)
+  {
+    if (all[2 * r + 1] != 0)
+    {
+      return; // the data's own ids
+    }
+    offsets[r + 1] = offsets[r] + all[2 * r];
+    holders += all[2 * r] > 0 ? 1 : 0;
+  }
+  if (holders > 1)
+  {
+    this->SourcePointOffsets = offsets;
+  }
+  if (np == 0)
   {
     return;
   }
   vtkNew<vtkIdTypeArray> ids;
   ids->SetName("GlobalPointIds");
-  ids->SetNumberOfValues(this->Cache->GetNumberOfPoints());
-  std::iota(ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfValues(), vtkIdType(0));
+  ids->SetNumberOfValues(np);
+  std::iota(ids->GetPointer(0), ids->GetPointer(0) + np, offsets[controller->GetLocalProcessId()]);
   this->Cache->GetPointData()->SetGlobalIds(ids);
 }
 
 namespace
 {
-// The grid with its points in ascending global id order, or nullptr if they are in
+// Whether the point data of points a and b are equal (the global ids aside).
+bool SamePointData(vtkPointData* pd, vtkIdType a, vtkIdType b)
+{
+  for (int k = 0; k < pd->GetNumberOfArrays(); ++k)
+  {
+    vtkDataArray* array = pd->GetArray(k);
+    if (!array || array == pd->GetGlobalIds())
+    {
+      continue;
+    }
+    for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+    {
+      const double va = array->GetComponent(a, c);
+      const double vb = array->GetComponent(b, c);
+      if (va != vb && !(std::isnan(va) && std::isnan(vb)))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// The root of i's set (a union-find forest with path halving).
+vtkIdType Root(std::vector<vtkIdType>& parent, vtkIdType i)
+{
+  while (parent[i] != i)
+  {
+    i = parent[i] = parent[parent[i]];
+  }
+  return i;
+}
+
+// For each point, the point it is welded to (itself if none). Pieces that an upstream
+// filter split without global ids (ParaView's RedistributeDataSet) each hold a copy of
+// the points on their cuts, and the delivered piece holds coincident points from
+// several source ranks (sourceOffsets: the first global id of each rank's points, see
+// AddGlobalPointIds). Coincident points from one source are distinct points (two
+// meshes that touch), and so can be coincident points from two sources where such an
+// interface crosses the upstream cut. A cut seam joins a body's cells of one source to
+// the same body's cells of another over many positions; an interface that crosses
+// the cut, only along that crossing. So the points' connected sets of cells (each of
+// one source) are linked by how many positions they share, and coincident points with
+// equal values are welded where their sets' link is the strongest of either set to the
+// other's source; a weld never joins two points of one source. The smallest id stays.
+std::vector<vtkIdType> WeldedSourceSeams(
+  vtkUnstructuredGrid* grid, vtkDataArray* gids, const std::vector<vtkIdType>& sourceOffsets)
+{
+  const vtkIdType np = grid->GetNumberOfPoints();
+  std::vector<vtkIdType> rep(static_cast<std::size_t>(np));
+  std::iota(rep.begin(), rep.end(), vtkIdType(0));
+  if (sourceOffsets.size() < 2)
+  {
+    return rep;
+  }
+  std::vector<vtkIdType> source(static_cast<std::size_t>(np));
+  std::vector<std::array<double, 3>> x(static_cast<std::size_t>(np));
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    const auto id = static_cast<vtkIdType>(gids->GetTuple1(i));
+    source[i] =
+      std::upper_bound(sourceOffsets.begin(), sourceOffsets.end(), id) - sourceOffsets.begin();
+    grid->GetPoint(i, x[i].data());
+  }
+  // Connected sets of cells: a cell's points all come from the cell's source.
+  std::vector<vtkIdType> set(rep);
+  auto it = vtk::TakeSmartPointer(grid->GetCells()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    it->GetCurrentCell(n, ids);
+    for (vtkIdType j = 1; j < n; ++j)
+    {
+      set[Root(set, ids[j])] = Root(set, ids[0]);
+    }
+  }
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    set[i] = Root(set, i);
+  }
+  // Runs of coincident points with equal values.
+  std::vector<vtkIdType> byPosition(rep);
+  std::sort(
+    byPosition.begin(), byPosition.end(), [&](vtkIdType a, vtkIdType b) { return x[a] < x[b]; });
+  std::vector<std::pair<vtkIdType, vtkIdType>> runs;
+  for (vtkIdType begin = 0, end = 0; begin < np; begin = end)
+  {
+    bool same = true;
+    for (end = begin + 1; end < np && x[byPosition[end]] == x[byPosition[begin]]; ++end)
+    {
+      same = same && SamePointData(grid->GetPointData(), byPosition[begin], byPosition[end]);
+    }
+    if (end - begin > 1 && same)
+    {
+      runs.emplace_back(begin, end);
+    }
+  }
+  // Links between sets of different sources: the positions they share.
+  std::map<std::pair<vtkIdType, vtkIdType>, vtkIdType> links;
+  for (const auto& run : runs)
+  {
+    for (vtkIdType k = run.first; k < run.second; ++k)
+    {
+      for (vtkIdType l = run.first; l < run.second; ++l)
+      {
+        const vtkIdType p = byPosition[k], q = byPosition[l];
+        if (source[p] != source[q])
+        {
+          ++links[{ set[p], set[q] }];
+        }
+      }
+    }
+  }
+  // Each set's strongest link to each other source (the first set on a tie).
+  std::map<std::pair<vtkIdType, vtkIdType>, std::pair<vtkIdType, vtkIdType>> best;
+  for (const auto& link : links)
+  {
+    auto& b = best[{ link.first.first, source[link.first.second] }];
+    if (link.second > b.first)
+    {
+      b = { link.second, link.first.second };
+    }
+  }
+  for (const auto& run : runs)
+  {
+    for (vtkIdType k = run.first; k < run.second; ++k)
+    {
+      for (vtkIdType l = k + 1; l < run.second; ++l)
+      {
+        const vtkIdType p = byPosition[k], q = byPosition[l];
+        const vtkIdType rp = Root(rep, p), rq = Root(rep, q);
+        if (rp == rq || source[p] == source[q] ||
+          (best[{ set[p], source[q] }].second != set[q] &&
+            best[{ set[q], source[p] }].second != set[p]))
+        {
+          continue;
+        }
+        bool apart = false;
+        for (vtkIdType i = run.first; i < run.second && !apart; ++i)
+        {
+          for (vtkIdType j = run.first; j < run.second && !apart; ++j)
+          {
+            apart = Root(rep, byPosition[i]) == rp && Root(rep, byPosition[j]) == rq &&
+              source[byPosition[i]] == source[byPosition[j]];
+          }
+        }
+        if (!apart)
+        {
+          const bool pFirst = gids->GetTuple1(rp) < gids->GetTuple1(rq);
+          rep[pFirst ? rq : rp] = pFirst ? rp : rq;
+        }
+      }
+    }
+  }
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    rep[i] = Root(rep, i);
+  }
+  return rep;
+}
+
+// The grid with its points welded across source ranks (see WeldedSourceSeams) and in
+// ascending global id order, or nullptr if there is nothing to weld and they are in
 // that order already (or have no global ids). The mapper splits polygon faces from the
-// smallest point id (the interpolation core's diagonal rule): with the points as the
-// serial mesh orders them, a rank splits every warped face as one mapper would, and
-// redistribution appends the points that arrive from several ranks in any order.
-vtkSmartPointer<vtkUnstructuredGrid> InGlobalPointOrder(vtkUnstructuredGrid* grid)
+// smallest point id (the interpolation core's diagonal rule): in global id order, every
+// rank splits a shared warped face the same way (as the serial mesh does where the ids
+// are its point indices), whatever order redistribution appended the points in.
+vtkSmartPointer<vtkUnstructuredGrid> InGlobalPointOrder(
+  vtkUnstructuredGrid* grid, const std::vector<vtkIdType>& sourceOffsets)
 {
   vtkDataArray* gids = grid ? grid->GetPointData()->GetGlobalIds() : nullptr;
   const vtkIdType np = grid ? grid->GetNumberOfPoints() : 0;
@@ -192,32 +379,44 @@ vtkSmartPointer<vtkUnstructuredGrid> InGlobalPointOrder(vtkUnstructuredGrid* gri
   {
     return nullptr;
   }
-  std::vector<vtkIdType> order(static_cast<std::size_t>(np));
-  std::iota(order.begin(), order.end(), vtkIdType(0));
+  const std::vector<vtkIdType> rep = WeldedSourceSeams(grid, gids, sourceOffsets);
+  std::vector<vtkIdType> order;
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    if (rep[i] == i)
+    {
+      order.push_back(i);
+    }
+  }
   std::stable_sort(order.begin(), order.end(),
     [&](vtkIdType a, vtkIdType b) { return gids->GetTuple1(a) < gids->GetTuple1(b); });
-  bool sorted = true;
-  for (vtkIdType i = 0; i < np && sorted; ++i)
+  const auto kept = static_cast<vtkIdType>(order.size());
+  bool unchanged = kept == np;
+  for (vtkIdType i = 0; i < kept && unchanged; ++i)
   {
-    sorted = order[i] == i;
+    unchanged = order[i] == i;
   }
-  if (sorted)
+  if (unchanged)
   {
     return nullptr;
   }
   std::vector<vtkIdType> newId(static_cast<std::size_t>(np));
-  for (vtkIdType i = 0; i < np; ++i)
+  for (vtkIdType i = 0; i < kept; ++i)
   {
     newId[order[i]] = i;
+  }
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    newId[i] = newId[rep[i]];
   }
   auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
   vtkNew<vtkPoints> points;
   points->SetDataType(grid->GetPoints()->GetDataType());
-  points->SetNumberOfPoints(np);
+  points->SetNumberOfPoints(kept);
   vtkPointData* inPD = grid->GetPointData();
   vtkPointData* outPD = out->GetPointData();
-  outPD->CopyAllocate(inPD, np);
-  for (vtkIdType i = 0; i < np; ++i)
+  outPD->CopyAllocate(inPD, kept);
+  for (vtkIdType i = 0; i < kept; ++i)
   {
     points->SetPoint(i, grid->GetPoint(order[i]));
     outPD->CopyData(inPD, order[i], i);
@@ -357,7 +556,8 @@ int vtkHybridVolumeRepresentation::ProcessViewRequest(
     {
       this->DeliveredPiece = piece;
       this->DeliveredPieceTime = piece ? piece->GetMTime() : 0;
-      this->OrderedPiece = InGlobalPointOrder(vtkUnstructuredGrid::SafeDownCast(piece));
+      this->OrderedPiece =
+        InGlobalPointOrder(vtkUnstructuredGrid::SafeDownCast(piece), this->SourcePointOffsets);
     }
     this->Mapper->SetInputDataObject(
       this->OrderedPiece ? static_cast<vtkDataObject*>(this->OrderedPiece) : piece);

@@ -26,6 +26,7 @@
 #include "vtkVolumeRepresentation.h"
 
 #include <string> // for std::string
+#include <vector> // for std::vector
 
 class vtkHybridVolumeMapper;
 class vtkUnstructuredGrid;
@@ -118,7 +119,7 @@ protected:
   void UpdateMapperParameters(bool distributed);
   /** Drops the input cells that upstream ghost marks give to another rank. */
   void DropGhostCells();
-  /** Global point ids where one rank holds the whole mesh (collective; see there). */
+  /** Global point ids where no rank's points have them (collective; see there). */
   void AddGlobalPointIds();
 
   vtkHybridVolumeMapper* Mapper;
@@ -148,6 +149,9 @@ protected:
   vtkDataObject* DeliveredPiece = nullptr;
   vtkMTimeType DeliveredPieceTime = 0;
   vtkSmartPointer<vtkUnstructuredGrid> OrderedPiece;
+  // The first global id of each rank's points (and the total) where AddGlobalPointIds
+  // numbered the points of several ranks; empty otherwise.
+  std::vector<vtkIdType> SourcePointOffsets;
   double DistributedUnitDistance = 1.0;
 
 private:

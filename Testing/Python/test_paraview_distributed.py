@@ -20,10 +20,10 @@ renders with the interactive preset. Across the warped mesh's cut, the differenc
 band of pixels along the cut plane's projection is at most 2/255 in mean (no seam). A
 pvpython client of `mpiexec -n 2 pvserver` gives the serial image too.
 
-Not asserted (Documentation/limitations.md, "Distributed rendering"): the two-body mesh
-through RedistributeDataSet, whose pieces come from two ranks without point global ids:
-ParaView then merges points by position, the duplicated interface points become one and
-the interface is no longer boundary (its figures are printed).
+The two-body mesh through RedistributeDataSet comes from two ranks without point global
+ids: the representation numbers the ranks' points apart and welds the copies of the
+points on the filter's cut, not the duplicated interface points (the interface stays a
+boundary, also where it crosses the cut).
 
 Runs under X only: ParaView 5.11's parallel capability check opens an X display (exit
 77, skipped, without DISPLAY). Run with /usr/bin/python3; MESH_DIR (optional argument)
@@ -108,7 +108,7 @@ def shoot(mesh, array, mode, ranks, name, azimuths="30,210"):
     return images, info, log
 
 
-def compare(serial, dist, label, assert_bound=True):
+def compare(serial, dist, label):
     for az, a in serial.items():
         b = dist.get(az)
         if a is None or b is None or a.shape != b.shape:
@@ -118,10 +118,7 @@ def compare(serial, dist, label, assert_bound=True):
         rmse = float(np.sqrt((d ** 2).mean()))
         text = "%s az %s: RMSE %.4f (%.2f/255), max %d/255 (bound RMSE %.4f)" % (
             label, az, rmse, rmse * 255, round(d.max() * 255), BOUND)
-        if assert_bound:
-            check(rmse <= BOUND, text)
-        else:
-            print("INFO " + text)
+        check(rmse <= BOUND, text)
 
 
 def seam(serial, dist, info, label):
@@ -161,7 +158,8 @@ meshes["demo"] = (demo, "Temperature")
 cases = [  # mesh, mode, ranks
     ("demo", "plain", 2), ("demo", "interleaved", 3), ("demo", "redistribute", 2),
     ("comb", "plain", 2), ("comb", "interleaved", 2), ("comb", "redistribute", 3),
-    ("twobody", "plain", 3), ("twobody", "interleaved", 2), ("twobody", "bounds", 2),
+    ("twobody", "plain", 3), ("twobody", "interleaved", 2), ("twobody", "redistribute", 2),
+    ("twobody", "bounds", 2),
     ("warped", "plain", 2),
 ]
 serial = {}
@@ -237,9 +235,5 @@ def client_shot(mesh, array, name, ranks=2):
 
 
 compare(serial["comb"], client_shot(meshes["comb"][0], "smooth", "comb.pvserver.2"), "comb, pvserver, 2 ranks")
-
-# Known limitation, figures only (see the docstring).
-images, _, _ = shoot(meshes["twobody"][0], "smooth", "redistribute", 2, "twobody.redistribute.2")
-compare(serial["twobody"], images, "twobody, redistribute, 2 ranks (limitation)", assert_bound=False)
 
 finish()
