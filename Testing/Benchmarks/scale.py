@@ -8,7 +8,8 @@ that its peak memory (VmHWM) is its own. Run with Debian's /usr/bin/python3 and
 PYTHONPATH=$(cat build/python_dir.txt):
 
   scale.py MESH... --tf TF --camera CAMERA [--array smooth] [--pt] [--reference NPY]
-      [--json OUT.json] [--table OUT.md] [--plot OUT.png]
+      [--kinds still,interactive] [--set NAME=VALUE ...] [--json OUT.json] [--table OUT.md]
+      [--plot OUT.png]
 
 Per mesh: `still` at 512x512 (first frame, median of 2 frames, a field-only update),
 `interactive` at 256x256, and with --pt vtkProjectedTetrahedraMapper at 512x512 (its
@@ -68,6 +69,10 @@ def one(kind, args):
         rec.update(tetrahedralize_s=prep, frame_s=statistics.median(times), rmse=rmse(image, reference))
     else:
         gl = GLRenderer(grid, args.array, scene, kind)
+        for setting in args.set:
+            name, value = setting.split("=")
+            getattr(gl.mapper, "Set" + name)(float(value) if "." in value or "e" in value else int(value))
+        rec["settings"] = args.set
         cpu = os.times()
         rec["first_frame_s"] = gl.render()
         # CPU seconds of all threads over the wall seconds: how parallel the preparation was.
@@ -107,8 +112,8 @@ def table(records):
             "|---|---|---|---|---|---|---|---|---|---|"]
     by_mesh = {}
     for r in records:
-        by_mesh.setdefault(r["mesh"], {})[r["kind"]] = r
-    for mesh, kinds in sorted(by_mesh.items(), key=lambda kv: next(iter(kv[1].values()))["cells"]):
+        by_mesh.setdefault((r["cells"], r["mesh"]), {})[r["kind"]] = r
+    for (_, mesh), kinds in sorted(by_mesh.items()):
         st, it, pt = kinds.get("still"), kinds.get("interactive"), kinds.get("pt")
         any_ = st or it or pt
         mb = 1 << 20
@@ -174,6 +179,8 @@ def main():
     ap.add_argument("--reference")
     ap.add_argument("--pt", action="store_true", help="also projected tetra (tetrahedralizes: slow past 1M cells)")
     ap.add_argument("--kinds", default="still,interactive", help="the hybrid mapper's runs per mesh")
+    ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                    help="a mapper setting for the hybrid runs (mapper.SetNAME(VALUE)), repeatable")
     ap.add_argument("--one", choices=("still", "interactive", "pt"), help=argparse.SUPPRESS)
     ap.add_argument("--json")
     ap.add_argument("--table")
@@ -188,6 +195,8 @@ def main():
                    "--camera", args.camera, "--array", args.array]
             if args.reference:
                 cmd += ["--reference", args.reference]
+            for setting in args.set:
+                cmd += ["--set", setting]
             done = subprocess.run(cmd, stdout=subprocess.PIPE, text=True)
             if done.returncode != 0:
                 sys.stderr.write("scale.py: %s %s failed (exit %d)\n" % (kind, mesh, done.returncode))
