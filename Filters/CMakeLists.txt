@@ -8,7 +8,7 @@ set(classes
 
 vtk_module_add_module(HybridVolume::Filters
   CLASSES ${classes}
-  SOURCES hvBrickGrids.cxx
+  SOURCES hvBrickGrids.cxx hvGridCheck.cxx
   PRIVATE_HEADERS hvBrickGrids.h hvGridCheck.h hvVTKArrays.h)
 # The core is a static library, never installed: link it for the build tree only.
 vtk_module_link(HybridVolume::Filters PRIVATE $<BUILD_INTERFACE:HybridVolumeCore>)
